@@ -1,0 +1,39 @@
+cmake_minimum_required(VERSION 3.25)
+project(aerie VERSION 0.1.0 DESCRIPTION "Long-duration autonomous rotorcraft stack and SITL simulator"
+        LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+option(AERIE_BUILD_TESTS "Build the test suite" ON)
+option(AERIE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(aerie_dependencies)
+include(aerie_targets)
+
+if(AERIE_BUILD_TESTS)
+  enable_testing()
+endif()
+
+# Subsystems in dependency order (DESIGN: core <- geometry <- msgs <- algorithms <- runtime <- apps).
+add_subdirectory(libs/core)
+add_subdirectory(libs/geometry)
+add_subdirectory(libs/msgs)
+add_subdirectory(libs/guidance)
+add_subdirectory(libs/runtime)
+add_subdirectory(apps/aerie)
+
+if(AERIE_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+if(AERIE_BUILD_TESTS)
+  add_subdirectory(tests)
+endif()

@@ -1,0 +1,10 @@
+add_executable(aerie
+  main.cpp
+  cli_support.cpp
+  mission_commands.cpp)
+target_link_libraries(aerie PRIVATE aerie::runtime aerie::guidance aerie::core CLI11::CLI11
+                      nlohmann_json::nlohmann_json)
+# Default configuration files are looked up in AERIE_CONFIG_DIR, else in the
+# source tree's config/ this binary was built from.
+target_compile_definitions(aerie PRIVATE AERIE_DEFAULT_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+aerie_compile_options(aerie)

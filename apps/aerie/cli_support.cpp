@@ -1,0 +1,44 @@
+#include "cli_support.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
+namespace aerie::cli {
+
+std::string config_dir() {
+  if (const char* env = std::getenv("AERIE_CONFIG_DIR"); env != nullptr && *env != '\0') {
+    return env;
+  }
+  return AERIE_DEFAULT_CONFIG_DIR;
+}
+
+std::string config_path(const std::string& relative) {
+  return config_dir() + "/" + relative;
+}
+
+void write_file_atomically(const std::string& path, const std::string& contents) {
+  namespace fs = std::filesystem;
+  const fs::path target(path);
+  const fs::path tmp = target.string() + ".tmp";
+  {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) throw CommandError(path + ": cannot open for writing");
+    out << contents;
+    out.flush();
+    if (!out) {
+      std::error_code ec;
+      fs::remove(tmp, ec);
+      throw CommandError(path + ": write failed");
+    }
+  }
+  std::error_code ec;
+  fs::rename(tmp, target, ec);
+  if (ec) {
+    fs::remove(tmp, ec);
+    throw CommandError(path + ": cannot replace the file (" + ec.message() + ")");
+  }
+}
+
+}  // namespace aerie::cli

@@ -1,0 +1,24 @@
+#pragma once
+/// Small helpers shared by the subcommands of `aerie`.
+
+#include <stdexcept>
+#include <string>
+
+namespace aerie::cli {
+
+/// Thrown by a command for a user-facing failure; main prints it and exits 1.
+class CommandError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// The directory default configuration files come from.
+[[nodiscard]] std::string config_dir();
+/// A file under the configuration directory, e.g. "vehicles/pelican.yaml".
+[[nodiscard]] std::string config_path(const std::string& relative);
+
+/// Writes `contents` to `path` through a temporary file and a rename, so a
+/// failure never leaves a truncated file (and never clobbers an existing one).
+void write_file_atomically(const std::string& path, const std::string& contents);
+
+}  // namespace aerie::cli

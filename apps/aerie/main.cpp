@@ -1,0 +1,26 @@
+// aerie: the one command-line program and the only composition root (DESIGN §1).
+
+#include <CLI/CLI.hpp>
+#include <exception>
+#include <iostream>
+
+#include "cli_support.hpp"
+#include "mission_commands.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"aerie: long-duration autonomous rotorcraft stack and SITL simulator"};
+  app.require_subcommand(1);
+  aerie::cli::add_mission_commands(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const aerie::cli::CommandError& e) {
+    std::cerr << "aerie: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "aerie: internal error: " << e.what() << "\n";
+    return 3;
+  }
+  return 0;
+}

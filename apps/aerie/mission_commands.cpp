@@ -1,0 +1,114 @@
+#include "mission_commands.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "aerie/geometry/rotation.hpp"
+#include "aerie/guidance/mission_file.hpp"
+#include "aerie/guidance/transfer.hpp"
+#include "aerie/runtime/vehicle_config.hpp"
+#include "cli_support.hpp"
+
+namespace aerie::cli {
+namespace {
+
+struct MissionOptions {
+  std::string mission;
+  std::string vehicle;
+  bool json = false;
+  double rate_hz = 20.0;
+  std::string out;
+};
+
+struct PlannedMission {
+  guidance::MissionSpec spec;
+  guidance::Trajectory trajectory;
+  guidance::VehicleLimits limits;
+};
+
+PlannedMission plan(const MissionOptions& o) {
+  const std::string vehicle_path =
+      o.vehicle.empty() ? config_path("vehicles/pelican.yaml") : o.vehicle;
+  auto vehicle = runtime::load_vehicle_config(vehicle_path);
+  if (!vehicle) throw CommandError(vehicle.error().message);
+  auto spec = guidance::load_mission_file(o.mission);
+  if (!spec) throw CommandError(spec.error().message);
+  auto traj = guidance::build_mission_trajectory(*spec, vehicle->limits, vehicle->planner);
+  if (!traj) throw CommandError(o.mission + ": " + traj.error().message);
+  return {*spec, std::move(traj).value(), vehicle->limits};
+}
+
+void run_check(const MissionOptions& o) {
+  const PlannedMission m = plan(o);
+  const guidance::TrajectoryStats s = guidance::measure(m.trajectory, 0.005);
+  if (Status st = guidance::check_limits(s, m.limits); !st) {
+    throw CommandError(o.mission +
+                       ": the planned trajectory breaks a vehicle limit: " + st.error().message);
+  }
+  const double tilt_deg = geometry::rad_to_deg(s.max_tilt_rad);
+  if (o.json) {
+    nlohmann::json j = {{"duration_s", s.duration_s},       {"length_m", s.length_m},
+                        {"max_speed_mps", s.max_speed_mps}, {"max_accel_mps2", s.max_accel_mps2},
+                        {"max_tilt_deg", tilt_deg},         {"waypoints", m.spec.waypoints.size()}};
+    std::cout << j.dump() << "\n";
+    return;
+  }
+  const bool cyclic = m.spec.repeat == guidance::Repeat::kCyclic;
+  std::printf("mission %s: %zu waypoints, flown %s\n", m.spec.name.c_str(), m.spec.waypoints.size(),
+              cyclic ? "cyclically (figures for one lap)" : "once");
+  std::printf("  duration      %8.2f s\n", s.duration_s);
+  std::printf("  path length   %8.2f m\n", s.length_m);
+  std::printf("  max speed     %8.3f m/s\n", s.max_speed_mps);
+  std::printf("  max accel     %8.3f m/s^2\n", s.max_accel_mps2);
+  std::printf("  max tilt      %8.3f deg\n", tilt_deg);
+}
+
+void run_plan(const MissionOptions& o) {
+  const PlannedMission m = plan(o);
+  std::ostringstream csv;
+  csv << "t,px,py,pz,vx,vy,vz,ax,ay,az,jx,jy,jz,sx,sy,sz,yaw,yaw_rate\n";
+  csv.precision(9);
+  const double T = m.trajectory.duration();
+  const auto n = static_cast<long>(std::floor(T * o.rate_hz + 1e-9));
+  auto row = [&](double t) {
+    const msgs::TrajectoryPoint p = m.trajectory.sample(t);
+    csv << t;
+    for (const auto* v : {&p.p_WB, &p.v_WB, &p.a_WB, &p.j_WB, &p.s_WB}) {
+      csv << ',' << v->x() << ',' << v->y() << ',' << v->z();
+    }
+    csv << ',' << p.yaw << ',' << p.yaw_rate << '\n';
+  };
+  for (long k = 0; k <= n; ++k) row(static_cast<double>(k) / o.rate_hz);
+  if (static_cast<double>(n) / o.rate_hz < T - 1e-9) row(T);
+  write_file_atomically(o.out, csv.str());
+}
+
+}  // namespace
+
+void add_mission_commands(CLI::App& app) {
+  auto opts = std::make_shared<MissionOptions>();
+  CLI::App* mission = app.add_subcommand("mission", "Check or plan a waypoint mission");
+  mission->require_subcommand(1);
+
+  CLI::App* check = mission->add_subcommand(
+      "check", "Plan a mission and report its duration, length, peak speed, acceleration, tilt");
+  check->add_option("MISSION", opts->mission, "Mission YAML file")->required();
+  check->add_option("--vehicle", opts->vehicle, "Vehicle YAML (default: vehicles/pelican.yaml)");
+  check->add_flag("--json", opts->json, "Print one JSON object");
+  check->callback([opts] { run_check(*opts); });
+
+  CLI::App* planc = mission->add_subcommand("plan", "Sample a mission trajectory into a CSV file");
+  planc->add_option("MISSION", opts->mission, "Mission YAML file")->required();
+  planc->add_option("--vehicle", opts->vehicle, "Vehicle YAML (default: vehicles/pelican.yaml)");
+  planc->add_option("--rate", opts->rate_hz, "Sample rate [Hz]")
+      ->check(CLI::PositiveNumber)
+      ->default_val(20.0);
+  planc->add_option("--out", opts->out, "Output CSV file")->required();
+  planc->callback([opts] { run_plan(*opts); });
+}
+
+}  // namespace aerie::cli

@@ -1,0 +1,2 @@
+# Google Benchmark programs: build/bin/<library>_bench (see docs/performance.md).
+aerie_add_benchmark(guidance DEPS aerie::guidance aerie::runtime)

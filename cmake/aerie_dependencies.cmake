@@ -1,0 +1,13 @@
+# Every third-party dependency is found here, and only here. The Debian packages
+# that provide them are listed in scripts/packages.txt.
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(CLI11 REQUIRED)
+if(AERIE_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
+if(AERIE_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()

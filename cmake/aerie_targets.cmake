@@ -1,0 +1,54 @@
+# Helpers that give every project target the same compile options, layout and labels.
+
+# Warnings are errors for project code only; third-party headers come in as SYSTEM
+# through their imported targets.
+function(aerie_compile_options target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
+                         -Wno-sign-conversion -Werror)
+endfunction()
+
+# aerie_add_library(<name> [SOURCES ...] [DEPS ...])
+# Creates target aerie_<name> (alias aerie::<name>) with public headers in
+# libs/<name>/include/aerie/<name>/.
+function(aerie_add_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS" ${ARGN})
+  set(target aerie_${name})
+  if(ARG_SOURCES)
+    add_library(${target} STATIC ${ARG_SOURCES})
+    target_include_directories(${target} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+    target_link_libraries(${target} PUBLIC ${ARG_DEPS})
+    aerie_compile_options(${target})
+  else()
+    add_library(${target} INTERFACE)
+    target_include_directories(${target} INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+    target_link_libraries(${target} INTERFACE ${ARG_DEPS})
+  endif()
+  add_library(aerie::${name} ALIAS ${target})
+endfunction()
+
+# aerie_add_test(<name> LABELS <library> [more labels] SOURCES ... [DEPS ...])
+# One GoogleTest executable; each test case is registered with ctest and carries the labels.
+function(aerie_add_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
+  if(NOT ARG_LABELS)
+    message(FATAL_ERROR "aerie_add_test(${name}): every test needs a library label")
+  endif()
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE AERIE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                             AERIE_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  aerie_compile_options(${name})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+  gtest_discover_tests(${name} TEST_PREFIX "${name}." PROPERTIES LABELS "${ARG_LABELS}"
+                       DISCOVERY_TIMEOUT 60)
+endfunction()
+
+# aerie_add_benchmark(<library>): bench/<library>_bench.cpp -> build/bin/<library>_bench
+function(aerie_add_benchmark library)
+  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  set(target ${library}_bench)
+  add_executable(${target} ${CMAKE_CURRENT_SOURCE_DIR}/${library}_bench.cpp)
+  target_link_libraries(${target} PRIVATE ${ARG_DEPS} benchmark::benchmark)
+  target_compile_definitions(${target} PRIVATE AERIE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  aerie_compile_options(${target})
+endfunction()

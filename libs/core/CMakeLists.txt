@@ -1,0 +1,9 @@
+aerie_add_library(core
+  SOURCES src/random.cpp src/params.cpp
+  DEPS yaml-cpp)
+
+if(AERIE_BUILD_TESTS)
+  aerie_add_test(core_test LABELS core
+    SOURCES test/params_test.cpp test/random_test.cpp test/timestamp_test.cpp
+    DEPS aerie::core)
+endif()

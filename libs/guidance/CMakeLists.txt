@@ -1,0 +1,26 @@
+aerie_add_library(guidance
+  SOURCES
+    src/polynomial.cpp
+    src/trajectory.cpp
+    src/limits.cpp
+    src/transfer.cpp
+    src/velocity_blend.cpp
+    src/mission.cpp
+    src/mission_file.cpp
+    src/sequencer.cpp
+    src/spiral_search.cpp
+    src/flatness.cpp
+  DEPS aerie::msgs aerie::geometry aerie::core)
+
+if(AERIE_BUILD_TESTS)
+  aerie_add_test(guidance_test LABELS guidance
+    SOURCES
+      test/polynomial_test.cpp
+      test/transfer_test.cpp
+      test/mission_test.cpp
+      test/mission_file_test.cpp
+      test/sequencer_test.cpp
+      test/spiral_search_test.cpp
+      test/flatness_test.cpp
+    DEPS aerie::guidance)
+endif()

@@ -1,0 +1,68 @@
+#pragma once
+/// Mission trajectories (paper §5, "segment 2"): straight constant-velocity
+/// segments between user waypoints, velocity changes filleted by transfer
+/// pieces (velocity blends), optional hover at any waypoint.
+///
+/// Geometry of the result:
+///  - Between fillets the vehicle flies exactly on the line between two
+///    consecutive waypoints at the segment's speed (straight, as remote sensing
+///    needs).
+///  - The first and last waypoint, and every waypoint with `hover_s > 0`, are
+///    stops: the vehicle decelerates along the incoming line, stops exactly on
+///    the waypoint, hovers, and accelerates along the outgoing line.
+///  - At any other waypoint a blend cuts the corner; its closest approach to
+///    the waypoint stays within `corner_tolerance_m`.
+///  - A cyclic mission flies waypoint 0 -> ... -> last -> 0, starting and ending
+///    each lap at rest on waypoint 0 (hovering there first if asked), so that a
+///    lap can be rewound seamlessly by the sequencer.
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "aerie/core/result.hpp"
+#include "aerie/guidance/limits.hpp"
+#include "aerie/guidance/trajectory.hpp"
+
+namespace aerie::guidance {
+
+struct Waypoint {
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  ///< local ENU relative to home [m]
+  double hover_s = 0.0;                           ///< time at rest here [s]
+  /// Speed of the segment that leaves this waypoint [m/s]; cruise speed if unset.
+  std::optional<double> speed_mps;
+};
+
+enum class Repeat { kOnce, kCyclic };
+
+struct MissionSpec {
+  std::string name;
+  double cruise_speed_mps = 2.0;
+  Repeat repeat = Repeat::kOnce;
+  std::vector<Waypoint> waypoints;
+  double corner_tolerance_m = 1.0;  ///< max closest-approach distance at a corner [m]
+  double yaw_rad = 0.0;             ///< heading held during the mission [rad]
+};
+
+/// Lowest altitude a waypoint may have [m].
+inline constexpr double kMinWaypointAltitude = 0.5;
+
+/// A structural problem with a mission: the waypoint (-1 for the mission
+/// itself), the key concerned and what is wrong.
+struct MissionProblem {
+  int waypoint = -1;
+  std::string key;
+  std::string message;
+};
+/// The first structural problem (fewer than 2 waypoints, a waypoint repeating
+/// the previous one, a non-positive speed, a waypoint below 0.5 m, ...), if any.
+[[nodiscard]] std::optional<MissionProblem> find_problem(const MissionSpec& spec);
+
+/// Plans the mission (once: one pass; cyclic: one lap). Fails with a message
+/// naming the waypoint when the spec is invalid or a limit cannot be respected.
+[[nodiscard]] Result<Trajectory> build_mission_trajectory(const MissionSpec& spec,
+                                                          const VehicleLimits& limits,
+                                                          const PlannerParams& planner);
+
+}  // namespace aerie::guidance

@@ -1,0 +1,9 @@
+aerie_add_library(runtime
+  SOURCES src/vehicle_config.cpp
+  DEPS aerie::guidance aerie::core)
+
+if(AERIE_BUILD_TESTS)
+  aerie_add_test(runtime_test LABELS runtime
+    SOURCES test/vehicle_config_test.cpp
+    DEPS aerie::runtime)
+endif()

@@ -1,0 +1,21 @@
+#pragma once
+/// The vehicle YAML (`config/vehicles/*.yaml`): one file per airframe, one
+/// section per subsystem that needs it. Each subsystem reads its own section;
+/// this is the one place that knows the file's layout.
+
+#include <string>
+
+#include "aerie/core/result.hpp"
+#include "aerie/guidance/limits.hpp"
+
+namespace aerie::runtime {
+
+struct VehicleConfig {
+  std::string name;
+  guidance::VehicleLimits limits;
+  guidance::PlannerParams planner;
+};
+
+[[nodiscard]] Result<VehicleConfig> load_vehicle_config(const std::string& path);
+
+}  // namespace aerie::runtime

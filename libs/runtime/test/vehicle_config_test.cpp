@@ -1,0 +1,52 @@
+#include "aerie/runtime/vehicle_config.hpp"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "aerie/geometry/rotation.hpp"
+
+namespace {
+
+std::string write_temp(const std::string& name, const std::string& text) {
+  const auto path = std::filesystem::temp_directory_path() / name;
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+TEST(VehicleConfig, LoadsTheDefaultVehicle) {
+  auto v = aerie::runtime::load_vehicle_config(std::string(AERIE_SOURCE_DIR) +
+                                               "/config/vehicles/pelican.yaml");
+  ASSERT_TRUE(v.ok()) << v.error().message;
+  EXPECT_EQ(v->name, "pelican");
+  EXPECT_NEAR(v->limits.max_tilt_rad, aerie::geometry::deg_to_rad(20.0), 1e-12);
+}
+
+TEST(VehicleConfig, BadVehicleFilesNameFileLineAndKey) {
+  const std::string good_limits =
+      "limits:\n  max_speed_mps: 5\n  max_accel_mps2: 3\n  max_jerk_mps3: 10\n"
+      "  max_tilt_deg: 20\n  max_yaw_rate_dps: 45\n";
+  const std::string p1 = write_temp(
+      "aerie_v1.yaml", "name: x\n" + good_limits + "guidance:\n  nominal_accel_mps2: 4\n");
+  auto v1 = aerie::runtime::load_vehicle_config(p1);
+  ASSERT_FALSE(v1.ok());
+  EXPECT_EQ(v1.error().message,
+            p1 + ":9: guidance.nominal_accel_mps2: must not exceed limits.max_accel_mps2");
+
+  const std::string p2 = write_temp("aerie_v2.yaml", "name: x\nlimits:\n  max_speed_mps: -5\n");
+  auto v2 = aerie::runtime::load_vehicle_config(p2);
+  ASSERT_FALSE(v2.ok());
+  EXPECT_EQ(v2.error().message, p2 + ":3: limits.max_speed_mps: expected a number > 0, got '-5'");
+
+  const std::string p3 =
+      write_temp("aerie_v3.yaml", "name: x\n" + good_limits +
+                                      "guidance:\n  nominal_accel_mps2: 1\n  nominal_jerk_mps3: 2\n"
+                                      "rotors: 4\n");
+  auto v3 = aerie::runtime::load_vehicle_config(p3);
+  ASSERT_FALSE(v3.ok());
+  EXPECT_EQ(v3.error().message,
+            p3 + ":11: rotors: unknown key (expected one of: guidance, limits, name)");
+}
+
+}  // namespace

@@ -1,0 +1,117 @@
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "run_aerie.hpp"
+
+using aerie::testing::run_aerie;
+using aerie::testing::source_path;
+
+namespace {
+
+std::string temp_file(const std::string& name, const std::string& text) {
+  const auto p =
+      std::filesystem::temp_directory_path() / ("aerie_" + std::to_string(::getpid()) + "_" + name);
+  std::ofstream(p) << text;
+  return p.string();
+}
+
+TEST(MissionCli, CheckPrintsFiguresAndJson) {
+  const auto human = run_aerie("mission check " + source_path("config/missions/field-survey.yaml"));
+  ASSERT_EQ(human.exit_code, 0) << human.err;
+  EXPECT_NE(human.out.find("max tilt"), std::string::npos);
+
+  const auto r =
+      run_aerie("mission check --json " + source_path("config/missions/field-survey.yaml"));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key :
+       {"duration_s", "length_m", "max_speed_mps", "max_accel_mps2", "max_tilt_deg", "waypoints"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(j["waypoints"], 4);
+  EXPECT_NEAR(j["max_speed_mps"].get<double>(), 2.0, 1e-6);
+  // Four sides of 20 m, corners cut by the fillets.
+  EXPECT_GT(j["length_m"].get<double>(), 55.0);
+  EXPECT_LT(j["length_m"].get<double>(), 60.0);
+  EXPECT_LE(j["max_tilt_deg"].get<double>(), 20.0);
+}
+
+TEST(MissionCli, PlanWritesTheSampledCsv) {
+  const auto out = std::filesystem::temp_directory_path() /
+                   ("aerie_plan_" + std::to_string(::getpid()) + ".csv");
+  const auto r = run_aerie("mission plan " + source_path("config/missions/field-survey.yaml") +
+                           " --rate 10 --out " + out.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(out);
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header, "t,px,py,pz,vx,vy,vz,ax,ay,az,jx,jy,jz,sx,sy,sz,yaw,yaw_rate");
+  int rows = 0;
+  double last_t = -1.0;
+  for (std::string line; std::getline(in, line); ++rows) {
+    const double t = std::stod(line.substr(0, line.find(',')));
+    EXPECT_GT(t, last_t);
+    last_t = t;
+  }
+  const auto check = nlohmann::json::parse(
+      run_aerie("mission check --json " + source_path("config/missions/field-survey.yaml")).out);
+  const double duration = check["duration_s"];
+  EXPECT_NEAR(last_t, duration, 1e-6);
+  EXPECT_NEAR(rows, duration * 10.0 + 1.0, 1.0);
+  std::filesystem::remove(out);
+}
+
+TEST(MissionCli, InvalidMissionsExitNonZeroWithOneClearSentence) {
+  const std::string head = "name: t\ncruise_speed_mps: 2.0\nrepeat: once\nwaypoints:\n";
+  struct Case {
+    std::string yaml, expected;
+  } cases[] = {
+      {head + "  - {p: [0, 0, 10]}\n", "a mission needs at least 2 waypoints"},
+      {head + "  - {p: [0, 0, 10]}\n  - {p: [0, 0, 10]}\n", "waypoint repeats the one before it"},
+      {head + "  - {p: [0, 0, 10], speed_mps: 0}\n  - {p: [5, 0, 10]}\n",
+       "waypoints[0].speed_mps: expected a number > 0"},
+      {head + "  - {p: [0, 0, 10]}\n  - {p: [5, 0, 0.2]}\n", "below the minimum of 0.5 m"},
+      {"name: t\ncruise_speed_mps: 4.0\nrepeat: once\ncorner_tolerance_m: 0.01\nwaypoints:\n"
+       "  - {p: [0, 0, 10]}\n  - {p: [20, 0, 10]}\n  - {p: [20, 20, 10]}\n",
+       "the turn within corner_tolerance_m = 0.01 m"},
+      {head + "  - {p: [0, 0, 10], speed_mps: 9}\n  - {p: [50, 0, 10]}\n",
+       "exceeds the vehicle limit of 5 m/s"},
+  };
+  int i = 0;
+  for (const auto& c : cases) {
+    const std::string path = temp_file("bad" + std::to_string(i++) + ".yaml", c.yaml);
+    const auto r = run_aerie("mission check " + path);
+    EXPECT_NE(r.exit_code, 0) << c.yaml;
+    EXPECT_NE(r.err.find(c.expected), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(path), std::string::npos) << r.err;  // names the file
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    std::filesystem::remove(path);
+  }
+}
+
+TEST(MissionCli, BadVehicleFileAndMissingFiles) {
+  const std::string vehicle = temp_file("vehicle.yaml", "name: x\nlimits: {}\n");
+  const auto r = run_aerie("mission check --vehicle " + vehicle + " " +
+                           source_path("config/missions/field-survey.yaml"));
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find(vehicle + ":2: missing required key 'limits.max_speed_mps'"),
+            std::string::npos)
+      << r.err;
+  std::filesystem::remove(vehicle);
+  const auto m = run_aerie("mission check /nonexistent/m.yaml");
+  EXPECT_EQ(m.exit_code, 1);
+  EXPECT_NE(m.err.find("/nonexistent/m.yaml: cannot open the file"), std::string::npos);
+}
+
+TEST(MissionCli, PlanToUnwritablePathFailsCleanly) {
+  const auto r = run_aerie("mission plan " + source_path("config/missions/field-survey.yaml") +
+                           " --out /nonexistent/dir/x.csv");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("/nonexistent/dir/x.csv: cannot open for writing"), std::string::npos);
+}
+
+}  // namespace
