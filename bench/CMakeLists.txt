@@ -1,2 +1,3 @@
 # Google Benchmark programs: build/bin/<library>_bench (see docs/performance.md).
 aerie_add_benchmark(guidance DEPS aerie::guidance aerie::runtime)
+aerie_add_benchmark(sim DEPS aerie::sim)

@@ -20,3 +20,116 @@ guidance:
   nominal_accel_mps2: 1.0
   # Peak jerk aimed for in the same pieces (keeps small velocity changes smooth).
   nominal_jerk_mps3: 2.0
+
+# ---------------------------------------------------------------------------
+# Physical model for the simulator (libs/sim).
+#
+# Rotor and inertia constants are those of the Pelican model of RotorS (Furrer
+# et al., "RotorS -- a modular Gazebo MAV simulator framework", 2016;
+# rotors_description/urdf/pelican.xacro): '+' layout, arm 0.21 m, k_f
+# 9.9865e-6 N/(rad/s)^2, k_m 0.016 m, time constants 12.5/25 ms, 838 rad/s.
+# The mass is the Pelican's maximum take-off mass (AscTec: 1.65 kg), since the
+# paper's vehicle carries a thermal camera, an Odroid XU4, an RTK receiver and a
+# 6200 mAh battery; the RotorS inertia (for 1.0 kg) is scaled by the same ratio.
+airframe:
+  mass_kg: 1.65
+  inertia_kgm2: [0.0165, 0.0165, 0.033]
+
+rotors:
+  layout:                     # hub positions in B (FLU) [m]; spin seen from above
+    - {p: [0.21, 0.0, 0.05], spin: cw}     # front
+    - {p: [0.0, 0.21, 0.05], spin: ccw}    # left
+    - {p: [-0.21, 0.0, 0.05], spin: cw}    # back
+    - {p: [0.0, -0.21, 0.05], spin: ccw}   # right
+  thrust_coefficient: 9.9865e-6   # k_f [N/(rad/s)^2]
+  moment_coefficient_m: 0.016     # drag torque per thrust [m]
+  time_constant_up_s: 0.0125
+  time_constant_down_s: 0.025
+  max_speed_radps: 838.0          # at nominal_voltage_v; scales with battery voltage
+  nominal_voltage_v: 11.1
+  inertia_kgm2: 6.0e-5            # 10" propeller (~10 g) plus motor bell
+  drag_coefficient: 8.06428e-5    # RotorS rotor_drag_coefficient [N/((rad/s)(m/s))]
+  motor_efficiency: 0.75          # typical outrunner + ESC at hover load
+  pole_pairs: 7                   # 14-pole outrunner
+
+aero:
+  body_drag_area_m2: [0.03, 0.03, 0.08]  # C_d A per body axis (frame, payload, rotor discs)
+  air_density_kgpm3: 1.225               # ISA sea level
+
+contact:
+  feet:                       # landing-gear feet in B [m]
+    - {p: [0.15, 0.15, -0.12]}
+    - {p: [-0.15, 0.15, -0.12]}
+    - {p: [-0.15, -0.15, -0.12]}
+    - {p: [0.15, -0.15, -0.12]}
+  stiffness_npm: 2000.0       # per foot: 2 mm static sag
+  damping_nspm: 40.0          # per foot: about 0.7 of critical
+  friction: 0.6               # rubber feet on the pad
+  crash_impact_mps: 3.0       # foot touchdown speed the landing gear survives
+  crash_tilt_deg: 60.0        # tilt on the ground beyond which it has tipped over
+
+# 3S1P 6200 mAh LiPo (paper §3.1). Series resistance of a 25C pack of this
+# size (about 10 mOhm per cell); the open-circuit table is a typical LiPo
+# rest-voltage curve (4.2 V full, steep knee below 10 %).
+battery:
+  cells: 3
+  capacity_ah: 6.2
+  series_resistance_ohm: 0.03
+  polarization_resistance_ohm: 0.015
+  polarization_time_constant_s: 30.0
+  cutoff_v_per_cell: 3.0
+  ocv_per_cell: [0.0, 3.27, 0.05, 3.61, 0.10, 3.69, 0.20, 3.73, 0.30, 3.77, 0.40, 3.79,
+                 0.50, 3.82, 0.60, 3.87, 0.70, 3.92, 0.80, 3.97, 0.90, 4.06, 1.0, 4.20]
+
+# On-board balance charger fed by the leg contacts (paper §3.1: CRC C6S).
+# 4 A (0.65 C) keeps LiPo charging gentle, which is why the paper's charging
+# periods were about ten times its short data flights.
+charger:
+  current_a: 4.0
+  voltage_per_cell_v: 4.2
+  termination_current_a: 0.31   # C/20
+
+avionics:
+  power_w: 15.0               # Odroid XU4, autopilot, GPS, camera, radios
+
+sensors:
+  # ADIS16448-class MEMS IMU (the RotorS IMU defaults, from its datasheet).
+  imu:
+    rate_hz: 200
+    latency_ms: 0
+    gyro_noise_density: 3.394e-4      # rad/s/sqrt(Hz)
+    gyro_bias_random_walk: 3.879e-5   # rad/s^2/sqrt(Hz)
+    gyro_turn_on_bias: 8.7e-3         # rad/s
+    accel_noise_density: 4.0e-3       # m/s^2/sqrt(Hz)
+    accel_bias_random_walk: 6.0e-3    # m/s^3/sqrt(Hz)
+    accel_turn_on_bias: 0.196         # m/s^2
+  # Trimble BD930 without RTK corrections (the paper's receiver, §3.1), metre
+  # class: white noise plus a slowly wandering error; gps.noise_scale = 0.1 in
+  # a scenario gives RTK-class figures. See docs/simulator.md.
+  gps:
+    rate_hz: 10
+    latency_ms: 50
+    antenna_offset_m: [0.0, 0.0, 0.12]
+    white_noise_h_m: 0.3
+    white_noise_v_m: 0.5
+    drift_h_m: 0.7
+    drift_v_m: 1.2
+    drift_time_constant_s: 300
+    velocity_noise_mps: 0.05
+  baro:
+    rate_hz: 50
+    latency_ms: 20
+    noise_m: 0.15
+    drift_m: 0.5
+    drift_time_constant_s: 600
+  mag:
+    rate_hz: 50
+    latency_ms: 10
+    noise_ut: 0.3
+    hard_iron_ut: [4.0, -2.5, 1.5]
+  rpm:
+    rate_hz: 10
+  power:
+    rate_hz: 10
+    voltage_noise_v: 0.01
+    current_noise_a: 0.1

@@ -1,6 +1,6 @@
 aerie_add_library(runtime
   SOURCES src/vehicle_config.cpp
-  DEPS aerie::guidance aerie::core)
+  DEPS aerie::guidance aerie::sim aerie::core)
 
 if(AERIE_BUILD_TESTS)
   aerie_add_test(runtime_test LABELS runtime

@@ -244,6 +244,12 @@ std::string Reader::text_or(std::string_view key, std::string fallback) const {
   return has(key) ? text(key) : fallback;
 }
 
+std::optional<std::string> Reader::optional_text(std::string_view key) const {
+  used_->insert(std::string(key));
+  if (!has(key)) return std::nullopt;
+  return text(key);
+}
+
 std::string Reader::choice(std::string_view key,
                            std::initializer_list<std::string_view> options) const {
   const YAML::Node n = required_child(key);
@@ -323,6 +329,12 @@ std::vector<Reader> Reader::list(std::string_view key, size_t min_count) const {
   return out;
 }
 
+std::vector<Reader> Reader::optional_list(std::string_view key) const {
+  used_->insert(std::string(key));
+  if (!has(key)) return {};
+  return list(key);
+}
+
 void Reader::finish() const {
   for (const auto& kv : *node_) {
     const std::string k = kv.first.Scalar();
@@ -341,6 +353,10 @@ void Reader::finish() const {
 
 const std::string& Reader::source_name() const {
   return src_->name;
+}
+
+bool Reader::overridden(std::string_view key) const {
+  return src_->overridden.count(full_key(key)) != 0;
 }
 
 void Reader::apply_override(std::string_view assignment) {

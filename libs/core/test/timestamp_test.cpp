@@ -19,3 +19,23 @@ TEST(Timestamp, ExactIntegerArithmetic) {
 }
 
 }  // namespace
+
+#include "aerie/core/duration_text.hpp"
+
+namespace {
+
+TEST(DurationText, ParsesUnitsAndRejectsGarbage) {
+  EXPECT_EQ(aerie::parse_duration("4h").value().ns(), 4LL * 3600 * 1'000'000'000);
+  EXPECT_EQ(aerie::parse_duration("90m").value().seconds(), 5400.0);
+  EXPECT_EQ(aerie::parse_duration("1.5s").value().ns(), 1'500'000'000);
+  EXPECT_EQ(aerie::parse_duration("250ms").value().ns(), 250'000'000);
+  EXPECT_EQ(aerie::parse_duration("12").value().seconds(), 12.0);
+  EXPECT_FALSE(aerie::parse_duration("4 hours").ok());
+  EXPECT_FALSE(aerie::parse_duration("-3s").ok());
+  EXPECT_FALSE(aerie::parse_duration("").ok());
+  EXPECT_EQ(aerie::parse_duration("x").error().message,
+            "'x' is not a duration (expected e.g. 90s, 15m, 4h or 250ms)");
+  EXPECT_EQ(aerie::format_duration(aerie::Duration::seconds(3723.5)), "1h 02m 03.5s");
+}
+
+}  // namespace

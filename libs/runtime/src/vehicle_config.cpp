@@ -10,6 +10,7 @@ Result<VehicleConfig> load_vehicle_config(const std::string& path) {
     v.name = r.text("name");
     v.limits = guidance::VehicleLimits::read(r.section("limits"));
     v.planner = guidance::PlannerParams::read(r.section("guidance"), v.limits);
+    v.sim = sim::SimVehicle::read(r);
     r.finish();
     return v;
   });

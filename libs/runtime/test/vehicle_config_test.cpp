@@ -4,6 +4,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include "aerie/geometry/rotation.hpp"
 
@@ -39,14 +40,25 @@ TEST(VehicleConfig, BadVehicleFilesNameFileLineAndKey) {
   ASSERT_FALSE(v2.ok());
   EXPECT_EQ(v2.error().message, p2 + ":3: limits.max_speed_mps: expected a number > 0, got '-5'");
 
-  const std::string p3 =
-      write_temp("aerie_v3.yaml", "name: x\n" + good_limits +
-                                      "guidance:\n  nominal_accel_mps2: 1\n  nominal_jerk_mps3: 2\n"
-                                      "rotors: 4\n");
+  // An unknown top-level key in an otherwise complete vehicle file.
+  std::ifstream in(std::string(AERIE_SOURCE_DIR) + "/config/vehicles/pelican.yaml");
+  std::stringstream full;
+  full << in.rdbuf();
+  const std::string p3 = write_temp("aerie_v3.yaml", full.str() + "propellers: 4\n");
   auto v3 = aerie::runtime::load_vehicle_config(p3);
   ASSERT_FALSE(v3.ok());
-  EXPECT_EQ(v3.error().message,
-            p3 + ":11: rotors: unknown key (expected one of: guidance, limits, name)");
+  EXPECT_NE(v3.error().message.find(": propellers: unknown key"), std::string::npos)
+      << v3.error().message;
+
+  // A broken section of the physical model.
+  std::string bad = full.str();
+  bad.replace(bad.find("mass_kg: 1.65"), 13, "mass_kg: -1");
+  const std::string p4 = write_temp("aerie_v4.yaml", bad);
+  auto v4 = aerie::runtime::load_vehicle_config(p4);
+  ASSERT_FALSE(v4.ok());
+  EXPECT_NE(v4.error().message.find("airframe.mass_kg: expected a number > 0, got '-1'"),
+            std::string::npos)
+      << v4.error().message;
 }
 
 }  // namespace

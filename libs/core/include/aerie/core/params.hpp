@@ -93,6 +93,7 @@ class Reader {
   [[nodiscard]] bool boolean_or(std::string_view key, bool fallback) const;
   [[nodiscard]] std::string text(std::string_view key) const;
   [[nodiscard]] std::string text_or(std::string_view key, std::string fallback) const;
+  [[nodiscard]] std::optional<std::string> optional_text(std::string_view key) const;
   /// A string that must be one of `options`.
   [[nodiscard]] std::string choice(std::string_view key,
                                    std::initializer_list<std::string_view> options) const;
@@ -110,6 +111,8 @@ class Reader {
   [[nodiscard]] std::optional<Reader> optional_section(std::string_view key) const;
   /// A list of maps, each with at least `min_count` entries overall.
   [[nodiscard]] std::vector<Reader> list(std::string_view key, size_t min_count = 0) const;
+  /// A list of maps that may be absent (empty then).
+  [[nodiscard]] std::vector<Reader> optional_list(std::string_view key) const;
 
   /// Throws `ConfigError` for the first key of this map that no accessor asked for.
   void finish() const;
@@ -118,6 +121,9 @@ class Reader {
   [[noreturn]] void fail(std::string_view key, std::string_view message) const;
   /// Reports a problem with this map as a whole.
   [[noreturn]] void fail(std::string_view message) const;
+
+  /// True when `key` of this map was set by an override rather than the file.
+  [[nodiscard]] bool overridden(std::string_view key) const;
 
   /// The file (or source name) this reader came from.
   [[nodiscard]] const std::string& source_name() const;

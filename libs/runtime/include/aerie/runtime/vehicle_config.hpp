@@ -7,6 +7,7 @@
 
 #include "aerie/core/result.hpp"
 #include "aerie/guidance/limits.hpp"
+#include "aerie/sim/simulator.hpp"
 
 namespace aerie::runtime {
 
@@ -14,6 +15,7 @@ struct VehicleConfig {
   std::string name;
   guidance::VehicleLimits limits;
   guidance::PlannerParams planner;
+  sim::SimVehicle sim;  ///< the physical model the simulator flies
 };
 
 [[nodiscard]] Result<VehicleConfig> load_vehicle_config(const std::string& path);

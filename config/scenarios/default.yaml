@@ -1,0 +1,20 @@
+# Still air, nominal sensors: the default scenario of `aerie fly` and the tests.
+# Every key is documented in docs/scenario-file.md.
+name: default
+seed: 1
+vehicle: ../vehicles/pelican.yaml
+mission: ../missions/field-survey.yaml
+origin: {lat_deg: 34.2013, lon_deg: -118.1714, alt_m: 350.0}   # Pasadena, CA
+magnetic_field: {declination_deg: 11.6, inclination_deg: 59.0, strength_ut: 47.0}
+pad: {x: 0.0, y: 0.0, yaw_deg: 0.0, size_m: 0.9, dust_probability: 0.0}
+initial_soc: 1.0
+wind:
+  mean_kmh: 0.0
+  turbulence: 0.0
+  direction_deg: 0.0
+  direction_walk_deg_per_sqrt_s: 3.0
+imu: {noise_scale: 1.0}
+gps: {noise_scale: 1.0}
+baro: {noise_scale: 1.0}
+mag: {noise_scale: 1.0}
+faults: []

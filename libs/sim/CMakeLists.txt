@@ -1,0 +1,24 @@
+aerie_add_library(sim
+  SOURCES
+    src/vehicle_model.cpp
+    src/dynamics.cpp
+    src/battery.cpp
+    src/wind.cpp
+    src/sensor_models.cpp
+    src/faults.cpp
+    src/scenario.cpp
+    src/simulator.cpp
+  DEPS aerie::msgs aerie::geometry aerie::core ${GeographicLib_LIBRARIES})
+target_include_directories(aerie_sim SYSTEM PUBLIC ${GeographicLib_INCLUDE_DIRS})
+
+if(AERIE_BUILD_TESTS)
+  aerie_add_test(sim_test LABELS sim
+    SOURCES
+      test/dynamics_test.cpp
+      test/battery_test.cpp
+      test/wind_test.cpp
+      test/sensors_test.cpp
+      test/scenario_test.cpp
+      test/simulator_test.cpp
+    DEPS aerie::sim)
+endif()

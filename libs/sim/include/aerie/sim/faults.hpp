@@ -1,0 +1,72 @@
+#pragma once
+/// Fault injection on a timeline, driven from the scenario's `faults` list:
+///
+///   faults:
+///     - {type: gps_outage, at_s: 120, duration_s: 10}
+///     - {type: gps_glitch, at_s: 200, duration_s: 30, offset_m: [5, 0, 0]}
+///     - {type: sensor_dropout, at_s: 50, duration_s: 2, sensor: baro}
+///     - {type: sensor_stuck, at_s: 50, duration_s: 2, sensor: imu}
+///     - {type: mag_disturbance, at_s: 80, duration_s: 5, field_ut: [30, 0, 0]}
+///     - {type: motor_degradation, at_s: 0, motor: 2, efficiency: 0.7}
+///     - {type: battery_capacity_loss, at_s: 300, fraction: 0.3}
+///     - {type: wind_gust, at_s: 100, duration_s: 3, velocity_mps: [5, 0, 0]}
+///
+/// `duration_s` is optional (default: until the end of the run); a capacity
+/// loss happens once at `at_s`.
+
+#include <Eigen/Core>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "aerie/core/params.hpp"
+#include "aerie/core/timestamp.hpp"
+
+namespace aerie::sim {
+
+enum class FaultType {
+  kGpsOutage,
+  kGpsGlitch,
+  kSensorDropout,
+  kSensorStuck,
+  kMagDisturbance,
+  kMotorDegradation,
+  kBatteryCapacityLoss,
+  kWindGust,
+};
+
+enum class SensorId { kImu, kGps, kBaro, kMag, kRpm, kPower, kCamera };
+
+struct Fault {
+  FaultType type = FaultType::kGpsOutage;
+  double at_s = 0.0;
+  double duration_s = std::numeric_limits<double>::infinity();
+  SensorId sensor = SensorId::kImu;
+  int motor = 0;
+  double value = 0.0;                                ///< efficiency (motor) or fraction (battery)
+  Eigen::Vector3d vector = Eigen::Vector3d::Zero();  ///< offset [m], gust [m/s], field [uT]
+
+  [[nodiscard]] bool active(Timestamp t) const {
+    const double s = t.seconds();
+    return s >= at_s && s < at_s + duration_s;
+  }
+};
+
+class FaultTimeline {
+ public:
+  FaultTimeline() = default;
+  explicit FaultTimeline(std::vector<Fault> faults) : faults_(std::move(faults)) {}
+
+  /// The first fault of `type` active at t (for a sensor fault: on `sensor`).
+  [[nodiscard]] const Fault* active(FaultType type, Timestamp t) const;
+  [[nodiscard]] const Fault* active(FaultType type, SensorId sensor, Timestamp t) const;
+  [[nodiscard]] const std::vector<Fault>& faults() const { return faults_; }
+
+ private:
+  std::vector<Fault> faults_;
+};
+
+/// Reads a `faults` list entry.
+[[nodiscard]] Fault read_fault(const params::Reader& r);
+
+}  // namespace aerie::sim

@@ -1,0 +1,71 @@
+#pragma once
+/// A scenario YAML (config/scenarios/*.yaml) names everything a simulated run
+/// needs besides the stack: vehicle and mission files, seed, where the world
+/// is, the landing pad, wind, sensor noise scales and a fault timeline. See
+/// docs/scenario-file.md for every key.
+///
+/// Relative paths are resolved against the directory of the scenario file;
+/// paths given with `--set` against the current directory.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "aerie/core/params.hpp"
+#include "aerie/core/result.hpp"
+#include "aerie/core/timestamp.hpp"
+#include "aerie/sim/faults.hpp"
+#include "aerie/sim/wind.hpp"
+
+namespace aerie::sim {
+
+struct Geodetic {
+  double lat_deg = 34.2013;  ///< default: Pasadena, CA (the paper's JPL)
+  double lon_deg = -118.1714;
+  double alt_m = 350.0;
+};
+
+struct MagneticField {
+  double declination_rad = 0.2025;  ///< east of true north
+  double inclination_rad = 1.03;    ///< below the horizontal
+  double strength_ut = 47.0;
+  /// The field vector in W (ENU) [uT].
+  [[nodiscard]] Eigen::Vector3d field_W() const;
+};
+
+struct PadParams {
+  double x_m = 0.0;
+  double y_m = 0.0;
+  double yaw_rad = 0.0;
+  double size_m = 0.9;            ///< side of the square charging surface
+  double dust_probability = 0.0;  ///< chance that a landing makes no electrical contact
+
+  /// True when a world point lies on the charging surface.
+  [[nodiscard]] bool contains(const Eigen::Vector3d& p_W) const;
+};
+
+struct Scenario {
+  std::string name;
+  uint64_t seed = 1;
+  std::string vehicle_path;
+  std::string mission_path;
+  std::optional<Duration> duration;
+  Geodetic origin;
+  MagneticField magnetic_field;
+  PadParams pad;
+  double initial_soc = 1.0;
+  WindParams wind;
+  double imu_noise_scale = 1.0;
+  double gps_noise_scale = 1.0;
+  double baro_noise_scale = 1.0;
+  double mag_noise_scale = 1.0;
+  std::vector<Fault> faults;
+  /// The scenario as YAML after overrides (the effective configuration).
+  std::string effective_yaml;
+};
+
+/// Loads a scenario file and applies `KEY=VALUE` overrides, all strictly.
+[[nodiscard]] Result<Scenario> load_scenario(const std::string& path,
+                                             const std::vector<std::string>& overrides = {});
+
+}  // namespace aerie::sim

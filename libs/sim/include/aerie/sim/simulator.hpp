@@ -1,0 +1,178 @@
+#pragma once
+/// The SITL world (paper §8): one quadrotor with its battery and sensors, the
+/// wind, and the landing station's charging pad, stepped in lockstep on a
+/// `Scheduler`. It takes motor commands and produces sensor samples; it knows
+/// nothing about the stack that flies in it.
+///
+/// Rate groups (registered in this order, so same-instant tasks run physics
+/// first): physics 1 kHz, IMU, GPS, barometer, magnetometer, RPM, power,
+/// charger, each at its configured rate. While the vehicle rests on the ground
+/// with its motors off the physics group steps once a second (only battery and
+/// charger change then), so hours on the charger cost milliseconds.
+
+#include <GeographicLib/LocalCartesian.hpp>
+#include <array>
+#include <optional>
+#include <string>
+
+#include "aerie/core/random.hpp"
+#include "aerie/core/scheduler.hpp"
+#include "aerie/msgs/motor_command.hpp"
+#include "aerie/msgs/sensors.hpp"
+#include "aerie/sim/battery.hpp"
+#include "aerie/sim/dynamics.hpp"
+#include "aerie/sim/faults.hpp"
+#include "aerie/sim/outbox.hpp"
+#include "aerie/sim/scenario.hpp"
+#include "aerie/sim/sensor_models.hpp"
+#include "aerie/sim/wind.hpp"
+
+namespace aerie::sim {
+
+/// The physical sections of the vehicle file.
+struct SimVehicle {
+  VehicleModel model;
+  BatteryParams battery;
+  ChargerParams charger;
+  double avionics_power_w = 15.0;
+  SensorSuiteParams sensors;
+  /// Reads `airframe`, `rotors`, `aero`, `contact`, `battery`, `charger`,
+  /// `avionics` and `sensors` (the caller finishes the root).
+  [[nodiscard]] static SimVehicle read(const params::Reader& root);
+};
+
+struct CrashReport {
+  Timestamp t;
+  std::string reason;  ///< "hard impact", "tipped over", "airframe hit the ground"
+  double speed_mps = 0.0;
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+};
+
+struct SimTiming {
+  Duration physics = Duration::milliseconds(1);
+  Duration resting = Duration::seconds(1.0);
+  Duration charger = Duration::milliseconds(500);
+};
+
+class Simulator {
+ public:
+  Simulator(const SimVehicle& vehicle, const Scenario& scenario, Scheduler& scheduler,
+            SimTiming timing = {});
+
+  /// The latest motor command; a non-zero command wakes a resting vehicle.
+  void command(const msgs::MotorCommand& cmd);
+
+  /// Sensor samples delivered by `now` (sample time + latency <= now).
+  [[nodiscard]] std::vector<msgs::ImuSample> take_imu(Timestamp now) { return imu_out_.take(now); }
+  [[nodiscard]] std::vector<msgs::GpsFix> take_gps(Timestamp now) { return gps_out_.take(now); }
+  [[nodiscard]] std::vector<msgs::BaroSample> take_baro(Timestamp now) {
+    return baro_out_.take(now);
+  }
+  [[nodiscard]] std::vector<msgs::MagSample> take_mag(Timestamp now) { return mag_out_.take(now); }
+  [[nodiscard]] std::vector<msgs::RpmSample> take_rpm(Timestamp now) { return rpm_out_.take(now); }
+  [[nodiscard]] std::vector<msgs::BatteryStatus> take_battery(Timestamp now) {
+    return battery_out_.take(now);
+  }
+  [[nodiscard]] std::vector<msgs::ChargerStatus> take_charger(Timestamp now) {
+    return charger_out_.take(now);
+  }
+
+  /// Switches the navigation sensors (IMU, GPS, barometer, magnetometer) on or
+  /// off; the stack turns them off while it sits on the charger.
+  void set_navigation_sensors(bool on);
+
+  // Truth, for scoring and tests only.
+  [[nodiscard]] const BodyState& state() const { return state_; }
+  [[nodiscard]] BodyRates rates() const;
+  [[nodiscard]] Eigen::Vector3d wind_W() const { return wind_.velocity_W(); }
+  [[nodiscard]] const Battery& battery() const { return battery_; }
+  [[nodiscard]] msgs::ChargerState charger_state() const { return charger_state_; }
+  [[nodiscard]] bool resting() const { return resting_; }
+  /// True while the feet rest on the charging surface with electrical contact.
+  [[nodiscard]] bool charging_contact() const { return charging_contact_; }
+  [[nodiscard]] const std::optional<CrashReport>& crash() const { return crash_; }
+  /// How many times the vehicle has come to rest (landings) since the start.
+  [[nodiscard]] int rest_count() const { return rest_count_; }
+  [[nodiscard]] const ImuModel& imu() const { return imu_; }
+  [[nodiscard]] const GpsModel& gps() const { return gps_; }
+  [[nodiscard]] const Dynamics& dynamics() const { return dynamics_; }
+  [[nodiscard]] const Scenario& scenario() const { return scenario_; }
+  [[nodiscard]] const SimVehicle& vehicle() const { return vehicle_; }
+  [[nodiscard]] const GeographicLib::LocalCartesian& geodetic_frame() const { return local_; }
+  /// Total rotor revolutions since the start (what the RPM sensor counts).
+  [[nodiscard]] const std::array<double, 4>& rotor_revolutions() const { return revolutions_; }
+  /// The rest position of the vehicle on the pad centre at the start.
+  [[nodiscard]] static BodyState resting_on_pad(const VehicleModel& m, const PadParams& pad,
+                                                double gravity);
+
+ private:
+  void physics_tick(Timestamp t);
+  void rest_update(double dt);
+  void flight_update(Timestamp t, double dt);
+  void check_contact(Timestamp t);
+  void enter_rest(Timestamp t);
+  void apply_faults(Timestamp t);
+  [[nodiscard]] DynamicsInput input() const;
+  [[nodiscard]] bool dropped(SensorId id, Timestamp t) const;
+  [[nodiscard]] bool stuck(SensorId id, Timestamp t) const;
+
+  /// Pushes a sample unless its sensor has dropped out; a stuck sensor repeats.
+  template <class T>
+  void deliver(SensorId id, T sample, std::optional<T>& last, Outbox<T>& out, double latency_s);
+  void imu_tick(Timestamp t);
+  void gps_tick(Timestamp t);
+  void baro_tick(Timestamp t);
+  void mag_tick(Timestamp t);
+  void rpm_tick(Timestamp t);
+  void power_tick(Timestamp t);
+  void charger_tick(Timestamp t);
+
+  SimVehicle vehicle_;
+  Scenario scenario_;
+  Scheduler& scheduler_;
+  SimTiming timing_;
+  Dynamics dynamics_;
+  FaultTimeline faults_;
+  Rng rng_;
+  WindField wind_;
+  Battery battery_;
+  ImuModel imu_;
+  GpsModel gps_;
+  BaroModel baro_;
+  MagModel mag_;
+  Rng dust_rng_;
+  Rng power_rng_;
+  GeographicLib::LocalCartesian local_;
+  Eigen::Vector3d field_W_;
+
+  BodyState state_;
+  msgs::MotorCommand command_;
+  Timestamp last_physics_;
+  bool resting_ = true;
+  bool charging_contact_ = false;
+  msgs::ChargerState charger_state_ = msgs::ChargerState::kDisconnected;
+  std::array<bool, 4> foot_contact_{};
+  std::array<double, 4> revolutions_{};
+  std::array<double, 4> revolutions_at_rpm_{};
+  std::vector<bool> one_shot_done_;
+  std::optional<CrashReport> crash_;
+  bool nav_sensors_on_ = true;
+  Scheduler::TaskId physics_task_ = 0;
+  bool tasks_registered_ = false;
+  int rest_count_ = 0;
+  std::array<Scheduler::TaskId, 4> nav_tasks_{};
+
+  Outbox<msgs::ImuSample> imu_out_;
+  Outbox<msgs::GpsFix> gps_out_;
+  Outbox<msgs::BaroSample> baro_out_;
+  Outbox<msgs::MagSample> mag_out_;
+  Outbox<msgs::RpmSample> rpm_out_;
+  Outbox<msgs::BatteryStatus> battery_out_;
+  Outbox<msgs::ChargerStatus> charger_out_;
+  std::optional<msgs::ImuSample> last_imu_;
+  std::optional<msgs::GpsFix> last_gps_;
+  std::optional<msgs::BaroSample> last_baro_;
+  std::optional<msgs::MagSample> last_mag_;
+};
+
+}  // namespace aerie::sim

@@ -1,0 +1,60 @@
+#pragma once
+/// Wind at the vehicle: a mean wind whose direction performs a random walk
+/// (the paper's 200-landing SITL experiment, §8.1: "a random wind force
+/// averaging 30 km/h modeled as a random walk for the wind direction"), plus
+/// turbulence and scheduled gusts.
+///
+/// Turbulence follows the low-altitude Dryden model of MIL-F-8785C /
+/// MIL-HDBK-1797 in its first-order (Gauss-Markov) form per axis: with W the
+/// mean wind speed and h the height [ft in the standard, converted here],
+///   sigma_w = 0.1 W,  sigma_u = sigma_v = sigma_w / (0.177 + 0.000823 h)^0.4,
+///   L_w = h,          L_u = L_v = h / (0.177 + 0.000823 h)^1.2,
+/// and correlation times L / V with V the mean wind speed (a hovering vehicle
+/// sees the air move past at the wind speed). The along-wind (u) and
+/// cross-wind (v) components are aligned with the mean wind. `turbulence`
+/// scales the intensities (0 = none, 1 = the standard's values). Each process
+/// is stepped with its exact discretisation, so any step length is valid.
+
+#include <Eigen/Core>
+
+#include "aerie/core/random.hpp"
+
+namespace aerie::sim {
+
+struct WindParams {
+  double mean_speed_mps = 0.0;
+  double initial_direction_rad = 0.0;  ///< direction the wind blows towards, from east, CCW
+  double direction_walk_radps = 0.05;  ///< random-walk intensity of the direction [rad/sqrt(s)]
+  double turbulence = 0.0;             ///< intensity scale
+  double reference_height_m = 10.0;    ///< height for the Dryden scales
+};
+
+class WindField {
+ public:
+  WindField(const WindParams& p, Rng rng);
+
+  /// Advances the random processes by dt [s].
+  void step(double dt);
+  /// Adds a gust to the wind (until it is set again to zero).
+  void set_gust(const Eigen::Vector3d& gust_W) { gust_W_ = gust_W; }
+
+  /// Wind velocity now, in W [m/s].
+  [[nodiscard]] Eigen::Vector3d velocity_W() const;
+  [[nodiscard]] double direction_rad() const { return direction_; }
+  [[nodiscard]] const WindParams& params() const { return p_; }
+
+  /// Standard deviations and correlation times of the turbulence.
+  [[nodiscard]] Eigen::Vector3d sigma_uvw() const { return sigma_; }
+  [[nodiscard]] Eigen::Vector3d tau_uvw() const { return tau_; }
+
+ private:
+  WindParams p_;
+  Rng rng_;
+  double direction_;
+  Eigen::Vector3d turbulence_uvw_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d sigma_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d tau_ = Eigen::Vector3d::Ones();
+  Eigen::Vector3d gust_W_ = Eigen::Vector3d::Zero();
+};
+
+}  // namespace aerie::sim

@@ -1,0 +1,76 @@
+#include "aerie/sim/faults.hpp"
+
+namespace aerie::sim {
+
+using params::Bounds;
+
+const Fault* FaultTimeline::active(FaultType type, Timestamp t) const {
+  for (const Fault& f : faults_) {
+    if (f.type == type && f.active(t)) return &f;
+  }
+  return nullptr;
+}
+
+const Fault* FaultTimeline::active(FaultType type, SensorId sensor, Timestamp t) const {
+  for (const Fault& f : faults_) {
+    if (f.type == type && f.sensor == sensor && f.active(t)) return &f;
+  }
+  return nullptr;
+}
+
+namespace {
+
+Eigen::Vector3d vec3(const params::Reader& r, std::string_view key) {
+  const auto v = r.numbers(key, 3);
+  return {v[0], v[1], v[2]};
+}
+
+SensorId read_sensor(const params::Reader& r) {
+  const std::string s = r.choice("sensor", {"imu", "gps", "baro", "mag", "rpm", "power", "camera"});
+  if (s == "imu") return SensorId::kImu;
+  if (s == "gps") return SensorId::kGps;
+  if (s == "baro") return SensorId::kBaro;
+  if (s == "mag") return SensorId::kMag;
+  if (s == "rpm") return SensorId::kRpm;
+  if (s == "power") return SensorId::kPower;
+  return SensorId::kCamera;
+}
+
+}  // namespace
+
+Fault read_fault(const params::Reader& r) {
+  Fault f;
+  const std::string type = r.choice(
+      "type", {"gps_outage", "gps_glitch", "sensor_dropout", "sensor_stuck", "mag_disturbance",
+               "motor_degradation", "battery_capacity_loss", "wind_gust"});
+  f.at_s = r.number("at_s", Bounds::non_negative());
+  if (type != "battery_capacity_loss") {
+    f.duration_s = r.number_or("duration_s", f.duration_s, Bounds::positive());
+  }
+  if (type == "gps_outage") {
+    f.type = FaultType::kGpsOutage;
+  } else if (type == "gps_glitch") {
+    f.type = FaultType::kGpsGlitch;
+    f.vector = vec3(r, "offset_m");
+  } else if (type == "sensor_dropout" || type == "sensor_stuck") {
+    f.type = type == "sensor_dropout" ? FaultType::kSensorDropout : FaultType::kSensorStuck;
+    f.sensor = read_sensor(r);
+  } else if (type == "mag_disturbance") {
+    f.type = FaultType::kMagDisturbance;
+    f.vector = vec3(r, "field_ut");
+  } else if (type == "motor_degradation") {
+    f.type = FaultType::kMotorDegradation;
+    f.motor = static_cast<int>(r.integer("motor", Bounds::closed(0, 3)));
+    f.value = r.number("efficiency", Bounds::closed(0, 1));
+  } else if (type == "battery_capacity_loss") {
+    f.type = FaultType::kBatteryCapacityLoss;
+    f.value = r.number("fraction", Bounds::open_closed(0, 1));
+  } else {
+    f.type = FaultType::kWindGust;
+    f.vector = vec3(r, "velocity_mps");
+  }
+  r.finish();
+  return f;
+}
+
+}  // namespace aerie::sim

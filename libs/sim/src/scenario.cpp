@@ -1,0 +1,108 @@
+#include "aerie/sim/scenario.hpp"
+
+#include <cmath>
+#include <filesystem>
+
+#include "aerie/core/duration_text.hpp"
+#include "aerie/geometry/rotation.hpp"
+
+namespace aerie::sim {
+
+using geometry::deg_to_rad;
+using params::Bounds;
+
+Eigen::Vector3d MagneticField::field_W() const {
+  const double h = strength_ut * std::cos(inclination_rad);
+  return {h * std::sin(declination_rad), h * std::cos(declination_rad),
+          -strength_ut * std::sin(inclination_rad)};
+}
+
+bool PadParams::contains(const Eigen::Vector3d& p_W) const {
+  const double dx = p_W.x() - x_m, dy = p_W.y() - y_m;
+  const double c = std::cos(yaw_rad), s = std::sin(yaw_rad);
+  const double u = c * dx + s * dy, v = -s * dx + c * dy;  // in the pad frame
+  return std::abs(u) <= 0.5 * size_m && std::abs(v) <= 0.5 * size_m;
+}
+
+namespace {
+
+std::string resolve(const params::Reader& r, std::string_view key, const std::string& base_dir) {
+  const std::string value = r.text(key);
+  const std::filesystem::path p(value);
+  if (p.is_absolute() || r.overridden(key)) return value;
+  return (std::filesystem::path(base_dir) / p).lexically_normal().string();
+}
+
+double noise_scale(const params::Reader& root, std::string_view section) {
+  const auto s = root.optional_section(section);
+  if (!s) return 1.0;
+  const double k = s->number("noise_scale", Bounds::non_negative());
+  s->finish();
+  return k;
+}
+
+Scenario read_scenario(const params::Reader& r, const std::string& base_dir) {
+  Scenario sc;
+  sc.name = r.text("name");
+  sc.seed = static_cast<uint64_t>(r.integer("seed", Bounds::non_negative()));
+  sc.vehicle_path = resolve(r, "vehicle", base_dir);
+  sc.mission_path = resolve(r, "mission", base_dir);
+  if (const auto text = r.optional_text("duration")) {
+    auto d = parse_duration(*text);
+    if (!d) r.fail("duration", d.error().message);
+    sc.duration = *d;
+  }
+  if (auto o = r.optional_section("origin")) {
+    sc.origin.lat_deg = o->number("lat_deg", Bounds::closed(-90, 90));
+    sc.origin.lon_deg = o->number("lon_deg", Bounds::closed(-180, 180));
+    sc.origin.alt_m = o->number("alt_m", Bounds::closed(-500, 9000));
+    o->finish();
+  }
+  if (auto m = r.optional_section("magnetic_field")) {
+    sc.magnetic_field.declination_rad =
+        deg_to_rad(m->number("declination_deg", Bounds::closed(-180, 180)));
+    sc.magnetic_field.inclination_rad =
+        deg_to_rad(m->number("inclination_deg", Bounds::closed(-90, 90)));
+    sc.magnetic_field.strength_ut = m->number("strength_ut", Bounds::positive());
+    m->finish();
+  }
+  {
+    const params::Reader pad = r.section("pad");
+    sc.pad.x_m = pad.number("x");
+    sc.pad.y_m = pad.number("y");
+    sc.pad.yaw_rad = deg_to_rad(pad.number("yaw_deg", Bounds::closed(-360, 360)));
+    sc.pad.size_m = pad.number_or("size_m", 0.9, Bounds::positive());
+    sc.pad.dust_probability = pad.number_or("dust_probability", 0.0, Bounds::closed(0, 1));
+    pad.finish();
+  }
+  sc.initial_soc = r.number_or("initial_soc", 1.0, Bounds::closed(0, 1));
+  {
+    const params::Reader w = r.section("wind");
+    sc.wind.mean_speed_mps = w.number("mean_kmh", Bounds::closed(0, 150)) / 3.6;
+    sc.wind.turbulence = w.number("turbulence", Bounds::closed(0, 5));
+    sc.wind.initial_direction_rad =
+        deg_to_rad(w.number_or("direction_deg", 0.0, Bounds::closed(-360, 360)));
+    sc.wind.direction_walk_radps =
+        deg_to_rad(w.number_or("direction_walk_deg_per_sqrt_s", 3.0, Bounds::non_negative()));
+    w.finish();
+  }
+  sc.imu_noise_scale = noise_scale(r, "imu");
+  sc.gps_noise_scale = noise_scale(r, "gps");
+  sc.baro_noise_scale = noise_scale(r, "baro");
+  sc.mag_noise_scale = noise_scale(r, "mag");
+  for (const auto& f : r.optional_list("faults")) sc.faults.push_back(read_fault(f));
+  r.finish();
+  sc.effective_yaml = r.dump();
+  return sc;
+}
+
+}  // namespace
+
+Result<Scenario> load_scenario(const std::string& path, const std::vector<std::string>& overrides) {
+  const std::string base = std::filesystem::path(path).parent_path().string();
+  return params::load<Scenario>(
+      path, [&](params::Reader& r) { return read_scenario(r, base.empty() ? "." : base); },
+      overrides);
+}
+
+}  // namespace aerie::sim
