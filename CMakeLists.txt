@@ -29,6 +29,7 @@ add_subdirectory(libs/geometry)
 add_subdirectory(libs/msgs)
 add_subdirectory(libs/guidance)
 add_subdirectory(libs/sim)
+add_subdirectory(libs/control)
 add_subdirectory(libs/runtime)
 add_subdirectory(apps/aerie)
 

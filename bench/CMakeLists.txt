@@ -1,3 +1,5 @@
 # Google Benchmark programs: build/bin/<library>_bench (see docs/performance.md).
 aerie_add_benchmark(guidance DEPS aerie::guidance aerie::runtime)
 aerie_add_benchmark(sim DEPS aerie::sim)
+aerie_add_benchmark(control DEPS aerie::control)
+aerie_add_benchmark(runtime DEPS aerie::runtime)

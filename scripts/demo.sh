@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
-# The main job: builds aerie, then plans and checks the default field-survey mission.
+# The main job: builds aerie, checks the two-minute survey mission and flies
+# it in SITL, in still air and in a 30 km/h turbulent wind.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 bash scripts/build.sh
-mkdir -p out
-build/bin/aerie mission check config/missions/field-survey.yaml
-build/bin/aerie mission plan config/missions/field-survey.yaml --out out/field-survey.csv
-echo "trajectory written to out/field-survey.csv"
+mission=config/missions/survey-2min.yaml
+build/bin/aerie mission check "$mission"
+build/bin/aerie fly "$mission"
+build/bin/aerie fly "$mission" --set wind.mean_kmh=30 --set wind.turbulence=1

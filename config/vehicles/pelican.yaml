@@ -53,7 +53,9 @@ rotors:
   pole_pairs: 7                   # 14-pole outrunner
 
 aero:
-  body_drag_area_m2: [0.03, 0.03, 0.08]  # C_d A per body axis (frame, payload, rotor discs)
+  # C_d A per body axis: the central stack (about 0.15 x 0.13 m, C_d ~ 1)
+  # sideways, the rotor discs and frame from above.
+  body_drag_area_m2: [0.02, 0.02, 0.08]
   air_density_kgpm3: 1.225               # ISA sea level
 
 contact:
@@ -133,3 +135,29 @@ sensors:
     rate_hz: 10
     voltage_noise_v: 0.01
     current_noise_a: 0.1
+
+# ---------------------------------------------------------------------------
+# Cascaded flight control (paper §6). Gains follow from the bandwidths; see
+# docs/control.md for the derivation and the bandwidths measured in SITL.
+control:
+  rates_hz: {translation: 100, attitude: 250, body_rate: 500}
+  translation:
+    bandwidth_radps: 1.5        # reference -> position (paper: 1-2 rad/s)
+    feedback_pole_radps: 1.5    # triple pole of the PID: Kd = 3w, Kp = 3w^2, Ki = w^3
+    integral_limit_mps2: 2.0
+    tilt_max_deg: 20.0          # thrust-vector cone (paper §6)
+    max_vertical_accel_mps2: 4.0
+  attitude:
+    bandwidth_radps: 6.0        # tilt (paper: 5-10 rad/s)
+    yaw_bandwidth_radps: 2.5
+    max_rate_radps: 4.0
+  body_rate:
+    bandwidth_radps: 40.0       # paper: about 40 rad/s
+  mixer:
+    motor_map: [9.9865e-6, 0.0, 0.0]   # thrust = k2 w^2 + k1 w + k0 [N], w in rad/s
+    min_rotor_speed_radps: 150.0
+    max_rotor_speed_radps: 790.0       # headroom below the 838 rad/s of a full battery
+  emergency:
+    descent_speed_mps: 2.0             # paper §6: -2 m/s open loop
+    drop_fraction: 0.25
+    touchdown_specific_force_mps2: 15.0

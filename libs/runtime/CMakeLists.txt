@@ -1,6 +1,10 @@
 aerie_add_library(runtime
-  SOURCES src/vehicle_config.cpp
-  DEPS aerie::guidance aerie::sim aerie::core)
+  SOURCES
+    src/vehicle_config.cpp
+    src/flight_stack.cpp
+    src/scripted_flight.cpp
+    src/fly.cpp
+  DEPS aerie::control aerie::guidance aerie::sim aerie::core)
 
 if(AERIE_BUILD_TESTS)
   aerie_add_test(runtime_test LABELS runtime

@@ -99,15 +99,11 @@ std::optional<MissionProblem> find_problem(const MissionSpec& spec) {
   return std::nullopt;
 }
 
-Result<Trajectory> build_mission_trajectory(const MissionSpec& spec, const VehicleLimits& limits,
-                                            const PlannerParams& planner) {
-  if (auto problem = find_problem(spec)) {
-    const std::string key =
-        problem->waypoint >= 0
-            ? "waypoints[" + std::to_string(problem->waypoint) + "]." + problem->key
-            : problem->key;
-    return Error{key + ": " + problem->message};
-  }
+namespace {
+
+// Plans a path through validated waypoints (see the header for the geometry).
+Result<Trajectory> plan_path(const MissionSpec& spec, const VehicleLimits& limits,
+                             const PlannerParams& planner) {
   const auto& w = spec.waypoints;
   const int n = static_cast<int>(w.size());
   const bool cyclic = spec.repeat == Repeat::kCyclic;
@@ -214,6 +210,34 @@ Result<Trajectory> build_mission_trajectory(const MissionSpec& spec, const Vehic
     }
   }
   return traj;
+}
+
+}  // namespace
+
+Result<Trajectory> build_mission_trajectory(const MissionSpec& spec, const VehicleLimits& limits,
+                                            const PlannerParams& planner) {
+  if (auto problem = find_problem(spec)) {
+    const std::string key =
+        problem->waypoint >= 0
+            ? "waypoints[" + std::to_string(problem->waypoint) + "]." + problem->key
+            : problem->key;
+    return Error{key + ": " + problem->message};
+  }
+  return plan_path(spec, limits, planner);
+}
+
+Result<Trajectory> build_straight_line(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
+                                       double speed_mps, double yaw, const VehicleLimits& limits,
+                                       const PlannerParams& planner) {
+  if ((to - from).norm() < kSameWaypointM || !(speed_mps > 0.0)) {
+    return Error{"a straight line needs two distinct points and a positive speed"};
+  }
+  MissionSpec spec;
+  spec.name = "line";
+  spec.cruise_speed_mps = speed_mps;
+  spec.yaw_rad = yaw;
+  spec.waypoints = {{from, 0.0, {}}, {to, 0.0, {}}};
+  return plan_path(spec, limits, planner);
 }
 
 }  // namespace aerie::guidance

@@ -38,6 +38,14 @@ msgs::TrajectoryPoint Trajectory::evaluate(const Piece& piece, double t_local) {
   return out;
 }
 
+Trajectory Trajectory::translated(const Eigen::Vector3d& offset_W) const {
+  Trajectory out = *this;
+  for (Piece& piece : out.pieces_) {
+    for (int k = 0; k < 3; ++k) piece.channels[k] = piece.channels[k].offset(offset_W[k]);
+  }
+  return out;
+}
+
 msgs::TrajectoryPoint Trajectory::sample(double t) const {
   assert(!pieces_.empty());
   t = std::clamp(t, 0.0, duration());

@@ -71,3 +71,18 @@ TEST(Transfer, CheckLimitsNamesTheLimit) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Trajectory, TranslatedMovesEveryPieceAndKeepsDerivatives) {
+  TrajectoryPoint a = state({0, 0, 5}, Vector3d(1, 0, 0), Vector3d::Zero(), 0.0);
+  TrajectoryPoint b = state({4, 2, 6}, Vector3d::Zero(), Vector3d::Zero(), 0.5);
+  const g::Trajectory t = g::make_transfer(a, b, 4.0);
+  const g::Trajectory moved = t.translated(Vector3d(10, -3, 1));
+  for (double s : {0.0, 1.3, 4.0}) {
+    EXPECT_LT((moved.sample(s).p_WB - t.sample(s).p_WB - Vector3d(10, -3, 1)).norm(), 1e-12);
+    EXPECT_LT((moved.sample(s).v_WB - t.sample(s).v_WB).norm(), 1e-12);
+  }
+}
+
+}  // namespace

@@ -1,6 +1,7 @@
 #include "aerie/runtime/vehicle_config.hpp"
 
 #include "aerie/core/params.hpp"
+#include "aerie/geometry/rotation.hpp"
 
 namespace aerie::runtime {
 
@@ -11,6 +12,7 @@ Result<VehicleConfig> load_vehicle_config(const std::string& path) {
     v.limits = guidance::VehicleLimits::read(r.section("limits"));
     v.planner = guidance::PlannerParams::read(r.section("guidance"), v.limits);
     v.sim = sim::SimVehicle::read(r);
+    v.control = control::ControlParams::read(r, geometry::kGravity);
     r.finish();
     return v;
   });

@@ -102,6 +102,19 @@ inline constexpr double kGravity = 9.80665;  // standard gravity [m/s^2]
   return std::atan2(thrust_W.head<2>().norm(), thrust_W.z());
 }
 
+/// The attitude whose body z axis is `z_W` (unit) and whose Z-Y-X yaw is `yaw`:
+/// body x is orthogonal to y_C = (-sin yaw, cos yaw, 0). Columns are the body
+/// axes in W. Undefined when z_W is horizontal across the heading.
+[[nodiscard]] inline Matrix3d attitude_from_z_and_yaw(const Vector3d& z_W, double yaw) {
+  const Vector3d y_c(-std::sin(yaw), std::cos(yaw), 0.0);
+  const Vector3d x = y_c.cross(z_W).normalized();
+  Matrix3d R;
+  R.col(0) = x;
+  R.col(1) = z_W.cross(x);
+  R.col(2) = z_W;
+  return R;
+}
+
 /// The smallest rotation angle between two orientations [rad].
 [[nodiscard]] inline double angle_between(const Quaterniond& a, const Quaterniond& b) {
   return quat_log(a.conjugate() * b).norm();

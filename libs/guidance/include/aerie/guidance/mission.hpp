@@ -65,4 +65,12 @@ struct MissionProblem {
                                                           const VehicleLimits& limits,
                                                           const PlannerParams& planner);
 
+/// Rest-to-rest flight along the straight line from `from` to `to` at
+/// `speed_mps` (starts and stops on the line, as a mission leg). No altitude
+/// rule applies (takeoffs and landings start and end on the ground).
+[[nodiscard]] Result<Trajectory> build_straight_line(const Eigen::Vector3d& from,
+                                                     const Eigen::Vector3d& to, double speed_mps,
+                                                     double yaw, const VehicleLimits& limits,
+                                                     const PlannerParams& planner);
+
 }  // namespace aerie::guidance

@@ -23,6 +23,14 @@ class Polynomial9 {
   /// x(t) = x0 + v t over [0, T] (constant velocity; a constant when v = 0).
   [[nodiscard]] static Polynomial9 linear(double x0, double v, double T);
 
+  /// The same polynomial plus a constant.
+  [[nodiscard]] Polynomial9 offset(double c) const {
+    Polynomial9 p = *this;
+    p.a_[0] += c;
+    p.b_[0] += c;
+    return p;
+  }
+
   /// Derivatives 0..4 at time t in [0, T] [s] (extrapolates outside).
   [[nodiscard]] Derivatives evaluate(double t) const;
   /// Value only, at time t.

@@ -50,6 +50,10 @@ class Trajectory {
   /// Evaluates one piece at its local time (both sides of a joint can be compared).
   [[nodiscard]] static msgs::TrajectoryPoint evaluate(const Piece& piece, double t_local);
 
+  /// The same trajectory moved by `offset_W` (e.g. a mission planned relative
+  /// to home, flown from where home is).
+  [[nodiscard]] Trajectory translated(const Eigen::Vector3d& offset_W) const;
+
   [[nodiscard]] msgs::TrajectoryPoint front() const { return sample(0.0); }
   [[nodiscard]] msgs::TrajectoryPoint back() const { return sample(duration()); }
 

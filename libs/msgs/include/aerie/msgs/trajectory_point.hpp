@@ -19,6 +19,22 @@ struct TrajectoryPoint {
   double yaw = 0.0;        ///< heading of x_B from x_W about z_W [rad], in (-pi, pi]
   double yaw_rate = 0.0;   ///< [rad/s]
   double yaw_accel = 0.0;  ///< [rad/s^2]
+
+  /// The reference carried `dt` seconds ahead by its Taylor series (to snap,
+  /// yaw to second order): how a faster loop uses a reference published at a
+  /// lower rate.
+  [[nodiscard]] TrajectoryPoint extrapolated(double dt) const {
+    TrajectoryPoint r = *this;
+    const double dt2 = dt * dt / 2.0, dt3 = dt2 * dt / 3.0, dt4 = dt3 * dt / 4.0;
+    r.p_WB = p_WB + v_WB * dt + a_WB * dt2 + j_WB * dt3 + s_WB * dt4;
+    r.v_WB = v_WB + a_WB * dt + j_WB * dt2 + s_WB * dt3;
+    r.a_WB = a_WB + j_WB * dt + s_WB * dt2;
+    r.j_WB = j_WB + s_WB * dt;
+    r.yaw = yaw + yaw_rate * dt + yaw_accel * dt2;
+    r.yaw_rate = yaw_rate + yaw_accel * dt;
+    r.t = t + Duration::seconds(dt);
+    return r;
+  }
 };
 
 }  // namespace aerie::msgs

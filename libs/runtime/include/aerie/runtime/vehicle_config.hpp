@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "aerie/control/control_params.hpp"
 #include "aerie/core/result.hpp"
 #include "aerie/guidance/limits.hpp"
 #include "aerie/sim/simulator.hpp"
@@ -15,6 +16,7 @@ struct VehicleConfig {
   std::string name;
   guidance::VehicleLimits limits;
   guidance::PlannerParams planner;
+  control::ControlParams control;
   sim::SimVehicle sim;  ///< the physical model the simulator flies
 };
 

@@ -1,0 +1,74 @@
+#include "fly_command.hpp"
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "aerie/guidance/mission_file.hpp"
+#include "aerie/runtime/fly.hpp"
+#include "aerie/sim/scenario.hpp"
+#include "cli_support.hpp"
+
+namespace aerie::cli {
+namespace {
+
+struct FlyOptions {
+  std::string mission;
+  std::string scenario;
+  std::vector<std::string> overrides;
+  bool json = false;
+};
+
+void run_fly(const FlyOptions& o) {
+  const std::string scenario_path =
+      o.scenario.empty() ? config_path("scenarios/default.yaml") : o.scenario;
+  auto scenario = sim::load_scenario(scenario_path, o.overrides);
+  if (!scenario) throw CommandError(scenario.error().message);
+  auto vehicle = runtime::load_vehicle_config(scenario->vehicle_path);
+  if (!vehicle) throw CommandError(vehicle.error().message);
+  auto mission = guidance::load_mission_file(o.mission);
+  if (!mission) throw CommandError(mission.error().message);
+  auto report = runtime::fly(*vehicle, *scenario, *mission);
+  if (!report) throw CommandError(o.mission + ": " + report.error().message);
+  const runtime::FlightReport& r = *report;
+  if (o.json) {
+    nlohmann::json j = {{"sim_s", r.sim_s},
+                        {"wall_s", r.wall_s},
+                        {"tracking_rms_m", r.tracking_rms_m},
+                        {"tracking_max_m", r.tracking_max_m},
+                        {"max_tilt_deg", r.max_tilt_deg},
+                        {"touchdown_error_m", r.touchdown_error_m},
+                        {"crashed", r.crashed},
+                        {"landed", r.landed}};
+    if (r.crashed) j["crash_reason"] = r.crash_reason;
+    if (!r.failure.empty()) j["failure"] = r.failure;
+    std::cout << j.dump() << "\n";
+    return;
+  }
+  std::printf("flight of %s (scenario %s)\n", mission->name.c_str(), scenario->name.c_str());
+  std::printf("  duration          %8.1f s simulated in %.2f s (%.0fx real time)\n", r.sim_s,
+              r.wall_s, r.sim_s / std::max(r.wall_s, 1e-9));
+  std::printf("  tracking error    %8.3f m RMS, %.3f m max\n", r.tracking_rms_m, r.tracking_max_m);
+  std::printf("  max tilt          %8.2f deg\n", r.max_tilt_deg);
+  std::printf("  touchdown error   %8.3f m from home\n", r.touchdown_error_m);
+  std::printf("  crashed           %8s%s\n", r.crashed ? "yes" : "no",
+              r.crashed ? (" (" + r.crash_reason + ")").c_str() : "");
+  if (!r.failure.empty()) std::printf("  note              %s\n", r.failure.c_str());
+}
+
+}  // namespace
+
+void add_fly_command(CLI::App& app) {
+  auto opts = std::make_shared<FlyOptions>();
+  CLI::App* fly = app.add_subcommand(
+      "fly", "Fly a mission in SITL: take off from the pad, fly it, return and land at home");
+  fly->add_option("MISSION", opts->mission, "Mission YAML file")->required();
+  fly->add_option("--scenario", opts->scenario,
+                  "Scenario YAML (default: scenarios/default.yaml, still air)");
+  fly->add_option("--set", opts->overrides, "Override a scenario key: KEY=VALUE (repeatable)");
+  fly->add_flag("--json", opts->json, "Print one JSON object");
+  fly->callback([opts] { run_fly(*opts); });
+}
+
+}  // namespace aerie::cli

@@ -1,0 +1,81 @@
+#pragma once
+/// Parameters of the control cascade (paper §6), from the vehicle YAML: the
+/// plant the controllers assume (`airframe`, `rotors`) and their own tuning
+/// (`control`). Gains are derived from the configured loop bandwidths, so the
+/// YAML states intent (rad/s) rather than raw gains; docs/control.md gives
+/// the derivations and the measured bandwidths.
+
+#include <Eigen/Core>
+#include <array>
+
+#include "aerie/core/params.hpp"
+
+namespace aerie::control {
+
+/// What the controllers know about the vehicle.
+struct PlantModel {
+  double mass_kg = 1.65;
+  Eigen::Vector3d inertia_kgm2 = Eigen::Vector3d(0.0165, 0.0165, 0.033);
+  std::array<Eigen::Vector3d, 4> rotor_p_B;  ///< hub positions in B [m]
+  std::array<double, 4> rotor_spin{};        ///< +1 counter-clockwise seen from above
+  double moment_coefficient_m = 0.016;       ///< yaw torque per thrust [m]
+  Eigen::Vector3d drag_area_m2 = Eigen::Vector3d(0.03, 0.03, 0.08);  ///< body C_d A
+  double air_density_kgpm3 = 1.225;
+  double motor_time_constant_s = 0.019;  ///< mean of spin-up and spin-down
+};
+
+/// The loop gain K that gives a loop K / (s (tau s + 1)) -- an integrator
+/// behind a first-order lag tau, the shape of each loop of the cascade with the
+/// next-inner loop (or the motors) as the lag -- a closed-loop -3 dB bandwidth
+/// of `bandwidth` [rad/s]: from |K / (K - tau w^2 + j w)|^2 = 1/2,
+///   K = -tau w^2 + w sqrt(2 tau^2 w^2 + 1).
+[[nodiscard]] double gain_for_bandwidth(double bandwidth, double tau);
+
+struct ControlParams {
+  PlantModel plant;
+  double gravity_mps2 = 9.80665;
+
+  // Rates of the three loops [Hz].
+  double translation_rate_hz = 100.0;
+  double attitude_rate_hz = 250.0;
+  double body_rate_rate_hz = 500.0;
+
+  // Translation: reference prefilter and PID, both placed at the bandwidth.
+  double translation_bandwidth_radps = 1.5;
+  double translation_feedback_radps = 1.5;  ///< triple pole of the PID loop
+  double integral_limit_mps2 = 2.0;         ///< anti-windup clamp of the integral action
+  double tilt_max_rad = 0.349;              ///< thrust-vector cone half-angle
+  double max_vertical_accel_mps2 = 4.0;     ///< clamp on |a_z| demanded
+
+  // Attitude (tilt-prioritised quaternion controller).
+  double attitude_bandwidth_radps = 7.0;
+  double yaw_bandwidth_radps = 2.5;
+  double max_rate_radps = 4.0;  ///< clamp on commanded body rates
+
+  // Body rates (feedback linearising).
+  double body_rate_bandwidth_radps = 40.0;
+
+  // Loop gains derived from the bandwidths (see gain_for_bandwidth).
+  double rate_gain = 29.0;
+  double attitude_gain = 6.0;
+  double yaw_gain = 2.4;
+
+  // Mixer and motor map: thrust = k2 w^2 + k1 w + k0 per rotor.
+  std::array<double, 3> motor_map{9.9865e-6, 0.0, 0.0};
+  double min_rotor_speed_radps = 150.0;  ///< idle speed while armed in flight
+  double max_rotor_speed_radps = 800.0;  ///< usable maximum (below the motors' limit)
+
+  // Emergency landing controller (state estimate lost).
+  double emergency_descent_mps = 2.0;
+  double emergency_drop_fraction = 0.25;        ///< thrust cut while accelerating down
+  double touchdown_specific_force_mps2 = 15.0;  ///< impact seen by the accelerometer
+
+  /// Rotor thrust at a speed [N] and the speed for a thrust [rad/s].
+  [[nodiscard]] double rotor_thrust(double w) const;
+  [[nodiscard]] double rotor_speed_for(double thrust) const;
+
+  /// Reads `airframe` and `rotors` (the plant) and `control` (finished).
+  [[nodiscard]] static ControlParams read(const params::Reader& root, double gravity_mps2);
+};
+
+}  // namespace aerie::control

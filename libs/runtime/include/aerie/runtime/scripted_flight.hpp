@@ -1,0 +1,70 @@
+#pragma once
+/// The scripted pilot of `aerie fly`: one flight with no decisions, the
+/// scaffold the autonomy engine replaces (paper §7.3-7.5 in their simplest
+/// form):
+///   arm on the pad -> velocity-commanded vertical climb to the takeoff
+///   altitude -> transfer to the mission start -> the mission (once) ->
+///   transfer back above home at the approach altitude -> constant-velocity
+///   descent onto home -> touchdown (height above home < 0.3 m and
+///   |v_z| < 0.1 m/s, paper §7.5) -> motors off.
+/// An invalid state estimate hands over to the emergency landing controller.
+
+#include <string>
+
+#include "aerie/guidance/trajectory.hpp"
+#include "aerie/runtime/flight_stack.hpp"
+
+namespace aerie::runtime {
+
+struct ScriptedFlightParams {
+  double arm_delay_s = 1.0;         ///< on the pad, motors idle, before the climb
+  double takeoff_altitude_m = 3.0;  ///< above home
+  double climb_speed_mps = 1.0;
+  double approach_altitude_m = 4.0;  ///< above home, before the final descent
+  double descent_speed_mps = 0.5;
+  double touchdown_height_m = 0.3;   ///< paper §7.5
+  double touchdown_speed_mps = 0.1;  ///< paper §7.5
+};
+
+enum class FlightPhase {
+  kOnPad,
+  kClimb,
+  kToMission,
+  kMission,
+  kReturn,
+  kDescent,
+  kLanded,
+  kEmergency
+};
+[[nodiscard]] const char* to_string(FlightPhase p);
+
+class ScriptedFlight {
+ public:
+  ScriptedFlight(FlightStack& stack, guidance::Trajectory mission, ScriptedFlightParams params);
+
+  /// Called at the guidance rate.
+  void step(Timestamp t);
+
+  [[nodiscard]] FlightPhase phase() const { return phase_; }
+  [[nodiscard]] bool done() const { return phase_ == FlightPhase::kLanded; }
+  [[nodiscard]] const Eigen::Vector3d& home() const { return home_; }
+  /// Why the flight stopped early ("" when it went as planned).
+  [[nodiscard]] const std::string& failure() const { return failure_; }
+
+ private:
+  void start_segment(std::shared_ptr<const guidance::Trajectory> t, FlightPhase next);
+  [[nodiscard]] bool segment_done() const;
+  void fail(const std::string& why);
+
+  FlightStack& stack_;
+  guidance::Trajectory mission_;
+  ScriptedFlightParams p_;
+  FlightPhase phase_ = FlightPhase::kOnPad;
+  Eigen::Vector3d home_ = Eigen::Vector3d::Zero();
+  double yaw_ = 0.0;
+  uint64_t segment_ = 0;
+  std::optional<Timestamp> armed_at_;
+  std::string failure_;
+};
+
+}  // namespace aerie::runtime

@@ -1,0 +1,67 @@
+#include "aerie/runtime/flight_stack.hpp"
+
+#include "aerie/geometry/rotation.hpp"
+#include "aerie/guidance/flatness.hpp"
+
+namespace aerie::runtime {
+
+FlightStack::FlightStack(const VehicleConfig& vehicle, sim::Simulator& sim, Scheduler& scheduler,
+                         StateSource& state)
+    : vehicle_(vehicle), sim_(sim), state_source_(state), controller_(vehicle.control) {
+  const control::ControlParams& c = vehicle.control;
+  translation_dt_ = Duration::period_of(c.translation_rate_hz);
+  attitude_dt_ = Duration::period_of(c.attitude_rate_hz);
+  const Timestamp start = scheduler.now();
+  scheduler.add(
+      "stack.guidance", Duration::period_of(kGuidanceRateHz),
+      [this](Timestamp t) { guidance_tick(t); }, start);
+  scheduler.add(
+      "stack.translation", translation_dt_, [this](Timestamp t) { translation_tick(t); }, start);
+  scheduler.add(
+      "stack.attitude", attitude_dt_, [this](Timestamp t) { attitude_tick(t); }, start);
+  scheduler.add(
+      "stack.body_rate", Duration::period_of(c.body_rate_rate_hz),
+      [this](Timestamp t) { rate_tick(t); }, start);
+  state_ = state_source_.estimate(start);
+  reference_.p_WB = state_.p_WB;
+  reference_.yaw = geometry::yaw_of(state_.q_WB);
+}
+
+void FlightStack::arm(Timestamp t) {
+  state_ = state_source_.estimate(t);
+  controller_.arm(state_);
+}
+
+void FlightStack::disarm() {
+  controller_.disarm();
+  msgs::MotorCommand off;
+  sim_.command(off);
+}
+
+void FlightStack::guidance_tick(Timestamp t) {
+  if (pilot_) pilot_(t);
+  if (!sequencer_.idle() || sequencer_.size() > 0) reference_ = sequencer_.step(t);
+  const guidance::FlatState flat = guidance::flat_state(reference_, vehicle_.control.gravity_mps2);
+  w_ff_B_ = flat.w_WB_B;
+}
+
+void FlightStack::translation_tick(Timestamp t) {
+  state_ = state_source_.estimate(t);
+  if (!controller_.armed()) return;
+  // The 20 Hz reference carried to this instant by its own derivatives.
+  const msgs::TrajectoryPoint ref = reference_.extrapolated((t - reference_.t).seconds());
+  controller_.translation_step(ref, w_ff_B_, state_, translation_dt_.seconds());
+}
+
+void FlightStack::attitude_tick(Timestamp t) {
+  for (const auto& imu : sim_.take_imu(t)) f_z_B_ = imu.f_B.z();
+  controller_.attitude_step(t, state_source_.estimate(t).q_WB, f_z_B_);
+}
+
+void FlightStack::rate_tick(Timestamp t) {
+  if (!controller_.armed()) return;
+  const msgs::MotorCommand cmd = controller_.rate_step(t, state_source_.estimate(t).w_WB_B);
+  sim_.command(cmd);
+}
+
+}  // namespace aerie::runtime

@@ -1,0 +1,71 @@
+#include "aerie/runtime/fly.hpp"
+
+#include <chrono>
+#include <cmath>
+
+#include "aerie/geometry/rotation.hpp"
+
+namespace aerie::runtime {
+
+Result<FlightReport> fly(const VehicleConfig& vehicle, const sim::Scenario& scenario,
+                         const guidance::MissionSpec& mission, const FlyOptions& options) {
+  auto planned = guidance::build_mission_trajectory(mission, vehicle.limits, vehicle.planner);
+  if (!planned) return Error{"mission " + mission.name + ": " + planned.error().message};
+
+  const auto wall_start = std::chrono::steady_clock::now();
+  Scheduler scheduler;
+  sim::Simulator sim(vehicle.sim, scenario, scheduler);
+  TruthStateSource truth(sim);
+  std::optional<Timestamp> lost_at;
+  if (options.state_lost_at_s) lost_at = Timestamp::from_seconds(*options.state_lost_at_s);
+  LossyStateSource lossy(truth, lost_at);
+  FlightStack stack(vehicle, sim, scheduler, lossy);
+  ScriptedFlight pilot(stack, std::move(planned).value(), options.script);
+  stack.set_pilot([&](Timestamp t) { pilot.step(t); });
+
+  FlightReport report;
+  double sum_sq = 0.0;
+  long samples = 0;
+  const double rest_height = sim.state().p_WB.z();
+  // Scoring runs after the stack's translation group, on the simulator's truth.
+  scheduler.add("score", Duration::period_of(vehicle.control.translation_rate_hz),
+                [&](Timestamp t) {
+                  const sim::BodyState& s = sim.state();
+                  const double tilt = geometry::tilt_of(s.q_WB);
+                  report.max_tilt_deg = std::max(report.max_tilt_deg, geometry::rad_to_deg(tilt));
+                  const bool flying = pilot.phase() != FlightPhase::kOnPad &&
+                                      pilot.phase() != FlightPhase::kLanded &&
+                                      pilot.phase() != FlightPhase::kEmergency;
+                  const bool airborne = s.p_WB.z() > rest_height + 0.05;
+                  if (flying && airborne) {
+                    const msgs::TrajectoryPoint ref =
+                        stack.reference().extrapolated((t - stack.reference().t).seconds());
+                    const double e = (ref.p_WB - s.p_WB).norm();
+                    sum_sq += e * e;
+                    ++samples;
+                    report.tracking_max_m = std::max(report.tracking_max_m, e);
+                  }
+                  if (options.record_trace && airborne) {
+                    report.trace.push_back(
+                        {t.seconds(), stack.reference().p_WB, s.p_WB, s.v_WB, tilt, pilot.phase()});
+                  }
+                  if ((pilot.done() && sim.resting()) || sim.crash()) scheduler.request_stop();
+                });
+  scheduler.run_until(Timestamp::from_seconds(options.timeout_s));
+
+  report.sim_s = scheduler.now().seconds();
+  report.wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  report.tracking_rms_m = samples > 0 ? std::sqrt(sum_sq / static_cast<double>(samples)) : 0.0;
+  report.crashed = sim.crash().has_value();
+  if (report.crashed) report.crash_reason = sim.crash()->reason;
+  report.landed = pilot.done() && sim.resting() && !report.crashed;
+  report.failure = pilot.failure();
+  if (!report.landed && report.failure.empty() && !report.crashed) {
+    report.failure = "not landed after " + std::to_string(options.timeout_s) + " s";
+  }
+  report.touchdown_error_m = (sim.state().p_WB - pilot.home()).head<2>().norm();
+  return report;
+}
+
+}  // namespace aerie::runtime

@@ -1,0 +1,145 @@
+#include "aerie/runtime/scripted_flight.hpp"
+
+#include <cmath>
+
+#include "aerie/geometry/rotation.hpp"
+#include "aerie/guidance/mission.hpp"
+#include "aerie/guidance/transfer.hpp"
+
+namespace aerie::runtime {
+
+using Eigen::Vector3d;
+
+const char* to_string(FlightPhase p) {
+  switch (p) {
+    case FlightPhase::kOnPad:
+      return "on_pad";
+    case FlightPhase::kClimb:
+      return "climb";
+    case FlightPhase::kToMission:
+      return "to_mission";
+    case FlightPhase::kMission:
+      return "mission";
+    case FlightPhase::kReturn:
+      return "return";
+    case FlightPhase::kDescent:
+      return "descent";
+    case FlightPhase::kLanded:
+      return "landed";
+    case FlightPhase::kEmergency:
+      return "emergency";
+  }
+  return "?";
+}
+
+ScriptedFlight::ScriptedFlight(FlightStack& stack, guidance::Trajectory mission,
+                               ScriptedFlightParams params)
+    : stack_(stack), mission_(std::move(mission)), p_(params) {}
+
+void ScriptedFlight::start_segment(std::shared_ptr<const guidance::Trajectory> t,
+                                   FlightPhase next) {
+  segment_ =
+      stack_.sequencer().append(std::move(t), guidance::ElementType::kSingle, to_string(next));
+  phase_ = next;
+}
+
+bool ScriptedFlight::segment_done() const {
+  const auto* cur = stack_.sequencer().current();
+  return cur == nullptr || cur->id != segment_;
+}
+
+void ScriptedFlight::fail(const std::string& why) {
+  failure_ = why;
+  stack_.disarm();
+  phase_ = FlightPhase::kLanded;
+}
+
+void ScriptedFlight::step(Timestamp t) {
+  const msgs::StateEstimate s = stack_.state_source().estimate(t);
+  const auto& vehicle = stack_.vehicle();
+  if (phase_ != FlightPhase::kOnPad && phase_ != FlightPhase::kLanded &&
+      phase_ != FlightPhase::kEmergency && !s.valid) {
+    stack_.controller().engage_emergency_landing(t, stack_.state(), home_.z());
+    phase_ = FlightPhase::kEmergency;
+  }
+  auto line_to = [&](const Vector3d& from, const Vector3d& to,
+                     double speed) -> std::shared_ptr<const guidance::Trajectory> {
+    auto traj =
+        guidance::build_straight_line(from, to, speed, yaw_, vehicle.limits, vehicle.planner);
+    if (!traj) return nullptr;
+    return std::make_shared<const guidance::Trajectory>(std::move(traj).value());
+  };
+  auto transfer_to = [&](const msgs::TrajectoryPoint& goal) {
+    const msgs::TrajectoryPoint from = stack_.reference();
+    auto T = guidance::min_transfer_duration(from, goal, vehicle.limits);
+    // Fly transfers at half the vehicle's capability, not at its limits.
+    return std::make_shared<const guidance::Trajectory>(
+        guidance::make_transfer(from, goal, 2.0 * (T ? *T : 10.0)));
+  };
+
+  switch (phase_) {
+    case FlightPhase::kOnPad: {
+      if (!armed_at_) {
+        home_ = s.p_WB;
+        yaw_ = geometry::yaw_of(s.q_WB);
+        stack_.arm_idle();
+        armed_at_ = t;
+        return;
+      }
+      if ((t - *armed_at_).seconds() < p_.arm_delay_s) return;
+      stack_.arm(t);
+      auto climb =
+          line_to(home_, home_ + Vector3d(0, 0, p_.takeoff_altitude_m), p_.climb_speed_mps);
+      if (!climb) return fail("the takeoff climb cannot be planned within the vehicle limits");
+      start_segment(climb, FlightPhase::kClimb);
+      return;
+    }
+    case FlightPhase::kClimb: {
+      if (!segment_done()) return;
+      msgs::TrajectoryPoint goal = mission_.front();
+      goal.p_WB += home_;  // mission waypoints are relative to home
+      start_segment(transfer_to(goal), FlightPhase::kToMission);
+      return;
+    }
+    case FlightPhase::kToMission: {
+      if (!segment_done()) return;
+      // The mission is planned relative to home: fly it from where home is.
+      start_segment(std::make_shared<const guidance::Trajectory>(mission_.translated(home_)),
+                    FlightPhase::kMission);
+      return;
+    }
+    case FlightPhase::kMission: {
+      if (!segment_done()) return;
+      msgs::TrajectoryPoint goal;
+      goal.p_WB = home_ + Vector3d(0, 0, p_.approach_altitude_m);
+      goal.yaw = yaw_;
+      start_segment(transfer_to(goal), FlightPhase::kReturn);
+      return;
+    }
+    case FlightPhase::kReturn: {
+      if (!segment_done()) return;
+      // Constant-velocity descent through the home position, ending below it
+      // so the descent does not slow before the feet touch.
+      const Vector3d top = home_ + Vector3d(0, 0, p_.approach_altitude_m);
+      auto descent = line_to(top, home_ - Vector3d(0, 0, 0.5), p_.descent_speed_mps);
+      if (!descent) return fail("the descent cannot be planned within the vehicle limits");
+      start_segment(descent, FlightPhase::kDescent);
+      return;
+    }
+    case FlightPhase::kDescent: {
+      const bool low = s.p_WB.z() - home_.z() < p_.touchdown_height_m;
+      if (low && std::abs(s.v_WB.z()) < p_.touchdown_speed_mps) {
+        stack_.disarm();
+        phase_ = FlightPhase::kLanded;
+      }
+      return;
+    }
+    case FlightPhase::kEmergency:
+      if (!stack_.controller().armed()) phase_ = FlightPhase::kLanded;
+      return;
+    case FlightPhase::kLanded:
+      return;
+  }
+}
+
+}  // namespace aerie::runtime

@@ -1,0 +1,50 @@
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "run_aerie.hpp"
+
+using aerie::testing::run_aerie;
+using aerie::testing::source_path;
+
+namespace {
+
+TEST(FlyCli, FliesTheMissionAndReportsJson) {
+  const auto r = run_aerie("fly " + source_path("config/missions/field-survey.yaml") + " --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"sim_s", "wall_s", "tracking_rms_m", "tracking_max_m", "max_tilt_deg",
+                          "touchdown_error_m", "crashed"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_FALSE(j["crashed"].get<bool>());
+  EXPECT_GT(j["sim_s"].get<double>(), 60.0);
+  EXPECT_LT(j["tracking_rms_m"].get<double>(), 0.05);
+}
+
+TEST(FlyCli, HumanReadableReport) {
+  const auto r = run_aerie("fly " + source_path("config/missions/field-survey.yaml") +
+                           " --set wind.mean_kmh=10 --set wind.turbulence=1");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("tracking error"), std::string::npos);
+  EXPECT_NE(r.out.find("crashed                 no"), std::string::npos) << r.out;
+}
+
+TEST(FlyCli, BadOverridesAndFilesFailWithOneSentence) {
+  const std::string m = source_path("config/missions/field-survey.yaml");
+  auto r = run_aerie("fly " + m + " --set wind.speed=3");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("--set wind.speed: unknown key"), std::string::npos) << r.err;
+  r = run_aerie("fly " + m + " --set gps.noise_scale=-1");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("--set gps.noise_scale: expected a number >= 0"), std::string::npos)
+      << r.err;
+  r = run_aerie("fly " + m + " --scenario /nonexistent/s.yaml");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("/nonexistent/s.yaml: cannot open the file for reading"), std::string::npos);
+  r = run_aerie("fly /nonexistent/m.yaml");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
+}  // namespace
