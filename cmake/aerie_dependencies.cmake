@@ -7,6 +7,10 @@ find_package(CLI11 REQUIRED)
 # GeographicLib ships only a find module.
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib REQUIRED)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+# libapriltag: the detector is apriltag::apriltag; the image helpers
+# (image_u8_destroy, apriltag_to_image's result) live in libapriltag-utils.
+find_package(apriltag REQUIRED)
 if(AERIE_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)

@@ -293,6 +293,27 @@ std::vector<double> Reader::numbers(std::string_view key, size_t count, Bounds b
   return read_numbers(key, count, count, b, "a list of " + std::to_string(count) + " numbers");
 }
 
+std::vector<double> Reader::matrix(std::string_view key, size_t rows, size_t cols) const {
+  const YAML::Node n = required_child(key);
+  const std::string what = "a " + std::to_string(rows) + "x" + std::to_string(cols) +
+                           " matrix (a list of " + std::to_string(rows) + " rows of " +
+                           std::to_string(cols) + " numbers)";
+  if (!n.IsSequence() || n.size() != rows) type_error(key, what);
+  std::vector<double> out;
+  out.reserve(rows * cols);
+  for (const auto& row : n) {
+    if (!row.IsSequence() || row.size() != cols) type_error(key, what);
+    for (const auto& item : row) {
+      double v = 0.0;
+      if (!item.IsScalar() || !YAML::convert<double>::decode(item, v) || !std::isfinite(v)) {
+        type_error(key, what);
+      }
+      out.push_back(v);
+    }
+  }
+  return out;
+}
+
 Reader Reader::section(std::string_view key) const {
   const YAML::Node n = required_child(key);
   if (!n.IsMap()) type_error(key, "a section (a map of keys)");

@@ -106,6 +106,9 @@ class Reader {
   [[nodiscard]] std::vector<double> number_list(std::string_view key, size_t min_count = 0,
                                                 Bounds b = Bounds::any()) const;
 
+  /// A rows x cols matrix written as a list of rows, returned row-major.
+  [[nodiscard]] std::vector<double> matrix(std::string_view key, size_t rows, size_t cols) const;
+
   /// A nested map. Its keys must be read and `finish()`ed by the caller.
   [[nodiscard]] Reader section(std::string_view key) const;
   [[nodiscard]] std::optional<Reader> optional_section(std::string_view key) const;

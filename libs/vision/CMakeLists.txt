@@ -1,0 +1,23 @@
+aerie_add_library(vision
+  SOURCES
+    src/camera_model.cpp
+    src/camera_file.cpp
+    src/undistorter.cpp
+    src/tag_family.cpp
+    src/tag_bundle.cpp
+    src/tag_detector.cpp
+    src/bundle_pose.cpp
+    src/pose_buffer.cpp
+    src/pad_filter.cpp
+    src/bundle_calibration.cpp
+    src/landing_vision.cpp
+  DEPS aerie::geometry aerie::core opencv_core opencv_imgproc opencv_calib3d apriltag::apriltag
+       apriltag-utils)
+target_include_directories(aerie_vision SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
+
+if(AERIE_BUILD_TESTS)
+  aerie_add_test(vision_test LABELS vision
+    SOURCES test/camera_model_test.cpp test/vision_files_test.cpp test/pad_filter_test.cpp
+            test/calibration_math_test.cpp test/real_photos_test.cpp
+    DEPS aerie::vision opencv_imgcodecs)
+endif()

@@ -1,0 +1,59 @@
+#pragma once
+/// The landing bundle's pose from one image (paper §4.1): the corners of all
+/// detected tags of the bundle go into one perspective-n-point solution.
+///
+///  1. Planar PnP (IPPE, Collins & Bartoli 2014, in OpenCV) gives the two
+///     candidate poses of the planar two-fold ambiguity; the one kept is the
+///     best-reprojecting candidate among those consistent with the attitude
+///     prior (the pad normal must point at the camera within `prior_cone`), so
+///     the pose does not flip when the tags are small and the two candidates
+///     reproject almost equally well.
+///  2. Levenberg-Marquardt refinement over all corners.
+///  3. Outlier tags -- a tag whose corners reproject worse than `outlier_px`
+///     (RMS) under the joint pose -- are dropped one at a time, worst first,
+///     and the pose is solved again.
+///  4. Covariance: sigma^2 (J^T J)^-1 with J the reprojection Jacobian and
+///     sigma^2 the residual variance (floored at `min_sigma_px`).
+
+#include <Eigen/Core>
+#include <optional>
+#include <vector>
+
+#include "aerie/geometry/pose.hpp"
+#include "aerie/vision/camera_model.hpp"
+#include "aerie/vision/tag_bundle.hpp"
+#include "aerie/vision/tag_detector.hpp"
+
+namespace aerie::vision {
+
+struct BundlePoseParams {
+  double outlier_px = 3.0;
+  double prior_cone_rad = 1.0;  ///< max angle between the pad normal and the prior
+  double min_sigma_px = 0.2;
+};
+
+struct BundlePose {
+  geometry::Pose T_CP;  ///< the pad in the camera frame
+  /// Covariance of (p_CP, rotation vector of R_CP) [m, rad], translation first.
+  Eigen::Matrix<double, 6, 6> covariance = Eigen::Matrix<double, 6, 6>::Identity();
+  double reprojection_rms_px = 0.0;
+  std::vector<int> ids;       ///< tags used
+  std::vector<int> rejected;  ///< bundle tags dropped as outliers
+};
+
+/// `detections` are in the pixels of the distortion-free `pinhole`. `up_C` is
+/// the prior direction of the pad normal seen from the camera (the world's up
+/// in C, from the vehicle attitude); without it the camera is assumed to face
+/// down (up_C = -z_C).
+[[nodiscard]] std::optional<BundlePose> estimate_bundle_pose(
+    const TagBundle& bundle, const std::vector<TagDetection>& detections,
+    const CameraModel& pinhole, const std::optional<Eigen::Vector3d>& up_C = std::nullopt,
+    const BundlePoseParams& params = {});
+
+/// The pose of one tag of size `size_m` in C from its four corners (the same
+/// prior rule), for bundle calibration.
+[[nodiscard]] std::optional<geometry::Pose> estimate_tag_pose(
+    const TagDetection& detection, double size_m, const CameraModel& pinhole,
+    const std::optional<Eigen::Vector3d>& up_C = std::nullopt);
+
+}  // namespace aerie::vision

@@ -1,0 +1,58 @@
+#pragma once
+/// The vision-based landing navigation pipeline of the paper's block diagram
+/// (§4.1): distorted image -> undistortion to the pinhole K -> AprilTag
+/// detection -> one PnP over all the bundle's tags -> pad pose in the world
+/// (vehicle pose at the image time) -> RLS filter of pad position and yaw.
+
+#include <optional>
+
+#include "aerie/core/params.hpp"
+#include "aerie/vision/bundle_pose.hpp"
+#include "aerie/vision/camera_file.hpp"
+#include "aerie/vision/pad_filter.hpp"
+#include "aerie/vision/tag_bundle.hpp"
+#include "aerie/vision/tag_detector.hpp"
+#include "aerie/vision/undistorter.hpp"
+
+namespace aerie::vision {
+
+struct LandingVisionParams {
+  DetectorParams detector;
+  BundlePoseParams pose;
+  PadFilterParams filter;
+};
+
+struct FrameResult {
+  std::vector<TagDetection> detections;  ///< in rectified (pinhole) pixels
+  std::optional<BundlePose> bundle;
+  std::optional<PadMeasurement> measurement;  ///< when the vehicle pose was known
+};
+
+class LandingVision {
+ public:
+  LandingVision(const CameraConfig& camera, const TagBundle& bundle,
+                const LandingVisionParams& params);
+
+  /// Processes one raw frame exposed at `t`; `T_WB` is the vehicle pose at
+  /// that time (from a pose buffer). Feeds the filter with the measurement.
+  FrameResult process(const cv::Mat& raw, Timestamp t, const std::optional<geometry::Pose>& T_WB);
+
+  [[nodiscard]] PadFilter& filter() { return filter_; }
+  [[nodiscard]] const PadFilter& filter() const { return filter_; }
+  [[nodiscard]] const CameraConfig& camera() const { return camera_; }
+  [[nodiscard]] const CameraModel& pinhole() const { return undistorter_.target(); }
+  [[nodiscard]] const TagBundle& bundle() const { return bundle_; }
+  [[nodiscard]] const TagDetector& detector() const { return detector_; }
+  [[nodiscard]] const Undistorter& undistorter() const { return undistorter_; }
+
+ private:
+  CameraConfig camera_;
+  TagBundle bundle_;
+  LandingVisionParams params_;
+  Undistorter undistorter_;
+  TagDetector detector_;
+  PadFilter filter_;
+  cv::Mat pinhole_image_;
+};
+
+}  // namespace aerie::vision

@@ -1,0 +1,60 @@
+#pragma once
+/// AprilTag detection through the unmodified libapriltag (paper §4.1: "the
+/// unmodified AprilTag 2 implementation"), wrapped: an 8-bit grayscale image in,
+/// the detected tags with their corners out.
+
+#include <Eigen/Core>
+#include <array>
+#include <memory>
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "aerie/core/params.hpp"
+#include "aerie/vision/tag_family.hpp"
+
+struct apriltag_detector;
+
+namespace aerie::vision {
+
+struct DetectorParams {
+  float quad_decimate = 1.0f;  ///< >1 trades small-tag range for speed
+  float quad_sigma = 0.0f;     ///< Gaussian blur before quad detection [px]
+  bool refine_edges = true;
+  double decode_sharpening = 0.25;
+  int threads = 1;
+  int max_hamming = 1;                ///< reject decodes with more corrected bits
+  double min_decision_margin = 20.0;  ///< reject weak decodes
+
+  [[nodiscard]] static DetectorParams read(const params::Reader& r);
+};
+
+struct TagDetection {
+  int id = 0;
+  /// Corners in pixels, libapriltag's order: counter-clockwise around the tag
+  /// starting at the bottom-left of the printed bitmap.
+  std::array<Eigen::Vector2d, 4> corners;
+  Eigen::Vector2d center = Eigen::Vector2d::Zero();
+  int hamming = 0;
+  double decision_margin = 0.0;
+};
+
+class TagDetector {
+ public:
+  TagDetector(std::shared_ptr<TagFamily> family, const DetectorParams& params);
+  ~TagDetector();
+  TagDetector(const TagDetector&) = delete;
+  TagDetector& operator=(const TagDetector&) = delete;
+
+  /// Detects tags in an 8-bit single-channel image (continuous or not).
+  [[nodiscard]] std::vector<TagDetection> detect(const cv::Mat& gray) const;
+
+  [[nodiscard]] const TagFamily& family() const { return *family_; }
+  [[nodiscard]] const DetectorParams& params() const { return params_; }
+
+ private:
+  std::shared_ptr<TagFamily> family_;
+  DetectorParams params_;
+  apriltag_detector* detector_;
+};
+
+}  // namespace aerie::vision

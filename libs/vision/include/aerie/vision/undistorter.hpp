@@ -1,0 +1,31 @@
+#pragma once
+/// The radial undistorter of the paper's pipeline (§4.1, block diagram): the
+/// distorted image -> the image a pinhole camera with calibration matrix K
+/// would see, through one precomputed OpenCV `remap`.
+
+#include <opencv2/core.hpp>
+
+#include "aerie/vision/camera_model.hpp"
+
+namespace aerie::vision {
+
+class Undistorter {
+ public:
+  /// Maps `raw` images to `target` (a distortion-free pinhole).
+  Undistorter(const CameraModel& raw, const CameraModel& target);
+
+  void undistort(const cv::Mat& raw, cv::Mat& pinhole) const;
+
+  [[nodiscard]] const CameraModel& target() const { return target_; }
+  /// The raw pixel each target pixel samples (for tests).
+  [[nodiscard]] cv::Point2f source_of(int u, int v) const {
+    return {map_x_.at<float>(v, u), map_y_.at<float>(v, u)};
+  }
+
+ private:
+  CameraModel raw_, target_;
+  cv::Mat map_x_, map_y_;           // float maps (exact, for inspection)
+  cv::Mat map_fixed_, map_interp_;  // fixed-point maps (fast remap)
+};
+
+}  // namespace aerie::vision

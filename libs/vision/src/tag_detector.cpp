@@ -1,0 +1,66 @@
+#include "aerie/vision/tag_detector.hpp"
+
+#include <cassert>
+
+extern "C" {
+#include <apriltag/apriltag.h>
+}
+
+namespace aerie::vision {
+
+using params::Bounds;
+
+DetectorParams DetectorParams::read(const params::Reader& r) {
+  DetectorParams p;
+  p.quad_decimate = static_cast<float>(r.number("quad_decimate", Bounds::closed(1, 8)));
+  p.quad_sigma = static_cast<float>(r.number("quad_sigma", Bounds::closed(0, 5)));
+  p.refine_edges = r.boolean("refine_edges");
+  p.decode_sharpening = r.number("decode_sharpening", Bounds::closed(0, 2));
+  p.threads = static_cast<int>(r.integer("threads", Bounds::closed(1, 64)));
+  p.max_hamming = static_cast<int>(r.integer("max_hamming", Bounds::closed(0, 3)));
+  p.min_decision_margin = r.number("min_decision_margin", Bounds::non_negative());
+  r.finish();
+  return p;
+}
+
+TagDetector::TagDetector(std::shared_ptr<TagFamily> family, const DetectorParams& params)
+    : family_(std::move(family)), params_(params), detector_(apriltag_detector_create()) {
+  apriltag_detector_add_family_bits(detector_, family_->raw(), params.max_hamming);
+  detector_->quad_decimate = params.quad_decimate;
+  detector_->quad_sigma = params.quad_sigma;
+  detector_->refine_edges = params.refine_edges;
+  detector_->decode_sharpening = params.decode_sharpening;
+  detector_->nthreads = params.threads;
+  detector_->debug = false;
+}
+
+TagDetector::~TagDetector() {
+  apriltag_detector_destroy(detector_);
+}
+
+std::vector<TagDetection> TagDetector::detect(const cv::Mat& gray) const {
+  assert(gray.type() == CV_8UC1);
+  image_u8_t im{gray.cols, gray.rows, static_cast<int32_t>(gray.step[0]),
+                const_cast<uint8_t*>(gray.ptr<uint8_t>(0))};
+  zarray_t* found = apriltag_detector_detect(detector_, &im);
+  std::vector<TagDetection> out;
+  out.reserve(static_cast<size_t>(zarray_size(found)));
+  for (int i = 0; i < zarray_size(found); ++i) {
+    apriltag_detection_t* det = nullptr;
+    zarray_get(found, i, &det);
+    if (det->hamming > params_.max_hamming || det->decision_margin < params_.min_decision_margin) {
+      continue;
+    }
+    TagDetection d;
+    d.id = det->id;
+    d.hamming = det->hamming;
+    d.decision_margin = det->decision_margin;
+    d.center = Eigen::Vector2d(det->c[0], det->c[1]);
+    for (int k = 0; k < 4; ++k) d.corners[k] = Eigen::Vector2d(det->p[k][0], det->p[k][1]);
+    out.push_back(d);
+  }
+  apriltag_detections_destroy(found);
+  return out;
+}
+
+}  // namespace aerie::vision

@@ -1,0 +1,27 @@
+#include "aerie/vision/undistorter.hpp"
+
+#include <opencv2/imgproc.hpp>
+
+namespace aerie::vision {
+
+Undistorter::Undistorter(const CameraModel& raw, const CameraModel& target)
+    : raw_(raw), target_(target) {
+  map_x_.create(target.height(), target.width(), CV_32FC1);
+  map_y_.create(target.height(), target.width(), CV_32FC1);
+  for (int v = 0; v < target.height(); ++v) {
+    for (int u = 0; u < target.width(); ++u) {
+      const Eigen::Vector2d x((u - target.pu()) / target.fu(), (v - target.pv()) / target.fv());
+      const auto px = raw.project(Eigen::Vector3d(x.x(), x.y(), 1.0));
+      map_x_.at<float>(v, u) = px ? static_cast<float>(px->x()) : -1.0f;
+      map_y_.at<float>(v, u) = px ? static_cast<float>(px->y()) : -1.0f;
+    }
+  }
+  cv::convertMaps(map_x_, map_y_, map_fixed_, map_interp_, CV_16SC2);
+}
+
+void Undistorter::undistort(const cv::Mat& raw, cv::Mat& pinhole) const {
+  cv::remap(raw, pinhole, map_fixed_, map_interp_, cv::INTER_LINEAR, cv::BORDER_CONSTANT,
+            cv::Scalar(0));
+}
+
+}  // namespace aerie::vision
