@@ -1,9 +1,13 @@
 # Integration tests: the `aerie` program end to end, and closed-loop SITL flights.
 aerie_add_test(cli_test LABELS cli
-  SOURCES cli/mission_cli_test.cpp cli/fly_cli_test.cpp
+  SOURCES cli/mission_cli_test.cpp cli/fly_cli_test.cpp cli/vision_cli_test.cpp
   DEPS nlohmann_json::nlohmann_json)
 add_dependencies(cli_test aerie)
 
 aerie_add_test(control_sitl_test LABELS control sitl
   SOURCES sitl/control_sitl_test.cpp
+  DEPS aerie::runtime)
+
+aerie_add_test(vision_sitl_test LABELS vision sitl
+  SOURCES sitl/vision_sitl_test.cpp
   DEPS aerie::runtime)

@@ -7,12 +7,14 @@
 #include "cli_support.hpp"
 #include "fly_command.hpp"
 #include "mission_commands.hpp"
+#include "vision_commands.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"aerie: long-duration autonomous rotorcraft stack and SITL simulator"};
   app.require_subcommand(1);
   aerie::cli::add_mission_commands(app);
   aerie::cli::add_fly_command(app);
+  aerie::cli::add_vision_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

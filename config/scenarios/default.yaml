@@ -4,6 +4,7 @@ name: default
 seed: 1
 vehicle: ../vehicles/pelican.yaml
 mission: ../missions/field-survey.yaml
+bundle: ../bundles/flight.yaml
 origin: {lat_deg: 34.2013, lon_deg: -118.1714, alt_m: 350.0}   # Pasadena, CA
 magnetic_field: {declination_deg: 11.6, inclination_deg: 59.0, strength_ut: 47.0}
 pad: {x: 0.0, y: 0.0, yaw_deg: 0.0, size_m: 0.9, dust_probability: 0.0}
@@ -17,4 +18,5 @@ imu: {noise_scale: 1.0}
 gps: {noise_scale: 1.0}
 baro: {noise_scale: 1.0}
 mag: {noise_scale: 1.0}
+camera: {illumination: 1.0, illumination_walk: 0.0}
 faults: []

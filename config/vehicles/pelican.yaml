@@ -161,3 +161,21 @@ control:
     descent_speed_mps: 2.0             # paper §6: -2 m/s open loop
     drop_fraction: 0.25
     touchdown_specific_force_mps2: 15.0
+
+# ---------------------------------------------------------------------------
+# Navigation camera: the lens/extrinsics file (Kalibr format, relative to this
+# file) and the image sensor the simulator renders with. mvBlueFOX-MLC200wG:
+# Aptina MT9V034, 752 x 480 global shutter, 6 um pixels, ~55 dB linear dynamic
+# range (full well ~10 ke-, read noise ~18 e-).
+camera:
+  file: ../cameras/downward.yaml
+  sensor:
+    full_well_e: 10000
+    read_noise_e: 18
+    max_gain: 4.0
+    exposure_min_ms: 0.02
+    exposure_max_ms: 8.0
+    target_mean_dn: 110
+    auto_exposure_rate: 0.5
+    lens_blur_px: 0.6
+    daylight_e_per_s: 2.0e7

@@ -4,7 +4,8 @@ aerie_add_library(runtime
     src/flight_stack.cpp
     src/scripted_flight.cpp
     src/fly.cpp
-  DEPS aerie::control aerie::guidance aerie::sim aerie::core)
+    src/bundle_study.cpp
+  DEPS aerie::control aerie::guidance aerie::sim aerie::vision aerie::core)
 
 if(AERIE_BUILD_TESTS)
   aerie_add_test(runtime_test LABELS runtime

@@ -8,7 +8,8 @@ aerie_add_library(sim
     src/faults.cpp
     src/scenario.cpp
     src/simulator.cpp
-  DEPS aerie::msgs aerie::geometry aerie::core ${GeographicLib_LIBRARIES})
+    src/camera_renderer.cpp
+  DEPS aerie::msgs aerie::vision aerie::geometry aerie::core ${GeographicLib_LIBRARIES})
 target_include_directories(aerie_sim SYSTEM PUBLIC ${GeographicLib_INCLUDE_DIRS})
 
 if(AERIE_BUILD_TESTS)

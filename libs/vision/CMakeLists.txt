@@ -11,6 +11,7 @@ aerie_add_library(vision
     src/pad_filter.cpp
     src/bundle_calibration.cpp
     src/landing_vision.cpp
+    src/pad_drawing.cpp
   DEPS aerie::geometry aerie::core opencv_core opencv_imgproc opencv_calib3d apriltag::apriltag
        apriltag-utils)
 target_include_directories(aerie_vision SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})

@@ -1,18 +1,27 @@
 #include "aerie/runtime/vehicle_config.hpp"
 
+#include <filesystem>
+
 #include "aerie/core/params.hpp"
 #include "aerie/geometry/rotation.hpp"
 
 namespace aerie::runtime {
 
 Result<VehicleConfig> load_vehicle_config(const std::string& path) {
-  return params::load<VehicleConfig>(path, [](params::Reader& r) {
+  const std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  return params::load<VehicleConfig>(path, [&](params::Reader& r) {
     VehicleConfig v;
     v.name = r.text("name");
     v.limits = guidance::VehicleLimits::read(r.section("limits"));
     v.planner = guidance::PlannerParams::read(r.section("guidance"), v.limits);
     v.sim = sim::SimVehicle::read(r);
     v.control = control::ControlParams::read(r, geometry::kGravity);
+    const std::string cam_path = std::filesystem::path(v.sim.camera_file).is_absolute()
+                                     ? v.sim.camera_file
+                                     : (dir / v.sim.camera_file).lexically_normal().string();
+    auto cam = vision::load_camera_file(cam_path);
+    if (!cam) r.section("camera").fail("file", cam.error().message);
+    v.camera = *cam;
     r.finish();
     return v;
   });

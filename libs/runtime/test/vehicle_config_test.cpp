@@ -42,8 +42,14 @@ TEST(VehicleConfig, BadVehicleFilesNameFileLineAndKey) {
 
   // An unknown top-level key in an otherwise complete vehicle file.
   std::ifstream in(std::string(AERIE_SOURCE_DIR) + "/config/vehicles/pelican.yaml");
-  std::stringstream full;
-  full << in.rdbuf();
+  std::stringstream full_in;
+  full_in << in.rdbuf();
+  // The copy lives elsewhere: point its camera file at the real one.
+  std::string text = full_in.str();
+  const std::string rel = "file: ../cameras/downward.yaml";
+  text.replace(text.find(rel), rel.size(),
+               "file: " + std::string(AERIE_SOURCE_DIR) + "/config/cameras/downward.yaml");
+  std::stringstream full(text);
   const std::string p3 = write_temp("aerie_v3.yaml", full.str() + "propellers: 4\n");
   auto v3 = aerie::runtime::load_vehicle_config(p3);
   ASSERT_FALSE(v3.ok());

@@ -91,6 +91,12 @@ Scenario read_scenario(const params::Reader& r, const std::string& base_dir) {
   sc.baro_noise_scale = noise_scale(r, "baro");
   sc.mag_noise_scale = noise_scale(r, "mag");
   for (const auto& f : r.optional_list("faults")) sc.faults.push_back(read_fault(f));
+  sc.bundle_path = resolve(r, "bundle", base_dir);
+  if (auto cam = r.optional_section("camera")) {
+    sc.illumination = cam->number("illumination", Bounds::open_closed(0, 10));
+    sc.illumination_walk = cam->number_or("illumination_walk", 0.0, Bounds::closed(0, 1));
+    cam->finish();
+  }
   r.finish();
   sc.effective_yaml = r.dump();
   return sc;

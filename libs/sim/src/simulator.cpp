@@ -47,6 +47,10 @@ SimVehicle SimVehicle::read(const params::Reader& root) {
   v.avionics_power_w = av.number("power_w", Bounds::non_negative());
   av.finish();
   v.sensors = SensorSuiteParams::read(root.section("sensors"));
+  const params::Reader cam = root.section("camera");
+  v.camera_file = cam.text("file");
+  v.camera_sensor = CameraSensorParams::read(cam.section("sensor"));
+  cam.finish();
   return v;
 }
 

@@ -63,24 +63,25 @@ TEST(Scenario, BadOverridesAreCheckedAsStrictlyAsTheFile) {
 
 TEST(Scenario, BadFilesNameFileLineAndKey) {
   const std::string head =
-      "name: t\nseed: 1\nvehicle: v.yaml\nmission: m.yaml\npad: {x: 0, y: 0, yaw_deg: 0}\n"
+      "name: t\nseed: 1\nvehicle: v.yaml\nmission: m.yaml\nbundle: b.yaml\npad: {x: 0, y: 0, "
+      "yaw_deg: 0}\n"
       "wind: {mean_kmh: 0, turbulence: 0}\n";
   const std::string a = write_temp("aerie_s1.yaml", head + "duration: 4 hours\n");
-  EXPECT_EQ(error_of(a), a + ":7: duration: '4 hours' is not a duration (expected e.g. 90s, "
+  EXPECT_EQ(error_of(a), a + ":8: duration: '4 hours' is not a duration (expected e.g. 90s, "
                              "15m, 4h or 250ms)");
   const std::string b = write_temp("aerie_s2.yaml", head + "faults:\n  - {type: gps_outage}\n");
-  EXPECT_EQ(error_of(b), b + ":8: missing required key 'faults[0].at_s' in 'faults[0]'");
+  EXPECT_EQ(error_of(b), b + ":9: missing required key 'faults[0].at_s' in 'faults[0]'");
   const std::string c = write_temp(
       "aerie_s3.yaml",
       head + "faults:\n  - {type: motor_degradation, at_s: 1, motor: 4, efficiency: 0.5}\n");
-  EXPECT_EQ(error_of(c), c + ":8: faults[0].motor: expected an integer in [0, 3], got '4'");
+  EXPECT_EQ(error_of(c), c + ":9: faults[0].motor: expected an integer in [0, 3], got '4'");
   const std::string e = write_temp("aerie_s4.yaml", head + "pad_x: 3\n");
-  EXPECT_NE(error_of(e).find(e + ":7: pad_x: unknown key"), std::string::npos);
+  EXPECT_NE(error_of(e).find(e + ":8: pad_x: unknown key"), std::string::npos);
   const std::string f = write_temp("aerie_s5.yaml", "name: t\nseed: 1\n");
   EXPECT_EQ(error_of(f), f + ":1: missing required key 'vehicle' in the top level");
   const std::string g =
       write_temp("aerie_s6.yaml", head + "faults:\n  - {type: meteor, at_s: 1}\n");
-  EXPECT_NE(error_of(g).find(g + ":8: faults[0].type: expected one of gps_outage"),
+  EXPECT_NE(error_of(g).find(g + ":9: faults[0].type: expected one of gps_outage"),
             std::string::npos);
 }
 

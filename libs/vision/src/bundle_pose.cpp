@@ -6,6 +6,8 @@
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/eigen.hpp>
 
+#include "aerie/geometry/rotation.hpp"
+
 namespace aerie::vision {
 
 using Eigen::Vector3d;
@@ -54,33 +56,96 @@ bool coplanar(const std::vector<cv::Point3d>& pts) {
   return true;
 }
 
-// Chooses among PnP candidates with the attitude prior; returns false if none.
+// Chooses among the PnP candidates: a candidate that reprojects clearly
+// better (by kClearWin in squared error) wins; between candidates that
+// reproject alike -- the planar ambiguity of small or distant tags -- the one
+// whose pad normal is closest to the attitude prior wins. Candidates outside
+// the prior cone or behind the camera are never taken. False if none is left.
+constexpr double kClearWin = 4.0;
+
 bool solve(const Correspondences& c, const cv::Mat& K, const Vector3d& up_C, double cone,
            cv::Mat& rvec, cv::Mat& tvec) {
   std::vector<cv::Mat> rvecs, tvecs;
   const int method = coplanar(c.object) ? cv::SOLVEPNP_IPPE : cv::SOLVEPNP_SQPNP;
   const int n = cv::solvePnPGeneric(c.object, c.image, K, cv::noArray(), rvecs, tvecs, false,
                                     static_cast<cv::SolvePnPMethod>(method));
-  double best = std::numeric_limits<double>::infinity();
-  bool found = false;
+  struct Candidate {
+    int index;
+    double error;  // sum of squared reprojection errors
+    double angle;  // between the pad normal and the prior
+  };
+  std::vector<Candidate> cands;
   for (int i = 0; i < n; ++i) {
     const geometry::Pose T = to_pose(rvecs[i], tvecs[i]);
     if (T.p.z() <= 0.0) continue;  // the pad is in front of the camera
     const Vector3d normal_C = T.q * Vector3d::UnitZ();
-    if (std::acos(std::clamp(normal_C.dot(up_C), -1.0, 1.0)) > cone) continue;
-    const auto r = residuals_sq(c, K, rvecs[i], tvecs[i]);
+    const double angle = std::acos(std::clamp(normal_C.dot(up_C), -1.0, 1.0));
+    if (angle > cone) continue;
     double sum = 0.0;
-    for (double v : r) sum += v;
-    if (sum < best) {
-      best = sum;
-      rvec = rvecs[i].clone();
-      tvec = tvecs[i].clone();
-      found = true;
-    }
+    for (double v : residuals_sq(c, K, rvecs[i], tvecs[i])) sum += v;
+    cands.push_back({i, sum, angle});
   }
-  if (!found) return false;
+  if (cands.empty()) return false;
+  std::sort(cands.begin(), cands.end(),
+            [](const auto& a, const auto& b) { return a.error < b.error; });
+  Candidate pick = cands.front();
+  const double floor_sq = 1e-6 * static_cast<double>(c.image.size());
+  for (size_t k = 1; k < cands.size(); ++k) {
+    const bool alike = cands[k].error < kClearWin * pick.error + floor_sq;
+    if (alike && cands[k].angle < pick.angle) pick = cands[k];
+  }
+  rvec = rvecs[pick.index].clone();
+  tvec = tvecs[pick.index].clone();
   cv::solvePnPRefineLM(c.object, c.image, K, cv::noArray(), rvec, tvec);
   return true;
+}
+
+// Gauss-Newton over (rotation perturbation on the left in C, translation)
+// minimising reprojection errors / pixel_sigma plus, with a prior, the
+// misalignment of the pad normal with up_C / prior_sigma. Returns the
+// Jacobian of the last iteration's whitened residuals (for the covariance).
+Eigen::MatrixXd refine_with_prior(const Correspondences& c, const CameraModel& pinhole,
+                                  const Vector3d& up_C, const BundlePoseParams& p,
+                                  geometry::Pose& T) {
+  const size_t n = c.object.size();
+  const bool prior = p.level_prior_sigma_rad > 0.0;
+  const int m = static_cast<int>(2 * n) + (prior ? 2 : 0);
+  // Two directions orthogonal to up_C measure the normal's misalignment.
+  Vector3d a = up_C.unitOrthogonal();
+  Vector3d b = up_C.cross(a);
+  auto residuals = [&](const geometry::Pose& X) {
+    Eigen::VectorXd r(m);
+    for (size_t i = 0; i < n; ++i) {
+      const Vector3d pc = X * Vector3d(c.object[i].x, c.object[i].y, c.object[i].z);
+      const double u = pinhole.fu() * pc.x() / pc.z() + pinhole.pu();
+      const double v = pinhole.fv() * pc.y() / pc.z() + pinhole.pv();
+      r[2 * i] = (u - c.image[i].x) / p.pixel_sigma_px;
+      r[2 * i + 1] = (v - c.image[i].y) / p.pixel_sigma_px;
+    }
+    if (prior) {
+      const Vector3d normal = X.q * Vector3d::UnitZ();
+      r[2 * n] = normal.dot(a) / p.level_prior_sigma_rad;
+      r[2 * n + 1] = normal.dot(b) / p.level_prior_sigma_rad;
+    }
+    return r;
+  };
+  auto perturb = [](const geometry::Pose& X, const Eigen::Matrix<double, 6, 1>& d) {
+    return geometry::Pose{(geometry::quat_exp(d.head<3>()) * X.q).normalized(), X.p + d.tail<3>()};
+  };
+  Eigen::MatrixXd J(m, 6);
+  for (int it = 0; it < 8; ++it) {
+    const Eigen::VectorXd r0 = residuals(T);
+    for (int k = 0; k < 6; ++k) {
+      Eigen::Matrix<double, 6, 1> d = Eigen::Matrix<double, 6, 1>::Zero();
+      const double h = k < 3 ? 1e-7 : 1e-7 * std::max(1.0, T.p.norm());
+      d[k] = h;
+      J.col(k) = (residuals(perturb(T, d)) - r0) / h;
+    }
+    const Eigen::Matrix<double, 6, 1> step = -(J.transpose() * J).ldlt().solve(J.transpose() * r0);
+    T = perturb(T, step);
+    if (step.norm() < 1e-10) break;
+  }
+  return J;
 }
 
 Correspondences gather(const TagBundle& bundle, const std::vector<TagDetection>& detections,
@@ -132,21 +197,27 @@ std::optional<BundlePose> estimate_bundle_pose(const TagBundle& bundle,
     out.T_CP = to_pose(rvec, tvec);
     out.ids = c.ids;
     out.rejected = rejected;
+    BundlePoseParams refine = params;
+    if (!up_C) refine.level_prior_sigma_rad = 0.0;  // no attitude: no level prior
+    const Eigen::MatrixXd J = refine_with_prior(c, pinhole, up, refine, out.T_CP);
+    // Reprojection residuals at the final pose.
     double sum = 0.0;
-    for (double v : r2) sum += v;
-    const double n_res = 2.0 * static_cast<double>(r2.size());
-    out.reprojection_rms_px = std::sqrt(sum / static_cast<double>(r2.size()));
-    // Covariance from the reprojection Jacobian (columns: rvec, tvec, ...).
-    std::vector<cv::Point2d> proj;
-    cv::Mat J;
-    cv::projectPoints(c.object, rvec, tvec, K, cv::noArray(), proj, J);
-    Eigen::MatrixXd j;
-    cv::cv2eigen(J.colRange(0, 6), j);
+    for (size_t i = 0; i < c.object.size(); ++i) {
+      const Vector3d pc = out.T_CP * Vector3d(c.object[i].x, c.object[i].y, c.object[i].z);
+      const double du = pinhole.fu() * pc.x() / pc.z() + pinhole.pu() - c.image[i].x;
+      const double dv = pinhole.fv() * pc.y() / pc.z() + pinhole.pv() - c.image[i].y;
+      sum += du * du + dv * dv;
+    }
+    const double n_res = 2.0 * static_cast<double>(c.object.size());
+    out.reprojection_rms_px = std::sqrt(sum / static_cast<double>(c.object.size()));
     const double dof = std::max(1.0, n_res - 6.0);
-    const double sigma2 = std::max(sum / dof, params.min_sigma_px * params.min_sigma_px);
-    const Eigen::Matrix<double, 6, 6> cov_rt = sigma2 * (j.transpose() * j).inverse();
-    // Reorder to translation first.
-    Eigen::Matrix<double, 6, 6> P = Eigen::Matrix<double, 6, 6>::Zero();
+    const double sigma = std::max(std::sqrt(sum / dof), params.min_sigma_px);
+    // J is whitened with the assumed pixel sigma; rescale to the observed one.
+    const Eigen::Matrix<double, 6, 6> info = J.transpose() * J;
+    const Eigen::Matrix<double, 6, 6> cov_rt =
+        info.inverse() * (sigma * sigma) / (params.pixel_sigma_px * params.pixel_sigma_px);
+    // Reorder (rotation, translation) to translation first.
+    Eigen::Matrix<double, 6, 6> P;
     P.topLeftCorner<3, 3>() = cov_rt.bottomRightCorner<3, 3>();
     P.bottomRightCorner<3, 3>() = cov_rt.topLeftCorner<3, 3>();
     P.topRightCorner<3, 3>() = cov_rt.bottomLeftCorner<3, 3>();

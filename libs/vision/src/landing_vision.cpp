@@ -22,7 +22,7 @@ FrameResult LandingVision::process(const cv::Mat& raw, Timestamp t,
                                    const std::optional<geometry::Pose>& T_WB) {
   FrameResult r;
   undistorter_.undistort(raw, pinhole_image_);
-  r.detections = detector_.detect(pinhole_image_);
+  r.detections = undistorter_.inside(detector_.detect(pinhole_image_));
   std::optional<Eigen::Vector3d> up_C;
   if (T_WB) {
     // The world's up seen from the camera: the prior of the planar ambiguity.

@@ -55,8 +55,14 @@ std::vector<TagDetection> TagDetector::detect(const cv::Mat& gray) const {
     d.id = det->id;
     d.hamming = det->hamming;
     d.decision_margin = det->decision_margin;
-    d.center = Eigen::Vector2d(det->c[0], det->c[1]);
-    for (int k = 0; k < 4; ++k) d.corners[k] = Eigen::Vector2d(det->p[k][0], det->p[k][1]);
+    // libapriltag's pixel coordinates put pixel centres at half-integers;
+    // aerie (and OpenCV) put them at integers. Measured on rendered frames
+    // with known corners (quad_decimate 1, refine_edges on, 800 corners): the
+    // library's corners sit +0.499 px off in both axes, so the half pixel is
+    // removed here. (Without refine_edges the offset measures +0.456 px.)
+    const Eigen::Vector2d shift(kLibraryPixelOffset, kLibraryPixelOffset);
+    d.center = Eigen::Vector2d(det->c[0], det->c[1]) - shift;
+    for (int k = 0; k < 4; ++k) d.corners[k] = Eigen::Vector2d(det->p[k][0], det->p[k][1]) - shift;
     out.push_back(d);
   }
   apriltag_detections_destroy(found);

@@ -1,5 +1,6 @@
 #include "aerie/vision/undistorter.hpp"
 
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 
 namespace aerie::vision {
@@ -17,6 +18,25 @@ Undistorter::Undistorter(const CameraModel& raw, const CameraModel& target)
     }
   }
   cv::convertMaps(map_x_, map_y_, map_fixed_, map_interp_, CV_16SC2);
+}
+
+bool Undistorter::sees_raw(const Eigen::Vector2d& px, double margin_px) const {
+  const int u = static_cast<int>(std::lround(px.x())), v = static_cast<int>(std::lround(px.y()));
+  if (u < 0 || v < 0 || u >= target_.width() || v >= target_.height()) return false;
+  const float x = map_x_.at<float>(v, u), y = map_y_.at<float>(v, u);
+  return x >= margin_px && y >= margin_px && x <= raw_.width() - 1 - margin_px &&
+         y <= raw_.height() - 1 - margin_px;
+}
+
+std::vector<TagDetection> Undistorter::inside(std::vector<TagDetection> detections,
+                                              double margin_px) const {
+  std::erase_if(detections, [&](const TagDetection& d) {
+    for (const auto& c : d.corners) {
+      if (!sees_raw(c, margin_px)) return true;
+    }
+    return false;
+  });
+  return detections;
 }
 
 void Undistorter::undistort(const cv::Mat& raw, cv::Mat& pinhole) const {

@@ -71,7 +71,10 @@ TEST(RealPhotos, EveryAnnotatedTagFoundWithCornersWithinOnePixel) {
       for (const auto& d : found) {
         if (d.id != a.id) continue;
         double err = 0.0;
-        for (int k = 0; k < 4; ++k) err = std::max(err, (d.corners[k] - a.corners[k]).norm());
+        // The annotations are in libapriltag's pixel convention.
+        const Eigen::Vector2d shift(v::kLibraryPixelOffset, v::kLibraryPixelOffset);
+        for (int k = 0; k < 4; ++k)
+          err = std::max(err, (d.corners[k] + shift - a.corners[k]).norm());
         best = std::min(best, err);
       }
       EXPECT_LT(best, 1.0) << entry.path().filename() << " tag at " << a.corners[0].transpose();

@@ -9,6 +9,7 @@
 #include "aerie/core/result.hpp"
 #include "aerie/guidance/limits.hpp"
 #include "aerie/sim/simulator.hpp"
+#include "aerie/vision/camera_file.hpp"
 
 namespace aerie::runtime {
 
@@ -17,7 +18,8 @@ struct VehicleConfig {
   guidance::VehicleLimits limits;
   guidance::PlannerParams planner;
   control::ControlParams control;
-  sim::SimVehicle sim;  ///< the physical model the simulator flies
+  sim::SimVehicle sim;          ///< the physical model the simulator flies
+  vision::CameraConfig camera;  ///< the navigation camera (`camera.file`)
 };
 
 [[nodiscard]] Result<VehicleConfig> load_vehicle_config(const std::string& path);

@@ -60,6 +60,9 @@ struct Scenario {
   double baro_noise_scale = 1.0;
   double mag_noise_scale = 1.0;
   std::vector<Fault> faults;
+  std::string bundle_path;         ///< the landing station's tag bundle
+  double illumination = 1.0;       ///< daylight scale (1 = full sun)
+  double illumination_walk = 0.0;  ///< log-illumination random walk [1/sqrt(s)] (clouds)
   /// The scenario as YAML after overrides (the effective configuration).
   std::string effective_yaml;
 };

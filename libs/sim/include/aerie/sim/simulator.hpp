@@ -20,6 +20,7 @@
 #include "aerie/msgs/motor_command.hpp"
 #include "aerie/msgs/sensors.hpp"
 #include "aerie/sim/battery.hpp"
+#include "aerie/sim/camera_renderer.hpp"
 #include "aerie/sim/dynamics.hpp"
 #include "aerie/sim/faults.hpp"
 #include "aerie/sim/outbox.hpp"
@@ -36,8 +37,10 @@ struct SimVehicle {
   ChargerParams charger;
   double avionics_power_w = 15.0;
   SensorSuiteParams sensors;
+  CameraSensorParams camera_sensor;
+  std::string camera_file;  ///< as written in the vehicle file (resolved by the caller)
   /// Reads `airframe`, `rotors`, `aero`, `contact`, `battery`, `charger`,
-  /// `avionics` and `sensors` (the caller finishes the root).
+  /// `avionics`, `sensors` and `camera` (the caller finishes the root).
   [[nodiscard]] static SimVehicle read(const params::Reader& root);
 };
 

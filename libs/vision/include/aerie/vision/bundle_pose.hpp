@@ -12,8 +12,11 @@
 ///  3. Outlier tags -- a tag whose corners reproject worse than `outlier_px`
 ///     (RMS) under the joint pose -- are dropped one at a time, worst first,
 ///     and the pose is solved again.
-///  4. Covariance: sigma^2 (J^T J)^-1 with J the reprojection Jacobian and
-///     sigma^2 the residual variance (floored at `min_sigma_px`).
+///  4. With an attitude prior: Gauss-Newton over all corners plus the
+///     level-pad prior (see `level_prior_sigma_rad`).
+///  5. Covariance: sigma^2 (J^T J)^-1 with J the (weighted) Jacobian of the
+///     residuals and sigma^2 the reprojection residual variance (floored at
+///     `min_sigma_px`).
 
 #include <Eigen/Core>
 #include <optional>
@@ -30,6 +33,14 @@ struct BundlePoseParams {
   double outlier_px = 3.0;
   double prior_cone_rad = 1.0;  ///< max angle between the pad normal and the prior
   double min_sigma_px = 0.2;
+  /// When a prior up direction is given, the pad is known to be level: its
+  /// normal is pulled towards the prior with this 1-sigma [rad] (the vehicle's
+  /// attitude uncertainty). The tilt of a small, distant planar target is all
+  /// but unobservable from its corners (its foreshortening drowns in pixel
+  /// noise), and an unconstrained tilt error becomes a lateral error of
+  /// distance x angle; the prior removes it. Zero disables the prior.
+  double level_prior_sigma_rad = 0.02;
+  double pixel_sigma_px = 0.5;  ///< corner noise assumed when weighting the prior
 };
 
 struct BundlePose {

@@ -28,10 +28,15 @@ struct DetectorParams {
   [[nodiscard]] static DetectorParams read(const params::Reader& r);
 };
 
+/// libapriltag reports pixel coordinates with pixel centres at half-integers;
+/// `TagDetection` uses integer pixel centres (OpenCV's convention).
+inline constexpr double kLibraryPixelOffset = 0.5;
+
 struct TagDetection {
   int id = 0;
-  /// Corners in pixels, libapriltag's order: counter-clockwise around the tag
-  /// starting at the bottom-left of the printed bitmap.
+  /// Corners in pixels (integer pixel centres), libapriltag's order:
+  /// counter-clockwise around the tag starting at the bottom-left of the
+  /// printed bitmap.
   std::array<Eigen::Vector2d, 4> corners;
   Eigen::Vector2d center = Eigen::Vector2d::Zero();
   int hamming = 0;

@@ -6,6 +6,7 @@
 #include <opencv2/core.hpp>
 
 #include "aerie/vision/camera_model.hpp"
+#include "aerie/vision/tag_detector.hpp"
 
 namespace aerie::vision {
 
@@ -17,6 +18,13 @@ class Undistorter {
   void undistort(const cv::Mat& raw, cv::Mat& pinhole) const;
 
   [[nodiscard]] const CameraModel& target() const { return target_; }
+  /// True when a target pixel samples the raw image at least `margin_px`
+  /// inside its border (near the border the undistorted image is filled in).
+  [[nodiscard]] bool sees_raw(const Eigen::Vector2d& px, double margin_px) const;
+  /// The detections whose every corner passes `sees_raw` (a tag cut by the
+  /// raw image's edge has wrong corners).
+  [[nodiscard]] std::vector<TagDetection> inside(std::vector<TagDetection> detections,
+                                                 double margin_px = 3.0) const;
   /// The raw pixel each target pixel samples (for tests).
   [[nodiscard]] cv::Point2f source_of(int u, int v) const {
     return {map_x_.at<float>(v, u), map_y_.at<float>(v, u)};

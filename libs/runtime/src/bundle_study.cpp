@@ -1,0 +1,123 @@
+#include "aerie/runtime/bundle_study.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+
+#include "aerie/geometry/rotation.hpp"
+#include "aerie/sim/camera_renderer.hpp"
+#include "aerie/vision/bundle_pose.hpp"
+#include "aerie/vision/tag_detector.hpp"
+#include "aerie/vision/undistorter.hpp"
+
+namespace aerie::runtime {
+
+std::vector<StudyRow> run_bundle_study(const VehicleConfig& vehicle, const sim::Scenario& scenario,
+                                       const vision::TagBundle& bundle, double from, double step,
+                                       double to, int samples) {
+  auto family = vision::TagFamily::create(bundle.family).value();
+  sim::PadParams pad;  // the pad at the world origin
+  const sim::GroundScene scene(bundle, *family, pad, scenario.seed);
+  const vision::CameraModel& model = vehicle.camera.model;
+  const vision::Undistorter undistorter(model, model.rectified());
+  const vision::TagDetector detector(family, vision::DetectorParams{});
+  std::vector<StudyRow> rows;
+  for (double h = from; h <= to + 1e-9; h += step) {
+    sim::CameraRenderer renderer(model, scene, vehicle.sim.camera_sensor,
+                                 Rng(scenario.seed).derive("study").derive(std::to_string(h)));
+    // Straight down above the landing point: R_PC is a half turn about x.
+    const geometry::Pose T_PC{geometry::quat_from_rpy(geometry::kPi, 0, 0),
+                              Eigen::Vector3d(0, 0, h)};
+    for (int i = 0; i < 5; ++i)
+      (void)renderer.render(T_PC, T_PC, scenario.illumination);  // settle exposure
+    std::vector<Eigen::Vector4d> meas;                           // x, y, z of the camera in P, yaw
+    cv::Mat pin;
+    for (int s = 0; s < samples; ++s) {
+      const cv::Mat raw = renderer.render(T_PC, T_PC, scenario.illumination);
+      undistorter.undistort(raw, pin);
+      const auto pose =
+          vision::estimate_bundle_pose(bundle, detector.detect(pin), undistorter.target());
+      if (!pose) continue;
+      const geometry::Pose est = pose->T_CP.inverse();  // camera in the pad frame
+      const Eigen::Matrix3d R = est.q.toRotationMatrix();
+      meas.emplace_back(est.p.x(), est.p.y(), est.p.z(), std::atan2(R(1, 0), R(0, 0)));
+    }
+    StudyRow row;
+    row.height_m = h;
+    row.detected_fraction = static_cast<double>(meas.size()) / samples;
+    if (meas.size() >= 2) {
+      Eigen::Vector4d mean = Eigen::Vector4d::Zero();
+      for (const auto& m : meas) mean += m;
+      mean /= static_cast<double>(meas.size());
+      Eigen::Vector4d var = Eigen::Vector4d::Zero();
+      for (const auto& m : meas) {
+        Eigen::Vector4d d = m - mean;
+        d[3] = geometry::wrap_angle(d[3]);
+        var += d.cwiseProduct(d);
+      }
+      var /= static_cast<double>(meas.size() - 1);
+      row.height_std_m = std::sqrt(var[2]);
+      row.lateral_std_m = std::sqrt(var[0] + var[1]);
+      row.yaw_std_deg = geometry::rad_to_deg(std::sqrt(var[3]));
+      row.height_bias_m = mean[2] - h;
+    }
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::string study_csv(const std::vector<StudyRow>& rows) {
+  std::ostringstream os;
+  os << "height_m,detected_fraction,height_std_m,lateral_std_m,yaw_std_deg\n";
+  for (const auto& r : rows) {
+    char line[160];
+    std::snprintf(line, sizeof line, "%.3f,%.4f,%.6f,%.6f,%.5f\n", r.height_m, r.detected_fraction,
+                  r.height_std_m, r.lateral_std_m, r.yaw_std_deg);
+    os << line;
+  }
+  return os.str();
+}
+
+cv::Mat study_plot(const std::vector<StudyRow>& rows, const std::string& title) {
+  const int W = 800, H = 500, L = 80, R = 60, T = 50, B = 60;
+  cv::Mat img(H, W, CV_8UC3, cv::Scalar(255, 255, 255));
+  if (rows.empty()) return img;
+  const double h_max = rows.back().height_m;
+  double s_max = 1e-3;
+  for (const auto& r : rows) s_max = std::max(s_max, r.height_std_m);
+  auto px = [&](double h) { return L + static_cast<int>((W - L - R) * h / h_max); };
+  auto py = [&](double v, double vmax) { return H - B - static_cast<int>((H - T - B) * v / vmax); };
+  cv::rectangle(img, cv::Point(L, T), cv::Point(W - R, H - B), cv::Scalar(0, 0, 0), 1);
+  cv::putText(img, title, cv::Point(L, 30), cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(0, 0, 0), 1,
+              cv::LINE_AA);
+  cv::putText(img, "height [m]", cv::Point(W / 2 - 40, H - 15), cv::FONT_HERSHEY_SIMPLEX, 0.5,
+              cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "height std (blue), max %.3f m", s_max);
+  cv::putText(img, buf, cv::Point(L + 5, T + 20), cv::FONT_HERSHEY_SIMPLEX, 0.45,
+              cv::Scalar(200, 0, 0), 1, cv::LINE_AA);
+  cv::putText(img, "detected fraction (red), 0..1", cv::Point(L + 5, T + 40),
+              cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 200), 1, cv::LINE_AA);
+  for (int k = 0; k <= 5; ++k) {
+    const double h = h_max * k / 5;
+    std::snprintf(buf, sizeof buf, "%.1f", h);
+    cv::putText(img, buf, cv::Point(px(h) - 10, H - B + 20), cv::FONT_HERSHEY_SIMPLEX, 0.4,
+                cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
+  }
+  for (size_t i = 1; i < rows.size(); ++i) {
+    const auto& a = rows[i - 1];
+    const auto& b = rows[i];
+    cv::line(img, cv::Point(px(a.height_m), py(a.detected_fraction, 1.0)),
+             cv::Point(px(b.height_m), py(b.detected_fraction, 1.0)), cv::Scalar(0, 0, 200), 2,
+             cv::LINE_AA);
+    if (a.detected_fraction > 0 && b.detected_fraction > 0) {
+      cv::line(img, cv::Point(px(a.height_m), py(a.height_std_m, s_max)),
+               cv::Point(px(b.height_m), py(b.height_std_m, s_max)), cv::Scalar(200, 0, 0), 2,
+               cv::LINE_AA);
+    }
+  }
+  return img;
+}
+
+}  // namespace aerie::runtime

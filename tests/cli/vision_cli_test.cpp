@@ -1,0 +1,79 @@
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "run_aerie.hpp"
+
+using aerie::testing::run_aerie;
+using aerie::testing::source_path;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path temp_dir() {
+  const fs::path d = fs::temp_directory_path() / ("aerie_vision_cli_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  return d;
+}
+
+const std::string kCam = " --camera " + source_path("config/cameras/downward.yaml");
+const std::string kBundle = " --bundle " + source_path("config/bundles/flight.yaml");
+
+TEST(VisionCli, PadRenderWritesTrueScaleSvgAndPng) {
+  const fs::path d = temp_dir();
+  auto r = run_aerie("pad render " + source_path("config/bundles/flight.yaml") + " --out " +
+                     (d / "pad.svg").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::stringstream svg;
+  svg << std::ifstream(d / "pad.svg").rdbuf();
+  EXPECT_NE(svg.str().find("mm\" height=\""), std::string::npos);  // millimetre page
+  // The 48 cm tag: 8 cells of 60 mm across its black square.
+  EXPECT_NE(svg.str().find("width=\"60\" height=\"60\""), std::string::npos);
+  r = run_aerie("pad render " + source_path("config/bundles/flight.yaml") + " --dpi 50 --out " +
+                (d / "pad.png").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_GT(fs::file_size(d / "pad.png"), 1000u);
+  r = run_aerie("pad render " + source_path("config/bundles/flight.yaml") + " --out " +
+                (d / "pad.pdf").string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("expected an output file ending in .svg or .png"), std::string::npos);
+}
+
+TEST(VisionCli, RenderThenDetectRecoversThePose) {
+  const fs::path d = temp_dir();
+  const fs::path frame = d / "frame.png";
+  auto r = run_aerie("camera render" + kCam + kBundle + " --pose 0.8 0 3 180 0 0 --out " +
+                     frame.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ofstream(d / "junk.png") << "not an image";
+  r = run_aerie("detect" + kCam + kBundle + " --json " + frame.string() + " " +
+                (d / "junk.png").string());
+  EXPECT_NE(r.exit_code, 0);  // one file was bad...
+  EXPECT_NE(r.err.find("junk.png: not a readable image"), std::string::npos) << r.err;
+  std::istringstream lines(r.out);  // ...the good one was still processed
+  std::string line;
+  ASSERT_TRUE(std::getline(lines, line));
+  const auto j = nlohmann::json::parse(line);
+  EXPECT_TRUE(j["detected"].get<bool>());
+  EXPECT_EQ(j["ids"].size(), 4u);
+  // Camera 3 m above (0.8, 0): the pad origin is 0.8 m along camera -x... and 3 m ahead.
+  EXPECT_NEAR(j["p_CP"][2].get<double>(), 3.0, 0.03);
+  EXPECT_EQ(j["covariance"].size(), 36u);
+  EXPECT_LT(j["reprojection_rms_px"].get<double>(), 1.0);
+}
+
+TEST(VisionCli, BadCameraOrPoseFailsWithOneSentence) {
+  auto r = run_aerie("camera render --camera /nonexistent/c.yaml" + kBundle +
+                     " --pose 0 0 3 180 0 0 --out /tmp/x.png");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("/nonexistent/c.yaml: cannot open the file"), std::string::npos);
+  r = run_aerie("camera render" + kCam + kBundle + " --pose 0 0 -3 180 0 0 --out /tmp/x.png");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("the camera must be above the pad"), std::string::npos) << r.err;
+}
+
+}  // namespace
