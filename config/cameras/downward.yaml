@@ -17,5 +17,5 @@ cam0:
     - [0.0, 0.0, 0.0, 1.0]
   timeshift_cam_imu: 0.0
   rostopic: /cam0/image_raw
-  rate_hz: 15.0
+  rate_hz: 7.0                    # the paper measured ~7 Hz (median 6.5 Hz)
   latency_ms: 40.0

@@ -125,6 +125,45 @@ void Simulator::command(const msgs::MotorCommand& cmd) {
   }
 }
 
+void Simulator::attach_camera(const vision::CameraConfig& camera, const vision::TagBundle& bundle) {
+  auto family = vision::TagFamily::create(bundle.family);
+  if (!family) return;  // the bundle loader already rejects unknown families
+  camera_ = camera;
+  scene_ = std::make_unique<GroundScene>(bundle, **family, scenario_.pad, scenario_.seed);
+  renderer_ = std::make_unique<CameraRenderer>(camera.model, *scene_, vehicle_.camera_sensor,
+                                               rng_.derive("camera"));
+  illumination_rng_ = rng_.derive("illumination");
+  camera_task_ = scheduler_.add("sim.camera", Duration::period_of(camera.rate_hz),
+                                [this](Timestamp t) { camera_tick(t); }, scheduler_.now());
+  scheduler_.set_enabled(*camera_task_, false);
+}
+
+void Simulator::set_camera(bool on) {
+  if (camera_task_) scheduler_.set_enabled(*camera_task_, on);
+}
+
+void Simulator::camera_tick(Timestamp t) {
+  const double period = 1.0 / camera_->rate_hz;
+  // Passing clouds: a random walk of the log illumination.
+  log_illumination_ += scenario_.illumination_walk * std::sqrt(period) * illumination_rng_.normal();
+  log_illumination_ = std::clamp(log_illumination_, -3.0, 1.0);
+  const double illumination = scenario_.illumination * std::exp(log_illumination_);
+  // Camera poses at shutter open and close, from the body's motion.
+  const double half = 0.5 * renderer_->exposure_s();
+  auto at = [&](double dt) {
+    const geometry::Pose moved{(state_.q_WB * geometry::quat_exp(state_.w_WB_B * dt)).normalized(),
+                               state_.p_WB + state_.v_WB * dt};
+    return moved * camera_->T_BC;
+  };
+  msgs::CameraFrame frame;
+  frame.t = t;
+  frame.exposure_s = renderer_->exposure_s();
+  frame.gain = renderer_->gain();
+  frame.image = renderer_->render(at(-half), at(half), illumination);
+  if (dropped(SensorId::kCamera, t)) return;
+  camera_out_.push(t + Duration::seconds(camera_->latency_s), std::move(frame));
+}
+
 void Simulator::set_navigation_sensors(bool on) {
   if (on == nav_sensors_on_) return;
   nav_sensors_on_ = on;

@@ -288,3 +288,31 @@ TEST(Simulator, DustyPadFailsContactWithItsProbability) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Simulator, CameraFramesAtItsRateAfterItsLatencyOnlyWhenOn) {
+  Scheduler sched;
+  auto sc = st::default_scenario({"faults=[{type: sensor_dropout, at_s: 3, duration_s: 1, sensor: camera}]"});
+  Simulator sim(st::default_vehicle(), sc, sched);
+  const auto cam = aerie::vision::load_camera_file(st::config("cameras/downward.yaml")).value();
+  const auto bundle = aerie::vision::load_bundle_file(st::config("bundles/flight.yaml")).value();
+  sim.attach_camera(cam, bundle);
+  sched.run_until(Timestamp::from_seconds(1.0));
+  EXPECT_TRUE(sim.take_camera(sched.now()).empty());  // off by default
+  sim.set_camera(true);
+  sched.run_until(Timestamp::from_seconds(2.0));
+  const auto frames = sim.take_camera(sched.now());
+  EXPECT_NEAR(static_cast<double>(frames.size()), cam.rate_hz, 1.0);
+  ASSERT_FALSE(frames.empty());
+  EXPECT_EQ(frames[0].image.cols, 752);
+  EXPECT_LE(frames.back().t + Duration::seconds(cam.latency_s), sched.now());
+  // On the pad, straight down at the charging surface: bright station, dark ground.
+  EXPECT_GT(cv::mean(frames.back().image)[0], 20.0);
+  sched.run_until(Timestamp::from_seconds(5.0));
+  int in_dropout = 0;
+  for (const auto& f : sim.take_camera(sched.now())) in_dropout += f.t.seconds() >= 3.0 && f.t.seconds() < 4.0;
+  EXPECT_EQ(in_dropout, 0);
+}
+
+}  // namespace

@@ -31,7 +31,7 @@ TEST(CameraFile, LoadsTheDefaultCameraLookingDown) {
   EXPECT_LT((c->T_BC.q * Vector3d::UnitZ() - Vector3d(0, 0, -1)).norm(), 1e-12);
   EXPECT_LT((c->T_BC.q * Vector3d(0, -1, 0) - Vector3d(1, 0, 0)).norm(), 1e-12);
   EXPECT_LT((c->T_BC.p - Vector3d(0.05, 0, -0.08)).norm(), 1e-12);
-  EXPECT_DOUBLE_EQ(c->rate_hz, 15.0);
+  EXPECT_DOUBLE_EQ(c->rate_hz, 7.0);
 }
 
 TEST(CameraFile, BadCameraFilesNameFileLineAndKey) {

@@ -12,6 +12,7 @@
 
 #include <GeographicLib/LocalCartesian.hpp>
 #include <array>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -27,6 +28,8 @@
 #include "aerie/sim/scenario.hpp"
 #include "aerie/sim/sensor_models.hpp"
 #include "aerie/sim/wind.hpp"
+#include "aerie/vision/camera_file.hpp"
+#include "aerie/vision/tag_bundle.hpp"
 
 namespace aerie::sim {
 
@@ -84,6 +87,16 @@ class Simulator {
   /// off; the stack turns them off while it sits on the charger.
   void set_navigation_sensors(bool on);
 
+  /// Mounts the navigation camera looking at the landing station's `bundle`
+  /// (rendered at the scenario's pad pose). Frames come at the camera's rate
+  /// while it is switched on (`set_camera`), stamped at mid-exposure and
+  /// delivered after its latency.
+  void attach_camera(const vision::CameraConfig& camera, const vision::TagBundle& bundle);
+  void set_camera(bool on);
+  [[nodiscard]] std::vector<msgs::CameraFrame> take_camera(Timestamp now) {
+    return camera_out_.take(now);
+  }
+
   // Truth, for scoring and tests only.
   [[nodiscard]] const BodyState& state() const { return state_; }
   [[nodiscard]] BodyRates rates() const;
@@ -129,6 +142,7 @@ class Simulator {
   void rpm_tick(Timestamp t);
   void power_tick(Timestamp t);
   void charger_tick(Timestamp t);
+  void camera_tick(Timestamp t);
 
   SimVehicle vehicle_;
   Scenario scenario_;
@@ -172,6 +186,13 @@ class Simulator {
   Outbox<msgs::RpmSample> rpm_out_;
   Outbox<msgs::BatteryStatus> battery_out_;
   Outbox<msgs::ChargerStatus> charger_out_;
+  Outbox<msgs::CameraFrame> camera_out_;
+  std::optional<vision::CameraConfig> camera_;
+  std::unique_ptr<GroundScene> scene_;
+  std::unique_ptr<CameraRenderer> renderer_;
+  std::optional<Scheduler::TaskId> camera_task_;
+  Rng illumination_rng_{0};
+  double log_illumination_ = 0.0;
   std::optional<msgs::ImuSample> last_imu_;
   std::optional<msgs::GpsFix> last_gps_;
   std::optional<msgs::BaroSample> last_baro_;
