@@ -31,6 +31,7 @@ add_subdirectory(libs/guidance)
 add_subdirectory(libs/vision)
 add_subdirectory(libs/sim)
 add_subdirectory(libs/control)
+add_subdirectory(libs/estimation)
 add_subdirectory(libs/runtime)
 add_subdirectory(apps/aerie)
 

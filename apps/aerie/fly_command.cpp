@@ -18,6 +18,7 @@ struct FlyOptions {
   std::string scenario;
   std::vector<std::string> overrides;
   bool json = false;
+  std::string state = "ekf";
 };
 
 void run_fly(const FlyOptions& o) {
@@ -29,7 +30,9 @@ void run_fly(const FlyOptions& o) {
   if (!vehicle) throw CommandError(vehicle.error().message);
   auto mission = guidance::load_mission_file(o.mission);
   if (!mission) throw CommandError(mission.error().message);
-  auto report = runtime::fly(*vehicle, *scenario, *mission);
+  runtime::FlyOptions fo;
+  fo.state = o.state == "truth" ? runtime::StateSourceKind::kTruth : runtime::StateSourceKind::kEkf;
+  auto report = runtime::fly(*vehicle, *scenario, *mission, fo);
   if (!report) throw CommandError(o.mission + ": " + report.error().message);
   const runtime::FlightReport& r = *report;
   if (o.json) {
@@ -40,7 +43,13 @@ void run_fly(const FlyOptions& o) {
                         {"max_tilt_deg", r.max_tilt_deg},
                         {"touchdown_error_m", r.touchdown_error_m},
                         {"crashed", r.crashed},
-                        {"landed", r.landed}};
+                        {"landed", r.landed},
+                        {"state", o.state}};
+    if (fo.state == runtime::StateSourceKind::kEkf) {
+      j["estimate_rms_m"] = r.estimate_rms_m;
+      j["estimate_vel_rms_mps"] = r.estimate_vel_rms_mps;
+      j["gps_rms_m"] = r.gps_rms_m;
+    }
     if (r.crashed) j["crash_reason"] = r.crash_reason;
     if (!r.failure.empty()) j["failure"] = r.failure;
     std::cout << j.dump() << "\n";
@@ -52,6 +61,10 @@ void run_fly(const FlyOptions& o) {
   std::printf("  tracking error    %8.3f m RMS, %.3f m max\n", r.tracking_rms_m, r.tracking_max_m);
   std::printf("  max tilt          %8.2f deg\n", r.max_tilt_deg);
   std::printf("  touchdown error   %8.3f m from home\n", r.touchdown_error_m);
+  if (fo.state == runtime::StateSourceKind::kEkf) {
+    std::printf("  estimate error    %8.3f m RMS (raw GPS %.3f m), velocity %.3f m/s RMS\n",
+                r.estimate_rms_m, r.gps_rms_m, r.estimate_vel_rms_mps);
+  }
   std::printf("  crashed           %8s%s\n", r.crashed ? "yes" : "no",
               r.crashed ? (" (" + r.crash_reason + ")").c_str() : "");
   if (!r.failure.empty()) std::printf("  note              %s\n", r.failure.c_str());
@@ -67,6 +80,8 @@ void add_fly_command(CLI::App& app) {
   fly->add_option("--scenario", opts->scenario,
                   "Scenario YAML (default: scenarios/default.yaml, still air)");
   fly->add_option("--set", opts->overrides, "Override a scenario key: KEY=VALUE (repeatable)");
+  fly->add_option("--state", opts->state, "State source of the controllers: truth or ekf")
+      ->check(CLI::IsMember({"truth", "ekf"}));
   fly->add_flag("--json", opts->json, "Print one JSON object");
   fly->callback([opts] { run_fly(*opts); });
 }

@@ -179,3 +179,40 @@ camera:
     auto_exposure_rate: 0.5
     lens_blur_px: 0.6
     daylight_e_per_s: 2.0e7
+
+# ---------------------------------------------------------------------------
+# State estimation (paper §4.2). Process noise comes from sensors.imu above;
+# these are the aiding sensors' noise as the filter models them, its gates,
+# initialisation and health thresholds.
+estimator:
+  gps:
+    noise_h_m: 0.3              # white part, per axis (BD930 without RTK)
+    noise_v_m: 0.5
+    drift_h_m: 0.7              # the slowly wandering part (Gauss-Markov state)
+    drift_v_m: 1.2
+    drift_time_constant_s: 300
+    velocity_noise_mps: 0.1
+  baro:
+    noise_m: 0.3
+    bias_walk_m_per_sqrt_s: 0.03
+  mag:
+    noise: 0.02                 # of the unit field vector
+    hard_iron_ut: [4.0, -2.5, 1.5]   # from the ground calibration
+    disturbance_ratio: 0.15     # |m| this far off the site's field: disturbed, not fused
+  gates:
+    chi2_3dof: 16.27            # p = 0.999
+    chi2_1dof: 10.83
+  init:
+    still_s: 1.0
+    attitude_sigma_deg: 2.0
+    yaw_sigma_deg: 5.0
+  health:
+    imu_timeout_s: 0.05
+    gps_timeout_s: 1.0
+    gps_lost_s: 5.0
+    baro_timeout_s: 1.0
+    mag_timeout_s: 1.0
+    max_position_sigma_m: 10.0
+    stuck_imu_samples: 20
+    divergence_nis: 12.0
+  history_s: 0.5

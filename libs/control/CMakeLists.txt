@@ -6,6 +6,7 @@ aerie_add_library(control
     src/mixer.cpp
     src/emergency_landing.cpp
     src/flight_controller.cpp
+    src/land_detector.cpp
   DEPS aerie::msgs aerie::geometry aerie::core)
 
 if(AERIE_BUILD_TESTS)

@@ -5,7 +5,8 @@ aerie_add_library(runtime
     src/scripted_flight.cpp
     src/fly.cpp
     src/bundle_study.cpp
-  DEPS aerie::control aerie::guidance aerie::sim aerie::vision aerie::core)
+    src/ekf_state_source.cpp
+  DEPS aerie::control aerie::estimation aerie::guidance aerie::sim aerie::vision aerie::core)
 
 if(AERIE_BUILD_TESTS)
   aerie_add_test(runtime_test LABELS runtime

@@ -10,7 +10,7 @@ using aerie::testing::source_path;
 namespace {
 
 TEST(FlyCli, FliesTheMissionAndReportsJson) {
-  const auto r = run_aerie("fly " + source_path("config/missions/field-survey.yaml") + " --json");
+  const auto r = run_aerie("fly " + source_path("config/missions/field-survey.yaml") + " --state truth --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   for (const char* key : {"sim_s", "wall_s", "tracking_rms_m", "tracking_max_m", "max_tilt_deg",
@@ -20,6 +20,15 @@ TEST(FlyCli, FliesTheMissionAndReportsJson) {
   EXPECT_FALSE(j["crashed"].get<bool>());
   EXPECT_GT(j["sim_s"].get<double>(), 60.0);
   EXPECT_LT(j["tracking_rms_m"].get<double>(), 0.05);
+  // The default state source is the EKF, which adds its figures.
+  const auto e = run_aerie("fly " + source_path("config/missions/field-survey.yaml") + " --json");
+  ASSERT_EQ(e.exit_code, 0) << e.err;
+  const auto k = nlohmann::json::parse(e.out);
+  for (const char* key : {"estimate_rms_m", "estimate_vel_rms_mps", "gps_rms_m"}) {
+    EXPECT_TRUE(k.contains(key)) << key;
+  }
+  EXPECT_EQ(k["state"], "ekf");
+  EXPECT_FALSE(k["crashed"].get<bool>());
 }
 
 TEST(FlyCli, HumanReadableReport) {

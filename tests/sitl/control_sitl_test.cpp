@@ -148,7 +148,9 @@ TEST(ControlSitl, TranslationLoopBandwidthFromItsStepResponse) {
 }
 
 TEST(ControlSitl, TwoMinuteMissionInStillAir) {
-  auto r = aerie::runtime::fly(t::vehicle(), t::scenario(), t::mission("survey-2min")).value();
+  aerie::runtime::FlyOptions truth;
+  truth.state = aerie::runtime::StateSourceKind::kTruth;  // control alone, as the paper's SITL
+  auto r = aerie::runtime::fly(t::vehicle(), t::scenario(), t::mission("survey-2min"), truth).value();
   std::printf("still air: rms %.4f m, max %.4f m, tilt %.2f deg, %.0f s\n", r.tracking_rms_m,
               r.tracking_max_m, r.max_tilt_deg, r.sim_s);
   EXPECT_TRUE(r.landed) << r.failure;
@@ -164,6 +166,7 @@ TEST(ControlSitl, TwoMinuteMissionIn30KmhTurbulentWind) {
   for (int seed : {1, 2, 3}) {
     aerie::runtime::FlyOptions o;
     o.record_trace = true;
+    o.state = aerie::runtime::StateSourceKind::kTruth;  // control alone, as the paper's SITL
     auto r =
         aerie::runtime::fly(
             v,
@@ -185,7 +188,7 @@ TEST(ControlSitl, TwoMinuteMissionIn30KmhTurbulentWind) {
 
 TEST(ControlSitl, SameSeedSameFlightBitForBit) {
   aerie::runtime::FlyOptions o;
-  o.record_trace = true;
+  o.record_trace = true;  // with the EKF: the whole stack must be deterministic
   const auto sc = t::scenario({"seed=4", "wind.mean_kmh=20", "wind.turbulence=1"});
   const auto a = aerie::runtime::fly(t::vehicle(), sc, t::mission("field-survey"), o).value();
   const auto b = aerie::runtime::fly(t::vehicle(), sc, t::mission("field-survey"), o).value();
@@ -206,6 +209,7 @@ TEST(ControlSitl, EmergencyLandingControllerDescendsAt2MpsAndTouchesDownSafely) 
   // The state estimate is lost while hovering on the first waypoint at 10 m.
   aerie::runtime::FlyOptions o;
   o.record_trace = true;
+  o.state = aerie::runtime::StateSourceKind::kTruth;
   o.state_lost_at_s = 17.0;
   auto r = aerie::runtime::fly(t::vehicle(), t::scenario(), t::mission("field-survey"), o).value();
   EXPECT_FALSE(r.crashed) << r.crash_reason;

@@ -54,8 +54,8 @@ void FlightStack::translation_tick(Timestamp t) {
 }
 
 void FlightStack::attitude_tick(Timestamp t) {
-  for (const auto& imu : sim_.take_imu(t)) f_z_B_ = imu.f_B.z();
-  controller_.attitude_step(t, state_source_.estimate(t).q_WB, f_z_B_);
+  const msgs::StateEstimate s = state_source_.estimate(t);
+  controller_.attitude_step(t, s.q_WB, state_source_.latest_imu().f_B.z());
 }
 
 void FlightStack::rate_tick(Timestamp t) {

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "aerie/geometry/rotation.hpp"
+#include "aerie/runtime/ekf_state_source.hpp"
 
 namespace aerie::runtime {
 
@@ -16,47 +17,68 @@ Result<FlightReport> fly(const VehicleConfig& vehicle, const sim::Scenario& scen
   Scheduler scheduler;
   sim::Simulator sim(vehicle.sim, scenario, scheduler);
   TruthStateSource truth(sim);
+  EkfStateSource ekf(sim, vehicle.estimator, site_of(scenario, vehicle.sim.model));
+  StateSource& source = options.state == StateSourceKind::kEkf ? static_cast<StateSource&>(ekf)
+                                                               : static_cast<StateSource&>(truth);
   std::optional<Timestamp> lost_at;
   if (options.state_lost_at_s) lost_at = Timestamp::from_seconds(*options.state_lost_at_s);
-  LossyStateSource lossy(truth, lost_at);
+  LossyStateSource lossy(source, lost_at);
   FlightStack stack(vehicle, sim, scheduler, lossy);
   ScriptedFlight pilot(stack, std::move(planned).value(), options.script);
   stack.set_pilot([&](Timestamp t) { pilot.step(t); });
 
   FlightReport report;
-  double sum_sq = 0.0;
-  long samples = 0;
+  double sum_sq = 0.0, est_sq = 0.0, est_vel_sq = 0.0, gps_sq = 0.0;
+  long samples = 0, gps_n = 0;
+  Timestamp last_gps_t;
   const double rest_height = sim.state().p_WB.z();
   // Scoring runs after the stack's translation group, on the simulator's truth.
-  scheduler.add("score", Duration::period_of(vehicle.control.translation_rate_hz),
-                [&](Timestamp t) {
-                  const sim::BodyState& s = sim.state();
-                  const double tilt = geometry::tilt_of(s.q_WB);
-                  report.max_tilt_deg = std::max(report.max_tilt_deg, geometry::rad_to_deg(tilt));
-                  const bool flying = pilot.phase() != FlightPhase::kOnPad &&
-                                      pilot.phase() != FlightPhase::kLanded &&
-                                      pilot.phase() != FlightPhase::kEmergency;
-                  const bool airborne = s.p_WB.z() > rest_height + 0.05;
-                  if (flying && airborne) {
-                    const msgs::TrajectoryPoint ref =
-                        stack.reference().extrapolated((t - stack.reference().t).seconds());
-                    const double e = (ref.p_WB - s.p_WB).norm();
-                    sum_sq += e * e;
-                    ++samples;
-                    report.tracking_max_m = std::max(report.tracking_max_m, e);
-                  }
-                  if (options.record_trace && airborne) {
-                    report.trace.push_back(
-                        {t.seconds(), stack.reference().p_WB, s.p_WB, s.v_WB, tilt, pilot.phase()});
-                  }
-                  if ((pilot.done() && sim.resting()) || sim.crash()) scheduler.request_stop();
-                });
+  scheduler.add(
+      "score", Duration::period_of(vehicle.control.translation_rate_hz), [&](Timestamp t) {
+        const sim::BodyState& s = sim.state();
+        const double tilt = geometry::tilt_of(s.q_WB);
+        report.max_tilt_deg = std::max(report.max_tilt_deg, geometry::rad_to_deg(tilt));
+        const bool flying = pilot.phase() != FlightPhase::kOnPad &&
+                            pilot.phase() != FlightPhase::kLanded &&
+                            pilot.phase() != FlightPhase::kEmergency;
+        const bool airborne = s.p_WB.z() > rest_height + 0.05;
+        if (flying && airborne) {
+          const msgs::TrajectoryPoint ref =
+              stack.reference().extrapolated((t - stack.reference().t).seconds());
+          const double e = (ref.p_WB - s.p_WB).norm();
+          sum_sq += e * e;
+          ++samples;
+          report.tracking_max_m = std::max(report.tracking_max_m, e);
+          const msgs::StateEstimate est = stack.state();
+          est_sq += (est.p_WB - s.p_WB).squaredNorm();
+          est_vel_sq += (est.v_WB - s.v_WB).squaredNorm();
+          // The raw GPS error at the latest fix (against the true antenna position then).
+          if (options.state == StateSourceKind::kEkf && !ekf.gps_history().empty()) {
+            const auto& [tg, pg] = ekf.gps_history().back();
+            if (tg != last_gps_t) {
+              last_gps_t = tg;
+              const Eigen::Vector3d antenna = s.p_WB + s.q_WB * vehicle.sim.sensors.gps.antenna_B;
+              gps_sq += (pg - antenna).squaredNorm();
+              ++gps_n;
+            }
+          }
+        }
+        if (options.record_trace && airborne) {
+          report.trace.push_back({t.seconds(), stack.reference().p_WB, s.p_WB, s.v_WB,
+                                  stack.state().p_WB, tilt, pilot.phase()});
+        }
+        if ((pilot.done() && sim.resting()) || sim.crash()) scheduler.request_stop();
+      });
   scheduler.run_until(Timestamp::from_seconds(options.timeout_s));
 
   report.sim_s = scheduler.now().seconds();
   report.wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  report.tracking_rms_m = samples > 0 ? std::sqrt(sum_sq / static_cast<double>(samples)) : 0.0;
+  const double n = std::max<double>(1.0, static_cast<double>(samples));
+  report.tracking_rms_m = std::sqrt(sum_sq / n);
+  report.estimate_rms_m = std::sqrt(est_sq / n);
+  report.estimate_vel_rms_mps = std::sqrt(est_vel_sq / n);
+  report.gps_rms_m = gps_n > 0 ? std::sqrt(gps_sq / static_cast<double>(gps_n)) : 0.0;
   report.crashed = sim.crash().has_value();
   if (report.crashed) report.crash_reason = sim.crash()->reason;
   report.landed = pilot.done() && sim.resting() && !report.crashed;

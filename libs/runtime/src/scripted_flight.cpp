@@ -79,6 +79,7 @@ void ScriptedFlight::step(Timestamp t) {
 
   switch (phase_) {
     case FlightPhase::kOnPad: {
+      if (!s.valid) return;  // wait for the estimator to initialise on the pad
       if (!armed_at_) {
         home_ = s.p_WB;
         yaw_ = geometry::yaw_of(s.q_WB);
@@ -127,8 +128,9 @@ void ScriptedFlight::step(Timestamp t) {
       return;
     }
     case FlightPhase::kDescent: {
-      const bool low = s.p_WB.z() - home_.z() < p_.touchdown_height_m;
-      if (low && std::abs(s.v_WB.z()) < p_.touchdown_speed_mps) {
+      const double thrust = stack_.controller().rate_setpoint().thrust_mps2;
+      if (land_detector_.update(1.0 / kGuidanceRateHz, s, home_.z(), thrust,
+                                stack_.controller().hover_thrust())) {
         stack_.disarm();
         phase_ = FlightPhase::kLanded;
       }

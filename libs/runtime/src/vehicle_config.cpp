@@ -16,6 +16,7 @@ Result<VehicleConfig> load_vehicle_config(const std::string& path) {
     v.planner = guidance::PlannerParams::read(r.section("guidance"), v.limits);
     v.sim = sim::SimVehicle::read(r);
     v.control = control::ControlParams::read(r, geometry::kGravity);
+    v.estimator = estimation::EstimatorParams::read(r, geometry::kGravity);
     const std::string cam_path = std::filesystem::path(v.sim.camera_file).is_absolute()
                                      ? v.sim.camera_file
                                      : (dir / v.sim.camera_file).lexically_normal().string();

@@ -133,8 +133,9 @@ void Simulator::attach_camera(const vision::CameraConfig& camera, const vision::
   renderer_ = std::make_unique<CameraRenderer>(camera.model, *scene_, vehicle_.camera_sensor,
                                                rng_.derive("camera"));
   illumination_rng_ = rng_.derive("illumination");
-  camera_task_ = scheduler_.add("sim.camera", Duration::period_of(camera.rate_hz),
-                                [this](Timestamp t) { camera_tick(t); }, scheduler_.now());
+  camera_task_ = scheduler_.add(
+      "sim.camera", Duration::period_of(camera.rate_hz), [this](Timestamp t) { camera_tick(t); },
+      scheduler_.now());
   scheduler_.set_enabled(*camera_task_, false);
 }
 

@@ -293,7 +293,8 @@ namespace {
 
 TEST(Simulator, CameraFramesAtItsRateAfterItsLatencyOnlyWhenOn) {
   Scheduler sched;
-  auto sc = st::default_scenario({"faults=[{type: sensor_dropout, at_s: 3, duration_s: 1, sensor: camera}]"});
+  auto sc = st::default_scenario(
+      {"faults=[{type: sensor_dropout, at_s: 3, duration_s: 1, sensor: camera}]"});
   Simulator sim(st::default_vehicle(), sc, sched);
   const auto cam = aerie::vision::load_camera_file(st::config("cameras/downward.yaml")).value();
   const auto bundle = aerie::vision::load_bundle_file(st::config("bundles/flight.yaml")).value();
@@ -311,7 +312,8 @@ TEST(Simulator, CameraFramesAtItsRateAfterItsLatencyOnlyWhenOn) {
   EXPECT_GT(cv::mean(frames.back().image)[0], 20.0);
   sched.run_until(Timestamp::from_seconds(5.0));
   int in_dropout = 0;
-  for (const auto& f : sim.take_camera(sched.now())) in_dropout += f.t.seconds() >= 3.0 && f.t.seconds() < 4.0;
+  for (const auto& f : sim.take_camera(sched.now()))
+    in_dropout += f.t.seconds() >= 3.0 && f.t.seconds() < 4.0;
   EXPECT_EQ(in_dropout, 0);
 }
 

@@ -61,7 +61,6 @@ class FlightStack {
   msgs::TrajectoryPoint reference_;
   Eigen::Vector3d w_ff_B_ = Eigen::Vector3d::Zero();
   msgs::StateEstimate state_;
-  double f_z_B_ = 9.80665;  // latest accelerometer z (touchdown detection)
   Duration translation_dt_, attitude_dt_;
 };
 

@@ -13,8 +13,11 @@
 
 namespace aerie::runtime {
 
+enum class StateSourceKind { kTruth, kEkf };
+
 struct FlyOptions {
   ScriptedFlightParams script;
+  StateSourceKind state = StateSourceKind::kEkf;
   double timeout_s = 3600.0;  ///< give up if the flight has not landed by then
   /// Keep the truth/reference trace (sampled at the translation rate).
   bool record_trace = false;
@@ -38,11 +41,12 @@ class LossyStateSource final : public StateSource {
  private:
   StateSource& inner_;
   std::optional<Timestamp> lost_at_;
+  [[nodiscard]] const msgs::ImuSample& latest_imu() const override { return inner_.latest_imu(); }
 };
 
 struct TraceSample {
   double t_s;
-  Eigen::Vector3d p_ref, p_true, v_true;
+  Eigen::Vector3d p_ref, p_true, v_true, p_est;
   double tilt_rad;
   FlightPhase phase;
 };
@@ -54,6 +58,9 @@ struct FlightReport {
   double tracking_max_m = 0.0;
   double max_tilt_deg = 0.0;
   double touchdown_error_m = 0.0;  ///< horizontal, true rest position vs home
+  double estimate_rms_m = 0.0;     ///< estimated vs true position, while airborne
+  double estimate_vel_rms_mps = 0.0;
+  double gps_rms_m = 0.0;  ///< the raw GPS fixes vs the true antenna position
   bool crashed = false;
   std::string crash_reason;
   bool landed = false;

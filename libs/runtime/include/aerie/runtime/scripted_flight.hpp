@@ -5,12 +5,13 @@
 ///   arm on the pad -> velocity-commanded vertical climb to the takeoff
 ///   altitude -> transfer to the mission start -> the mission (once) ->
 ///   transfer back above home at the approach altitude -> constant-velocity
-///   descent onto home -> touchdown (height above home < 0.3 m and
-///   |v_z| < 0.1 m/s, paper §7.5) -> motors off.
+///   descent onto home -> touchdown (control::LandDetector: the paper's
+///   height and speed rule, or stopped with low thrust) -> motors off.
 /// An invalid state estimate hands over to the emergency landing controller.
 
 #include <string>
 
+#include "aerie/control/land_detector.hpp"
 #include "aerie/guidance/trajectory.hpp"
 #include "aerie/runtime/flight_stack.hpp"
 
@@ -65,6 +66,7 @@ class ScriptedFlight {
   uint64_t segment_ = 0;
   std::optional<Timestamp> armed_at_;
   std::string failure_;
+  control::LandDetector land_detector_;  // against home_, B's rest position on the pad
 };
 
 }  // namespace aerie::runtime

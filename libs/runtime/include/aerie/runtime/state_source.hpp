@@ -13,13 +13,19 @@ class StateSource {
   virtual ~StateSource() = default;
   /// The latest estimate available at `t`.
   [[nodiscard]] virtual msgs::StateEstimate estimate(Timestamp t) = 0;
+  /// The latest raw IMU sample (the emergency landing controller's touchdown
+  /// detection and the health monitor use it).
+  [[nodiscard]] virtual const msgs::ImuSample& latest_imu() const = 0;
 };
 
 /// The simulator's true state (scoring and truth-state flights only).
 class TruthStateSource final : public StateSource {
  public:
-  explicit TruthStateSource(const sim::Simulator& sim) : sim_(sim) {}
+  explicit TruthStateSource(sim::Simulator& sim) : sim_(sim) {
+    imu_.f_B = Eigen::Vector3d(0, 0, 9.80665);
+  }
   [[nodiscard]] msgs::StateEstimate estimate(Timestamp t) override {
+    for (const auto& imu : sim_.take_imu(t)) imu_ = imu;
     const sim::BodyState& s = sim_.state();
     msgs::StateEstimate e;
     e.t = t;
@@ -30,9 +36,11 @@ class TruthStateSource final : public StateSource {
     e.valid = true;
     return e;
   }
+  [[nodiscard]] const msgs::ImuSample& latest_imu() const override { return imu_; }
 
  private:
-  const sim::Simulator& sim_;
+  sim::Simulator& sim_;
+  msgs::ImuSample imu_;
 };
 
 }  // namespace aerie::runtime

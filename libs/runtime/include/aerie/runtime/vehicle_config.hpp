@@ -7,6 +7,7 @@
 
 #include "aerie/control/control_params.hpp"
 #include "aerie/core/result.hpp"
+#include "aerie/estimation/estimator.hpp"
 #include "aerie/guidance/limits.hpp"
 #include "aerie/sim/simulator.hpp"
 #include "aerie/vision/camera_file.hpp"
@@ -18,6 +19,7 @@ struct VehicleConfig {
   guidance::VehicleLimits limits;
   guidance::PlannerParams planner;
   control::ControlParams control;
+  estimation::EstimatorParams estimator;
   sim::SimVehicle sim;          ///< the physical model the simulator flies
   vision::CameraConfig camera;  ///< the navigation camera (`camera.file`)
 };

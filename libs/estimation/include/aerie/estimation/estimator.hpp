@@ -1,0 +1,145 @@
+#pragma once
+/// The vehicle's state estimator: the error-state EKF fed with sensor
+/// messages, initialised on the ground, with latency compensation and health
+/// monitoring (paper §4.2). Like OpenVINS' estimators it has no clock of its
+/// own: it is fed measurements stamped with their sample time.
+///
+///  - Initialisation: after `still_s` of IMU samples at rest, roll and pitch
+///    from the mean specific force, yaw from the (hard-iron corrected)
+///    magnetometer against the site's field, gyro biases from the mean rate.
+///    Position: on the landing pad the vehicle knows where it is (the pad's
+///    surveyed position), and the GPS's current error -- its slowly wandering
+///    part -- becomes known too (the b_G state): the estimate then stays
+///    accurate while the GPS drifts. Elsewhere, the mean of the still
+///    period's GPS fixes. Barometer bias from the latest pressure.
+///    `request_reinit()` starts over (the takeoff autopilot does it after
+///    every charging period).
+///  - Delayed measurements: a measurement is fused at its own sample time
+///    (the filter rolls back to the stored state there, updates, and
+///    re-propagates the IMU samples since); history covers `history_s`.
+///  - Health: per-sensor timeouts, a stuck IMU, magnetometer disturbance (field
+///    strength off the site's), gate statistics, covariance growth and a
+///    divergence test (mean NIS of GPS position) form `EstimatorHealth`.
+
+#include <GeographicLib/LocalCartesian.hpp>
+#include <deque>
+#include <optional>
+#include <vector>
+
+#include "aerie/core/params.hpp"
+#include "aerie/estimation/ekf.hpp"
+#include "aerie/msgs/sensors.hpp"
+#include "aerie/msgs/state_estimate.hpp"
+
+namespace aerie::estimation {
+
+/// What the estimator knows about where it is.
+struct Site {
+  double lat_deg = 0.0, lon_deg = 0.0, alt_m = 0.0;          ///< datum of W (the first home)
+  Eigen::Vector3d field_W_ut = Eigen::Vector3d(0, 20, -40);  ///< from a world magnetic model
+  /// Where B is when the vehicle rests on the landing pad, if known (the
+  /// station is surveyed once; W's origin is the first home by definition).
+  std::optional<Eigen::Vector3d> home_p_WB;
+};
+
+struct EstimatorParams {
+  ProcessNoise process;
+  double gravity_mps2 = 9.80665;
+  Eigen::Vector3d gps_antenna_B = Eigen::Vector3d(0, 0, 0.12);
+  double gps_noise_h_m = 0.3, gps_noise_v_m = 0.5;  ///< white part, 1 sigma
+  double gps_velocity_noise_mps = 0.1;
+  double baro_noise_m = 0.3;
+  double mag_noise = 0.02;  ///< of the unit field vector, per axis
+  Eigen::Vector3d mag_hard_iron_ut = Eigen::Vector3d::Zero();  ///< from the ground calibration
+  double mag_disturbance_ratio = 0.15;  ///< |m| off the site's field by more: disturbed
+  // chi-square gates (probability 0.999)
+  double gate_3dof = 16.27;
+  double gate_1dof = 10.83;
+  // initialisation
+  double still_s = 1.0;
+  double init_attitude_sigma_rad = 0.035, init_yaw_sigma_rad = 0.09;
+  double init_gyro_bias_sigma = 0.01, init_accel_bias_sigma = 0.2;
+  // health
+  double imu_timeout_s = 0.05, gps_timeout_s = 1.0, gps_lost_s = 5.0;
+  double baro_timeout_s = 1.0, mag_timeout_s = 1.0;
+  double max_position_sigma_m = 10.0;
+  int stuck_samples = 20;
+  double divergence_nis = 12.0;  ///< mean GPS position NIS (3 dof: 3 expected)
+  double history_s = 0.5;
+
+  /// Reads the vehicle file's `estimator` section (finished) and the IMU
+  /// densities and GPS antenna offset from `sensors` (read by the simulator too).
+  [[nodiscard]] static EstimatorParams read(const params::Reader& root, double gravity_mps2);
+};
+
+struct EstimatorHealth {
+  bool initialised = false;
+  bool valid = false;  ///< usable for control; false -> emergency landing controller
+  bool imu_timeout = false, imu_stuck = false;
+  bool gps_timeout = false, gps_lost = false;
+  bool baro_timeout = false, mag_timeout = false, mag_disturbed = false;
+  bool diverged = false, uncertain = false;
+  int gps_rejected = 0, gps_velocity_rejected = 0, baro_rejected = 0, mag_rejected = 0;
+  double position_sigma_m = 0.0;
+  double gps_nis_mean = 0.0;
+};
+
+class Estimator {
+ public:
+  Estimator(const EstimatorParams& params, const Site& site);
+
+  void add_imu(const msgs::ImuSample& s);
+  void add_gps(const msgs::GpsFix& s);
+  void add_baro(const msgs::BaroSample& s);
+  void add_mag(const msgs::MagSample& s);
+  /// Vehicle position in W measured against a known landmark (the pad).
+  void add_position(Timestamp t, const Eigen::Vector3d& p_WB, const Eigen::Matrix3d& R);
+
+  /// Forgets the state; the next still period initialises again -- at
+  /// `known_p_WB` when given (on the pad), else at the mean GPS fix.
+  void request_reinit(std::optional<Eigen::Vector3d> known_p_WB = std::nullopt);
+  /// Re-evaluates timeouts at `now` (between measurements).
+  void check(Timestamp now);
+
+  [[nodiscard]] bool initialised() const { return initialised_; }
+  [[nodiscard]] msgs::StateEstimate estimate() const;
+  [[nodiscard]] const EstimatorHealth& health() const { return health_; }
+  [[nodiscard]] const Ekf& ekf() const { return ekf_; }
+  [[nodiscard]] const EstimatorParams& params() const { return p_; }
+  /// GPS fix converted to W (antenna position).
+  [[nodiscard]] Eigen::Vector3d to_local(const msgs::GpsFix& fix) const;
+  /// Barometric height above the datum [m].
+  [[nodiscard]] double baro_height(const msgs::BaroSample& s) const;
+
+ private:
+  struct Snapshot {
+    NavState x;
+    Covariance P;
+    Eigen::Vector3d w, f;  // the IMU sample that led to this state
+    double dt;
+  };
+  template <class F>
+  UpdateResult fuse_at(Timestamp t, F&& update);
+  void try_initialise();
+  void update_health(Timestamp now);
+
+  EstimatorParams p_;
+  Site site_;
+  GeographicLib::LocalCartesian local_;
+  Ekf ekf_;
+  bool initialised_ = false;
+  std::deque<Snapshot> history_;
+  std::vector<msgs::ImuSample> still_;
+  std::vector<Eigen::Vector3d> still_gps_;  // fixes (in W) while waiting to initialise
+  std::optional<msgs::MagSample> last_mag_;
+  std::optional<msgs::GpsFix> last_gps_;
+  std::optional<msgs::BaroSample> last_baro_;
+  std::optional<msgs::ImuSample> last_imu_;
+  int identical_imu_ = 0;
+  Timestamp last_imu_t_, last_gps_t_, last_baro_t_, last_mag_t_;
+  std::deque<double> gps_nis_;
+  EstimatorHealth health_;
+  std::optional<Eigen::Vector3d> known_p_WB_;
+};
+
+}  // namespace aerie::estimation

@@ -1,0 +1,341 @@
+#include "aerie/estimation/estimator.hpp"
+
+#include <cmath>
+#include <numeric>
+
+#include "aerie/geometry/rotation.hpp"
+
+namespace aerie::estimation {
+
+using Eigen::Matrix3d;
+using Eigen::Vector3d;
+using params::Bounds;
+
+namespace {
+
+Vector3d vec3(const params::Reader& r, std::string_view key) {
+  const auto v = r.numbers(key, 3);
+  return {v[0], v[1], v[2]};
+}
+
+// ISA barometric height of a pressure [m] (the same standard the simulator uses).
+double isa_height(double pressure_pa) {
+  return (1.0 - std::pow(pressure_pa / 101325.0, 1.0 / 5.25588)) / 2.25577e-5;
+}
+
+}  // namespace
+
+EstimatorParams EstimatorParams::read(const params::Reader& root, double gravity_mps2) {
+  EstimatorParams p;
+  p.gravity_mps2 = gravity_mps2;
+  // Process noise from the IMU's own data-sheet densities.
+  const params::Reader sensors = root.section("sensors");
+  const params::Reader imu = sensors.section("imu");
+  p.process.gyro_noise = imu.number("gyro_noise_density", Bounds::non_negative());
+  p.process.gyro_bias_walk = imu.number("gyro_bias_random_walk", Bounds::non_negative());
+  p.process.accel_noise = imu.number("accel_noise_density", Bounds::non_negative());
+  p.process.accel_bias_walk = imu.number("accel_bias_random_walk", Bounds::non_negative());
+  p.init_gyro_bias_sigma = imu.number("gyro_turn_on_bias", Bounds::non_negative());
+  p.init_accel_bias_sigma = imu.number("accel_turn_on_bias", Bounds::non_negative());
+  p.gps_antenna_B = vec3(sensors.section("gps"), "antenna_offset_m");
+
+  const params::Reader e = root.section("estimator");
+  {
+    const params::Reader g = e.section("gps");
+    p.gps_noise_h_m = g.number("noise_h_m", Bounds::positive());
+    p.gps_noise_v_m = g.number("noise_v_m", Bounds::positive());
+    p.process.gps_bias_sigma = Eigen::Vector3d(g.number("drift_h_m", Bounds::non_negative()),
+                                               g.number("drift_h_m", Bounds::non_negative()),
+                                               g.number("drift_v_m", Bounds::non_negative()));
+    p.process.gps_bias_tau_s = g.number("drift_time_constant_s", Bounds::positive());
+    p.gps_velocity_noise_mps = g.number("velocity_noise_mps", Bounds::positive());
+    g.finish();
+  }
+  {
+    const params::Reader b = e.section("baro");
+    p.baro_noise_m = b.number("noise_m", Bounds::positive());
+    p.process.baro_bias_walk = b.number("bias_walk_m_per_sqrt_s", Bounds::non_negative());
+    b.finish();
+  }
+  {
+    const params::Reader m = e.section("mag");
+    p.mag_noise = m.number("noise", Bounds::positive());
+    p.mag_hard_iron_ut = vec3(m, "hard_iron_ut");
+    p.mag_disturbance_ratio = m.number("disturbance_ratio", Bounds::positive());
+    m.finish();
+  }
+  {
+    const params::Reader g = e.section("gates");
+    p.gate_3dof = g.number("chi2_3dof", Bounds::positive());
+    p.gate_1dof = g.number("chi2_1dof", Bounds::positive());
+    g.finish();
+  }
+  {
+    const params::Reader i = e.section("init");
+    p.still_s = i.number("still_s", Bounds::positive());
+    p.init_attitude_sigma_rad =
+        geometry::deg_to_rad(i.number("attitude_sigma_deg", Bounds::positive()));
+    p.init_yaw_sigma_rad = geometry::deg_to_rad(i.number("yaw_sigma_deg", Bounds::positive()));
+    i.finish();
+  }
+  {
+    const params::Reader h = e.section("health");
+    p.imu_timeout_s = h.number("imu_timeout_s", Bounds::positive());
+    p.gps_timeout_s = h.number("gps_timeout_s", Bounds::positive());
+    p.gps_lost_s = h.number("gps_lost_s", Bounds::positive());
+    p.baro_timeout_s = h.number("baro_timeout_s", Bounds::positive());
+    p.mag_timeout_s = h.number("mag_timeout_s", Bounds::positive());
+    p.max_position_sigma_m = h.number("max_position_sigma_m", Bounds::positive());
+    p.stuck_samples = static_cast<int>(h.integer("stuck_imu_samples", Bounds::closed(2, 10000)));
+    p.divergence_nis = h.number("divergence_nis", Bounds::positive());
+    h.finish();
+  }
+  p.history_s = e.number("history_s", Bounds::closed(0.01, 5));
+  e.finish();
+  return p;
+}
+
+Estimator::Estimator(const EstimatorParams& params, const Site& site)
+    : p_(params),
+      site_(site),
+      local_(site.lat_deg, site.lon_deg, site.alt_m),
+      ekf_(params.gravity_mps2, params.process),
+      known_p_WB_(site.home_p_WB) {}
+
+void Estimator::request_reinit(std::optional<Vector3d> known_p_WB) {
+  known_p_WB_ = known_p_WB;
+  initialised_ = false;
+  history_.clear();
+  still_.clear();
+  still_gps_.clear();
+  health_ = EstimatorHealth{};
+}
+
+Vector3d Estimator::to_local(const msgs::GpsFix& fix) const {
+  Vector3d p;
+  local_.Forward(fix.lat_deg, fix.lon_deg, fix.alt_m, p.x(), p.y(), p.z());
+  return p;
+}
+
+double Estimator::baro_height(const msgs::BaroSample& s) const {
+  return isa_height(s.pressure_pa) - site_.alt_m;
+}
+
+void Estimator::try_initialise() {
+  const double span = (still_.back().t - still_.front().t).seconds();
+  if (span < p_.still_s || !last_mag_ || still_gps_.empty() || !last_baro_) return;
+  Vector3d w = Vector3d::Zero(), f = Vector3d::Zero();
+  for (const auto& s : still_) {
+    w += s.w_B;
+    f += s.f_B;
+  }
+  w /= static_cast<double>(still_.size());
+  f /= static_cast<double>(still_.size());
+  // Still: the rate is only bias and the specific force is gravity.
+  double spread = 0.0;
+  for (const auto& s : still_) spread = std::max(spread, (s.w_B - w).norm());
+  if (spread > 0.05 || std::abs(f.norm() - p_.gravity_mps2) > 0.5) {
+    still_.erase(still_.begin(), still_.begin() + static_cast<long>(still_.size() / 2));
+    still_gps_.clear();
+    return;
+  }
+  // Roll and pitch: the rotation taking the measured up into z_W.
+  const Eigen::Quaterniond q_tilt =
+      Eigen::Quaterniond::FromTwoVectors(f.normalized(), Vector3d::UnitZ());
+  // Yaw: the level-frame field direction against the site's field.
+  const Vector3d m_level = q_tilt * (last_mag_->m_B_uT - p_.mag_hard_iron_ut);
+  const double yaw =
+      std::atan2(site_.field_W_ut.y(), site_.field_W_ut.x()) - std::atan2(m_level.y(), m_level.x());
+  NavState x;
+  x.t = still_.back().t;
+  x.q_WB = (geometry::quat_from_yaw(yaw) * q_tilt).normalized();
+  x.b_w = w;
+  x.p_BG = p_.gps_antenna_B;
+  x.m_W = site_.field_W_ut.normalized();
+  // Position: the mean of the fixes of the still period (their white noise
+  // averages out; what remains is the receiver's slowly wandering error).
+  Vector3d gps_mean = Vector3d::Zero();
+  for (const auto& g : still_gps_) gps_mean += g;
+  gps_mean /= static_cast<double>(still_gps_.size());
+  const double n_fix = static_cast<double>(still_gps_.size());
+  if (known_p_WB_) {
+    x.p_WB = *known_p_WB_;
+    x.b_G = gps_mean - (x.p_WB + x.q_WB * x.p_BG);  // what the receiver is off by now
+  } else {
+    x.p_WB = gps_mean - x.q_WB * x.p_BG;
+  }
+  x.b_p = baro_height(*last_baro_) - x.p_WB.z();
+  Covariance P = Covariance::Zero();
+  const double sh = std::hypot(p_.gps_noise_h_m, p_.process.gps_bias_sigma.x());
+  const double sv = std::hypot(p_.gps_noise_v_m, p_.process.gps_bias_sigma.z());
+  if (known_p_WB_) {
+    P.block<3, 3>(idx::kP, idx::kP) = Matrix3d::Identity() * 0.02 * 0.02;  // on the surveyed pad
+  } else {
+    P.block<3, 3>(idx::kP, idx::kP) = Eigen::Vector3d(sh * sh, sh * sh, sv * sv).asDiagonal();
+  }
+  P.block<3, 3>(idx::kV, idx::kV) = Matrix3d::Identity() * 0.01;
+  const double a2 = p_.init_attitude_sigma_rad * p_.init_attitude_sigma_rad;
+  P.block<3, 3>(idx::kTheta, idx::kTheta) =
+      Eigen::Vector3d(a2, a2, p_.init_yaw_sigma_rad * p_.init_yaw_sigma_rad).asDiagonal();
+  // The still period measured the gyro bias to about its noise over the period.
+  const double bg = p_.process.gyro_noise / std::sqrt(span) + 1e-4;
+  P.block<3, 3>(idx::kBg, idx::kBg) = Matrix3d::Identity() * bg * bg;
+  P.block<3, 3>(idx::kBa, idx::kBa) =
+      Matrix3d::Identity() * p_.init_accel_bias_sigma * p_.init_accel_bias_sigma;
+  P.block<3, 3>(idx::kPbg, idx::kPbg) = Matrix3d::Identity() * 1e-4;          // surveyed lever arm
+  P.block<3, 3>(idx::kThetaBm, idx::kThetaBm) = Matrix3d::Identity() * 1e-4;  // calibrated
+  P.block<3, 3>(idx::kMw, idx::kMw) = Matrix3d::Identity() * 1e-3;
+  P(idx::kBp, idx::kBp) = 0.5 * 0.5;
+  P.block<3, 3>(idx::kPbp, idx::kPbp) = Matrix3d::Identity() * 1e-4;
+  if (known_p_WB_) {
+    // The receiver's error was just measured, to its white noise over the fixes.
+    const Vector3d white(p_.gps_noise_h_m, p_.gps_noise_h_m, p_.gps_noise_v_m);
+    P.block<3, 3>(idx::kBgps, idx::kBgps) = (white.cwiseAbs2() / n_fix).asDiagonal();
+  } else {
+    P.block<3, 3>(idx::kBgps, idx::kBgps) = p_.process.gps_bias_sigma.cwiseAbs2().asDiagonal();
+  }
+  ekf_.reset(x, P);
+  history_.clear();
+  initialised_ = true;
+  still_.clear();
+  still_gps_.clear();
+}
+
+void Estimator::add_imu(const msgs::ImuSample& s) {
+  // A stuck sensor repeats its output exactly: noise makes that impossible.
+  if (last_imu_ && s.w_B == last_imu_->w_B && s.f_B == last_imu_->f_B) {
+    ++identical_imu_;
+  } else {
+    identical_imu_ = 0;
+  }
+  last_imu_ = s;
+  const Timestamp prev = last_imu_t_;
+  last_imu_t_ = s.t;
+  if (!initialised_) {
+    still_.push_back(s);
+    try_initialise();
+    update_health(s.t);
+    return;
+  }
+  const double dt = (s.t - prev).seconds();
+  if (dt <= 0.0 || dt > 0.5) {  // out of order or a long gap: keep the state, skip
+    update_health(s.t);
+    return;
+  }
+  ekf_.propagate(s.w_B, s.f_B, dt);
+  history_.push_back({ekf_.state(), ekf_.covariance(), s.w_B, s.f_B, dt});
+  while (!history_.empty() && (s.t - history_.front().x.t).seconds() > p_.history_s)
+    history_.pop_front();
+  update_health(s.t);
+}
+
+template <class F>
+UpdateResult Estimator::fuse_at(Timestamp t, F&& update) {
+  // The last stored state at or before t (the state after that IMU step).
+  size_t k = history_.size();
+  while (k > 0 && history_[k - 1].x.t > t) --k;
+  if (k == history_.size() || k == 0) return update();  // current (or older than the history)
+  ekf_.reset(history_[k - 1].x, history_[k - 1].P);
+  const UpdateResult r = update();
+  history_[k - 1].x = ekf_.state();
+  history_[k - 1].P = ekf_.covariance();
+  for (size_t i = k; i < history_.size(); ++i) {
+    ekf_.propagate(history_[i].w, history_[i].f, history_[i].dt);
+    history_[i].x = ekf_.state();
+    history_[i].P = ekf_.covariance();
+  }
+  return r;
+}
+
+void Estimator::add_gps(const msgs::GpsFix& s) {
+  if (s.fix != msgs::GpsFixType::kFix3d) return;  // no fix: nothing to fuse (timeouts run on)
+  last_gps_ = s;
+  last_gps_t_ = s.t;
+  if (!initialised_) {
+    still_gps_.push_back(to_local(s));
+    if (still_gps_.size() > 100) still_gps_.erase(still_gps_.begin());
+    return;
+  }
+  const Vector3d p = to_local(s);
+  const Matrix3d Rp =
+      Eigen::Vector3d(p_.gps_noise_h_m * p_.gps_noise_h_m, p_.gps_noise_h_m * p_.gps_noise_h_m,
+                      p_.gps_noise_v_m * p_.gps_noise_v_m)
+          .asDiagonal();
+  const UpdateResult pos =
+      fuse_at(s.t, [&] { return ekf_.update_gps_position(p, Rp, p_.gate_3dof); });
+  if (!pos.accepted) ++health_.gps_rejected;
+  gps_nis_.push_back(pos.nis);
+  if (gps_nis_.size() > 50) gps_nis_.pop_front();
+  const Vector3d w_B = last_imu_ ? Vector3d(last_imu_->w_B - ekf_.state().b_w) : Vector3d::Zero();
+  const Matrix3d Rv = Matrix3d::Identity() * p_.gps_velocity_noise_mps * p_.gps_velocity_noise_mps;
+  const UpdateResult vel =
+      fuse_at(s.t, [&] { return ekf_.update_gps_velocity(s.v_W, Rv, w_B, p_.gate_3dof); });
+  if (!vel.accepted) ++health_.gps_velocity_rejected;
+}
+
+void Estimator::add_baro(const msgs::BaroSample& s) {
+  last_baro_ = s;
+  last_baro_t_ = s.t;
+  if (!initialised_) return;
+  const double h = baro_height(s);
+  const UpdateResult r = fuse_at(
+      s.t, [&] { return ekf_.update_baro(h, p_.baro_noise_m * p_.baro_noise_m, p_.gate_1dof); });
+  if (!r.accepted) ++health_.baro_rejected;
+}
+
+void Estimator::add_mag(const msgs::MagSample& s) {
+  last_mag_ = s;
+  last_mag_t_ = s.t;
+  const Vector3d m = s.m_B_uT - p_.mag_hard_iron_ut;
+  // A field much stronger or weaker than the site's is a local disturbance.
+  const double ratio = m.norm() / site_.field_W_ut.norm();
+  health_.mag_disturbed = std::abs(ratio - 1.0) > p_.mag_disturbance_ratio;
+  if (!initialised_ || health_.mag_disturbed) return;
+  const Vector3d unit = m.normalized();
+  const UpdateResult r = fuse_at(
+      s.t, [&] { return ekf_.update_mag(unit, p_.mag_noise * p_.mag_noise, p_.gate_3dof); });
+  if (!r.accepted) ++health_.mag_rejected;
+}
+
+void Estimator::add_position(Timestamp t, const Vector3d& p_WB, const Matrix3d& R) {
+  if (!initialised_) return;
+  (void)fuse_at(t, [&] { return ekf_.update_position(p_WB, R, p_.gate_3dof); });
+}
+
+void Estimator::check(Timestamp now) {
+  update_health(now);
+}
+
+void Estimator::update_health(Timestamp now) {
+  EstimatorHealth& h = health_;
+  h.initialised = initialised_;
+  auto late = [&](Timestamp last, double limit) { return (now - last).seconds() > limit; };
+  h.imu_timeout = late(last_imu_t_, p_.imu_timeout_s);
+  h.imu_stuck = identical_imu_ >= p_.stuck_samples;
+  h.gps_timeout = late(last_gps_t_, p_.gps_timeout_s);
+  h.gps_lost = late(last_gps_t_, p_.gps_lost_s);
+  h.baro_timeout = late(last_baro_t_, p_.baro_timeout_s);
+  h.mag_timeout = late(last_mag_t_, p_.mag_timeout_s);
+  const Covariance& P = ekf_.covariance();
+  h.position_sigma_m = std::sqrt(P(0, 0) + P(1, 1) + P(2, 2));
+  h.uncertain = initialised_ && h.position_sigma_m > p_.max_position_sigma_m;
+  h.gps_nis_mean = gps_nis_.empty() ? 0.0
+                                    : std::accumulate(gps_nis_.begin(), gps_nis_.end(), 0.0) /
+                                          static_cast<double>(gps_nis_.size());
+  h.diverged = gps_nis_.size() >= 20 && h.gps_nis_mean > p_.divergence_nis;
+  h.valid = initialised_ && !h.imu_timeout && !h.imu_stuck && !h.uncertain && !h.diverged;
+}
+
+msgs::StateEstimate Estimator::estimate() const {
+  msgs::StateEstimate e;
+  const NavState& x = ekf_.state();
+  e.t = x.t;
+  e.p_WB = x.p_WB;
+  e.v_WB = x.v_WB;
+  e.q_WB = x.q_WB;
+  e.w_WB_B = last_imu_ ? Vector3d(last_imu_->w_B - x.b_w) : Vector3d::Zero();
+  e.valid = health_.valid;
+  return e;
+}
+
+}  // namespace aerie::estimation
