@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "cli_support.hpp"
+#include "estimate_command.hpp"
 #include "fly_command.hpp"
 #include "mission_commands.hpp"
 #include "vision_commands.hpp"
@@ -15,6 +16,7 @@ int main(int argc, char** argv) {
   aerie::cli::add_mission_commands(app);
   aerie::cli::add_fly_command(app);
   aerie::cli::add_vision_commands(app);
+  aerie::cli::add_estimate_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -191,7 +191,8 @@ estimator:
     drift_h_m: 0.7              # the slowly wandering part (Gauss-Markov state)
     drift_v_m: 1.2
     drift_time_constant_s: 300
-    velocity_noise_mps: 0.1
+    velocity_noise_h_mps: 0.1
+    velocity_noise_v_mps: 0.15   # receivers' vertical velocity is ~1.5x worse
   baro:
     noise_m: 0.3
     bias_walk_m_per_sqrt_s: 0.03
@@ -201,6 +202,7 @@ estimator:
     disturbance_ratio: 0.15     # |m| this far off the site's field: disturbed, not fused
   gates:
     chi2_3dof: 16.27            # p = 0.999
+    chi2_2dof: 13.82
     chi2_1dof: 10.83
   init:
     still_s: 1.0

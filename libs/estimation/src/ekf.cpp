@@ -102,9 +102,11 @@ UpdateResult Ekf::update(const Eigen::Matrix<double, M, kStateDim>& H,
   if (!(res.nis <= gate)) return res;
   const Eigen::Matrix<double, kStateDim, M> K = llt.solve(PHt.transpose()).transpose();
   inject(K * r);
-  // Joseph form keeps P symmetric and positive definite.
-  const Covariance IKH = Covariance::Identity() - K * H;
-  P_ = IKH * P_ * IKH.transpose() + K * R * K.transpose();
+  // P <- P - K S K^T = P - K (H P): O(n^2 m) rather than the Joseph form's
+  // O(n^3) (two 31x31 products, ten times the cost); symmetrised against
+  // round-off.
+  P_.noalias() -= K * PHt.transpose();
+  P_ = 0.5 * (P_ + P_.transpose()).eval();
   res.accepted = true;
   return res;
 }
@@ -121,7 +123,7 @@ UpdateResult Ekf::update_gps_position(const Vector3d& p_W, const Matrix3d& R, do
 }
 
 UpdateResult Ekf::update_gps_velocity(const Vector3d& v_W, const Matrix3d& R, const Vector3d& w_B,
-                                      double gate) {
+                                      double gate, VelocityAxes axes) {
   const Matrix3d Rwb = x_.q_WB.toRotationMatrix();
   const Vector3d lever = w_B.cross(x_.p_BG);
   const Vector3d predicted = x_.v_WB + Rwb * lever;
@@ -129,7 +131,16 @@ UpdateResult Ekf::update_gps_velocity(const Vector3d& v_W, const Matrix3d& R, co
   H.middleCols<3>(kV).setIdentity();
   H.middleCols<3>(kTheta) = -Rwb * skew(lever);
   H.middleCols<3>(kPbg) = Rwb * skew(w_B);
-  return update<3>(H, v_W - predicted, R, gate);
+  const Vector3d r = v_W - predicted;
+  switch (axes) {
+    case VelocityAxes::kHorizontal:
+      return update<2>(H.topRows<2>(), r.head<2>(), R.topLeftCorner<2, 2>(), gate);
+    case VelocityAxes::kVertical:
+      return update<1>(H.bottomRows<1>(), r.tail<1>(), R.bottomRightCorner<1, 1>(), gate);
+    case VelocityAxes::kAll:
+      break;
+  }
+  return update<3>(H, r, R, gate);
 }
 
 UpdateResult Ekf::update_baro(double height_m, double variance, double gate) {

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numeric>
+#include <algorithm>
 
 #include "aerie/geometry/rotation.hpp"
 
@@ -48,7 +49,8 @@ EstimatorParams EstimatorParams::read(const params::Reader& root, double gravity
                                                g.number("drift_h_m", Bounds::non_negative()),
                                                g.number("drift_v_m", Bounds::non_negative()));
     p.process.gps_bias_tau_s = g.number("drift_time_constant_s", Bounds::positive());
-    p.gps_velocity_noise_mps = g.number("velocity_noise_mps", Bounds::positive());
+    p.gps_velocity_noise_mps = g.number("velocity_noise_h_mps", Bounds::positive());
+    p.gps_velocity_noise_v_mps = g.number("velocity_noise_v_mps", Bounds::positive());
     g.finish();
   }
   {
@@ -67,6 +69,7 @@ EstimatorParams EstimatorParams::read(const params::Reader& root, double gravity
   {
     const params::Reader g = e.section("gates");
     p.gate_3dof = g.number("chi2_3dof", Bounds::positive());
+    p.gate_2dof = g.number("chi2_2dof", Bounds::positive());
     p.gate_1dof = g.number("chi2_1dof", Bounds::positive());
     g.finish();
   }
@@ -223,28 +226,41 @@ void Estimator::add_imu(const msgs::ImuSample& s) {
     return;
   }
   ekf_.propagate(s.w_B, s.f_B, dt);
-  history_.push_back({ekf_.state(), ekf_.covariance(), s.w_B, s.f_B, dt});
+  history_.push_back({ekf_.state(), ekf_.covariance(), s.w_B, s.f_B, dt, {}});
   while (!history_.empty() && (s.t - history_.front().x.t).seconds() > p_.history_s)
     history_.pop_front();
   update_health(s.t);
 }
 
-template <class F>
-UpdateResult Estimator::fuse_at(Timestamp t, F&& update) {
-  // The last stored state at or before t (the state after that IMU step).
+UpdateResult Estimator::fuse_at(Timestamp t, Update update) {
+  // The step the measurement belongs to: the last predicted state at or before t.
   size_t k = history_.size();
   while (k > 0 && history_[k - 1].x.t > t) --k;
-  if (k == history_.size() || k == 0) return update();  // current (or older than the history)
-  ekf_.reset(history_[k - 1].x, history_[k - 1].P);
-  const UpdateResult r = update();
-  history_[k - 1].x = ekf_.state();
-  history_[k - 1].P = ekf_.covariance();
-  for (size_t i = k; i < history_.size(); ++i) {
-    ekf_.propagate(history_[i].w, history_[i].f, history_[i].dt);
-    history_[i].x = ekf_.state();
-    history_[i].P = ekf_.covariance();
+  if (k == 0) return update(ekf_);  // older than the history: the current state is all there is
+  Snapshot& at = history_[k - 1];
+  const auto pos = std::upper_bound(at.fused.begin(), at.fused.end(), t,
+                                    [](Timestamp a, const Fused& f) { return a < f.t; });
+  const bool latest = k == history_.size() && pos == at.fused.end();
+  const auto slot = static_cast<size_t>(pos - at.fused.begin());
+  at.fused.insert(pos, {t, update});
+  if (latest) return update(ekf_);  // in order: no need to run the filter again
+  // Run the filter again from that step: its prediction, its measurements,
+  // then each later step's propagation and measurements.
+  UpdateResult first;
+  ekf_.reset(at.x, at.P);
+  for (size_t i = k - 1; i < history_.size(); ++i) {
+    Snapshot& h = history_[i];
+    if (i > k - 1) {
+      ekf_.propagate(h.w, h.f, h.dt);
+      h.x = ekf_.state();
+      h.P = ekf_.covariance();
+    }
+    for (size_t j = 0; j < h.fused.size(); ++j) {
+      const UpdateResult r = h.fused[j].apply(ekf_);
+      if (i == k - 1 && j == slot) first = r;
+    }
   }
-  return r;
+  return first;
 }
 
 void Estimator::add_gps(const msgs::GpsFix& s) {
@@ -262,14 +278,27 @@ void Estimator::add_gps(const msgs::GpsFix& s) {
                       p_.gps_noise_v_m * p_.gps_noise_v_m)
           .asDiagonal();
   const UpdateResult pos =
-      fuse_at(s.t, [&] { return ekf_.update_gps_position(p, Rp, p_.gate_3dof); });
+      fuse_at(s.t, [p, Rp, gate = p_.gate_3dof](Ekf& f) { return f.update_gps_position(p, Rp, gate); });
   if (!pos.accepted) ++health_.gps_rejected;
   gps_nis_.push_back(pos.nis);
   if (gps_nis_.size() > 50) gps_nis_.pop_front();
   const Vector3d w_B = last_imu_ ? Vector3d(last_imu_->w_B - ekf_.state().b_w) : Vector3d::Zero();
-  const Matrix3d Rv = Matrix3d::Identity() * p_.gps_velocity_noise_mps * p_.gps_velocity_noise_mps;
-  const UpdateResult vel =
-      fuse_at(s.t, [&] { return ekf_.update_gps_velocity(s.v_W, Rv, w_B, p_.gate_3dof); });
+  const Matrix3d Rv =
+      Eigen::Vector3d(p_.gps_velocity_noise_mps, p_.gps_velocity_noise_mps,
+                      p_.gps_velocity_noise_v_mps)
+          .cwiseAbs2()
+          .asDiagonal();
+  // Horizontal and vertical apart: a receiver's vertical velocity glitches on
+  // its own (a climb rate the barometer does not see) and must not take the
+  // horizontal aiding with it.
+  auto fuse_velocity = [&](VelocityAxes axes, double gate) {
+    return fuse_at(s.t, [v = s.v_W, Rv, w_B, gate, axes](Ekf& f) {
+      return f.update_gps_velocity(v, Rv, w_B, gate, axes);
+    });
+  };
+  const UpdateResult vel_h = fuse_velocity(VelocityAxes::kHorizontal, p_.gate_2dof);
+  const UpdateResult vel_v = fuse_velocity(VelocityAxes::kVertical, p_.gate_1dof);
+  const UpdateResult vel{vel_h.accepted && vel_v.accepted, vel_h.nis + vel_v.nis};
   if (!vel.accepted) ++health_.gps_velocity_rejected;
 }
 
@@ -278,8 +307,10 @@ void Estimator::add_baro(const msgs::BaroSample& s) {
   last_baro_t_ = s.t;
   if (!initialised_) return;
   const double h = baro_height(s);
-  const UpdateResult r = fuse_at(
-      s.t, [&] { return ekf_.update_baro(h, p_.baro_noise_m * p_.baro_noise_m, p_.gate_1dof); });
+  const UpdateResult r =
+      fuse_at(s.t, [h, var = p_.baro_noise_m * p_.baro_noise_m, gate = p_.gate_1dof](Ekf& f) {
+        return f.update_baro(h, var, gate);
+      });
   if (!r.accepted) ++health_.baro_rejected;
 }
 
@@ -292,14 +323,18 @@ void Estimator::add_mag(const msgs::MagSample& s) {
   health_.mag_disturbed = std::abs(ratio - 1.0) > p_.mag_disturbance_ratio;
   if (!initialised_ || health_.mag_disturbed) return;
   const Vector3d unit = m.normalized();
-  const UpdateResult r = fuse_at(
-      s.t, [&] { return ekf_.update_mag(unit, p_.mag_noise * p_.mag_noise, p_.gate_3dof); });
+  const UpdateResult r =
+      fuse_at(s.t, [unit, var = p_.mag_noise * p_.mag_noise, gate = p_.gate_3dof](Ekf& f) {
+        return f.update_mag(unit, var, gate);
+      });
   if (!r.accepted) ++health_.mag_rejected;
 }
 
 void Estimator::add_position(Timestamp t, const Vector3d& p_WB, const Matrix3d& R) {
   if (!initialised_) return;
-  (void)fuse_at(t, [&] { return ekf_.update_position(p_WB, R, p_.gate_3dof); });
+  (void)fuse_at(t, [p_WB, R, gate = p_.gate_3dof](Ekf& f) {
+    return f.update_position(p_WB, R, gate);
+  });
 }
 
 void Estimator::check(Timestamp now) {

@@ -18,7 +18,8 @@ namespace {
 
 // Rows of whitespace-separated numbers; every row must have at least
 // `min_cols` finite numbers.
-Result<std::vector<std::vector<double>>> read_table(const fs::path& path, size_t min_cols) {
+Result<std::vector<std::vector<double>>> read_table(const fs::path& path, size_t min_cols,
+                                                   bool time_ordered = true) {
   std::ifstream in(path);
   if (!in) return Error{path.string() + ": cannot open the file for reading"};
   std::vector<std::vector<double>> rows;
@@ -43,7 +44,7 @@ Result<std::vector<std::vector<double>>> read_table(const fs::path& path, size_t
                    std::to_string(min_cols) + " columns, got " + std::to_string(row.size()) +
                    " (truncated row?)"};
     }
-    if (!rows.empty() && row[0] < rows.back()[0]) {
+    if (time_ordered && !rows.empty() && row[0] < rows.back()[0]) {
       return Error{path.string() + ":" + std::to_string(n) + ": time goes backwards"};
     }
     rows.push_back(std::move(row));
@@ -55,6 +56,25 @@ Result<std::vector<std::vector<double>>> read_table(const fs::path& path, size_t
 Timestamp ms(double t) {
   return Timestamp::from_seconds(t * 1e-3);
 }
+
+// All numbers of a file, in order (timing.txt holds one per line).
+Result<std::vector<double>> read_numbers(const fs::path& path) {
+  auto rows = read_table(path, 1, /*time_ordered=*/false);
+  if (!rows) return rows.error();
+  std::vector<double> v;
+  for (const auto& r : *rows) v.insert(v.end(), r.begin(), r.end());
+  return v;
+}
+
+struct Accumulator {
+  double h2 = 0, v2 = 0, vel2 = 0, vel_h2 = 0;
+  int n = 0;
+  template <class C>
+  void add(const C& c) {
+    h2 += c.h2, v2 += c.v2, vel2 += c.vel2, vel_h2 += c.vel_h2;
+    ++n;
+  }
+};
 
 }  // namespace
 
@@ -73,16 +93,42 @@ Result<FlightLog> read_inertialnav_log(const std::string& dir) {
   }
   auto gps = read_table(d / "GPS.txt", 13);
   if (!gps) return gps.error();
-  for (const auto& r : *gps) {
+  // GPSraw.txt, where present, has the receiver's NED velocity row by row
+  // (the original harness prefers it). Without it, velocity comes from ground
+  // speed and course; the course column is in degrees in quad106 but in
+  // radians in f450 (its values span 0..6.28), so the raw file is the safe source.
+  std::vector<std::vector<double>> raw;
+  if (fs::exists(d / "GPSraw.txt")) {
+    auto r = read_table(d / "GPSraw.txt", 7);
+    if (!r) return r.error();
+    if (r->size() != gps->size()) {
+      return Error{(d / "GPSraw.txt").string() + ": " + std::to_string(r->size()) +
+                   " rows, but GPS.txt has " + std::to_string(gps->size()) +
+                   " (expected one raw row per fix)"};
+    }
+    raw = std::move(*r);
+    log.gps_velocity_ned = true;
+  }
+  for (size_t i = 0; i < gps->size(); ++i) {
+    const auto& r = (*gps)[i];
     msgs::GpsFix f;
     f.t = ms(r[0]);
     f.fix = r[1] >= 3 ? msgs::GpsFixType::kFix3d : msgs::GpsFixType::kNone;
     f.lat_deg = r[6];
     f.lon_deg = r[7];
     f.alt_m = r[8];
-    // Ground speed and course (clockwise from north), vertical speed down.
-    const double course = geometry::deg_to_rad(r[11]);
-    f.v_W = Vector3d(r[10] * std::sin(course), r[10] * std::cos(course), -r[12]);
+    if (!raw.empty()) {
+      if (std::abs(raw[i][0] - r[0]) > 1.0) {
+        return Error{(d / "GPSraw.txt").string() + ":" + std::to_string(i + 1) +
+                     ": time does not match GPS.txt's row (expected " + std::to_string(r[0]) +
+                     " ms)"};
+      }
+      f.v_W = geometry::ned_to_enu(Vector3d(raw[i][4], raw[i][5], raw[i][6]));
+    } else {
+      // Ground speed and course (clockwise from north, degrees), vertical speed down.
+      const double course = geometry::deg_to_rad(r[11]);
+      f.v_W = Vector3d(r[10] * std::sin(course), r[10] * std::cos(course), -r[12]);
+    }
     log.gps.push_back(f);
   }
   auto mag = read_table(d / "MAG.txt", 8);
@@ -90,7 +136,7 @@ Result<FlightLog> read_inertialnav_log(const std::string& dir) {
   for (const auto& r : *mag) {
     msgs::MagSample m;
     m.t = ms(r[0]);
-    // milligauss minus the autopilot's offsets -> gauss -> uT (1 G = 100 uT).
+    // milligauss minus the autopilot's offsets -> uT (1 mG = 0.1 uT).
     const Vector3d frd(r[2] - r[5], r[3] - r[6], r[4] - r[7]);
     m.m_B_uT = geometry::frd_to_flu(frd) * 0.1;
     log.mag.push_back(m);
@@ -102,6 +148,8 @@ Result<FlightLog> read_inertialnav_log(const std::string& dir) {
       if (r[8] == 0.0) continue;  // no barometer reading in this row
       msgs::BaroSample b;
       b.t = ms(r[0]);
+      // Column 8 is the barometric altitude: back to the ISA pressure the
+      // estimator's barometer model expects.
       b.pressure_pa = 101325.0 * std::pow(1.0 - 2.25577e-5 * r[8], 5.25588);
       log.baro.push_back(b);
     }
@@ -114,11 +162,35 @@ Result<FlightLog> read_inertialnav_log(const std::string& dir) {
           {ms(r[0]), r[1], r[2], r[3], geometry::ned_to_enu(Vector3d(r[4], r[5], r[6]))});
     }
   }
+  if (fs::exists(d / "timing.txt")) {
+    // align, start, end [s]; delays of GPS velocity, GPS position, height,
+    // magnetometer [ms]; ...
+    auto t = read_numbers(d / "timing.txt");
+    if (!t) return t.error();
+    if (t->size() < 7) {
+      return Error{(d / "timing.txt").string() + ": expected at least 7 numbers, got " +
+                   std::to_string(t->size())};
+    }
+    for (int k = 3; k <= 6; ++k) {
+      if ((*t)[k] < 0.0 || (*t)[k] > 1000.0) {
+        return Error{(d / "timing.txt").string() + ": number " + std::to_string(k + 1) +
+                     " is a sensor delay in ms, expected 0..1000"};
+      }
+    }
+    log.delays = {(*t)[4] * 1e-3, (*t)[3] * 1e-3, (*t)[5] * 1e-3, (*t)[6] * 1e-3};
+  }
   return log;
 }
 
-ReplayReport replay(const FlightLog& log, const EstimatorParams& params, const ReplayOptions& o) {
+ReplayReport replay(const FlightLog& log_in, const EstimatorParams& params,
+                    const ReplayOptions& o) {
   ReplayReport rep;
+  FlightLog stripped;
+  if (o.ignore_delays) {
+    stripped = log_in;
+    stripped.delays = {};
+  }
+  const FlightLog& log = o.ignore_delays ? stripped : log_in;
   // The datum: the first 3-D fix.
   Site site;
   for (const auto& g : log.gps) {
@@ -127,28 +199,80 @@ ReplayReport replay(const FlightLog& log, const EstimatorParams& params, const R
       break;
     }
   }
-  // The site field: direction from declination/inclination, strength from the data.
+  EstimatorParams p = params;
   double strength = 0.0;
-  for (const auto& m : log.mag) strength += (m.m_B_uT - params.mag_hard_iron_ut).norm();
-  strength /= static_cast<double>(std::max<size_t>(1, log.mag.size()));
+  if (o.fit_hard_iron) {
+    std::vector<Vector3d> m;
+    for (const auto& s : log.mag) m.push_back(s.m_B_uT);
+    rep.hard_iron = fit_hard_iron(m);
+    if (rep.hard_iron) {
+      p.mag_hard_iron_ut = rep.hard_iron->offset;
+      strength = rep.hard_iron->radius;
+    }
+  }
+  if (strength == 0.0) {  // no fit: the mean strength of the (corrected) samples
+    for (const auto& m : log.mag) strength += (m.m_B_uT - p.mag_hard_iron_ut).norm();
+    strength /= static_cast<double>(std::max<size_t>(1, log.mag.size()));
+  }
+  // The site field: direction from declination and inclination.
   const double dec = geometry::deg_to_rad(o.declination_deg),
                inc = geometry::deg_to_rad(o.inclination_deg);
   site.field_W_ut = strength * Vector3d(std::cos(inc) * std::sin(dec),
                                         std::cos(inc) * std::cos(dec), -std::sin(inc));
-  EstimatorParams p = params;
-  p.imu_timeout_s = 0.5;  // the log's IMU runs at ~37 Hz
-  p.gps_timeout_s = 2.0;
+  // Timeouts sized for the log's rates (its IMU runs at ~37 Hz, not 200).
+  p.imu_timeout_s = std::max(p.imu_timeout_s, 0.5);
+  p.gps_timeout_s = std::max(p.gps_timeout_s, 2.0);
   Estimator est(p, site);
   GeographicLib::LocalCartesian local(site.lat_deg, site.lon_deg, site.alt_m);
 
+  auto delayed = [](Timestamp t, double delay_s) { return t - Duration::seconds(delay_s); };
+  struct Compared {
+    Timestamp t;
+    double h2, v2, vel2, vel_h2;
+  };
+  std::vector<Compared> compared;
+  struct GpsAfter {
+    Timestamp t;
+    Vector3d p_W;
+  };
+  std::vector<GpsAfter> fixes;  // every fed fix, for the after-glitch distances
+  Timestamp streak;  // first fix of the current run of rejections
+  bool in_streak = false;
+  std::optional<double> height_offset;
   size_t ig = 0, im = 0, ib = 0, ir = 0;
-  double sum_h = 0, sum_v = 0, sum_vel = 0;
   std::optional<msgs::StateEstimate> prev;
+  std::vector<std::pair<Timestamp, msgs::StateEstimate>> track;
+  std::vector<std::pair<Timestamp, Vector3d>> ref_track;
   for (const auto& s : log.imu) {
-    // Feed every aiding measurement sampled up to this IMU sample first.
-    while (ig < log.gps.size() && log.gps[ig].t <= s.t) est.add_gps(log.gps[ig++]);
-    while (im < log.mag.size() && log.mag[im].t <= s.t) est.add_mag(log.mag[im++]);
-    while (ib < log.baro.size() && log.baro[ib].t <= s.t) est.add_baro(log.baro[ib++]);
+    // Feed every aiding measurement that reached the log by this IMU sample,
+    // stamped with its sample time (the estimator fuses it there).
+    for (; ig < log.gps.size() && log.gps[ig].t <= s.t; ++ig) {
+      msgs::GpsFix f = log.gps[ig];
+      f.t = delayed(f.t, log.delays.gps_position_s);
+      const int rejected_before = est.health().gps_rejected;
+      const bool was_initialised = est.initialised();
+      est.add_gps(f);
+      if (f.fix != msgs::GpsFixType::kFix3d || !was_initialised) continue;
+      fixes.push_back({log.gps[ig].t, est.to_local(f)});
+      if (est.health().gps_rejected > rejected_before) {
+        if (!in_streak) streak = log.gps[ig].t, in_streak = true;
+        if (!rep.glitch_t_s && (log.gps[ig].t - streak).seconds() >= o.glitch_rejection_s) {
+          rep.glitch_t_s = streak.seconds();
+        }
+      } else {
+        in_streak = false;
+      }
+    }
+    for (; im < log.mag.size() && log.mag[im].t <= s.t; ++im) {
+      msgs::MagSample m = log.mag[im];
+      m.t = delayed(m.t, log.delays.mag_s);
+      est.add_mag(m);
+    }
+    for (; ib < log.baro.size() && log.baro[ib].t <= s.t; ++ib) {
+      msgs::BaroSample b = log.baro[ib];
+      b.t = delayed(b.t, log.delays.baro_s);
+      est.add_baro(b);
+    }
     est.add_imu(s);
     if (!est.initialised()) continue;
     const msgs::StateEstimate e = est.estimate();
@@ -159,30 +283,67 @@ ReplayReport replay(const FlightLog& log, const EstimatorParams& params, const R
       const double dt = (e.t - prev->t).seconds();
       const double jump = (e.p_WB - prev->p_WB - 0.5 * (e.v_WB + prev->v_WB) * dt).norm();
       rep.max_jump_m = std::max(rep.max_jump_m, jump);
+      if (!rep.glitch_t_s) rep.max_jump_before_glitch_m = std::max(rep.max_jump_before_glitch_m, jump);
     }
     prev = e;
-    while (ir < log.reference.size() && log.reference[ir].t <= s.t) {
-      const ReferenceSample& r = log.reference[ir++];
+    track.emplace_back(s.t, e);
+    for (; ir < log.reference.size() && log.reference[ir].t <= s.t; ++ir) {
+      const ReferenceSample& r = log.reference[ir];
       if ((s.t - r.t).seconds() > 0.05) continue;  // compare only close in time
       Vector3d p_ref;
       local.Forward(r.lat_deg, r.lon_deg, r.alt_m, p_ref.x(), p_ref.y(), p_ref.z());
+      // The onboard estimator keeps its own height datum: remove the offset
+      // between the two at the first comparison.
+      if (!height_offset) height_offset = p_ref.z() - e.p_WB.z();
+      p_ref.z() -= *height_offset;
+      ref_track.emplace_back(s.t, p_ref);
       const Vector3d d = e.p_WB - p_ref;
-      sum_h += d.head<2>().squaredNorm();
-      sum_v += d.z() * d.z();
-      sum_vel += (e.v_WB - r.v_W).squaredNorm();
-      ++rep.compared;
+      const Vector3d dv = e.v_WB - r.v_W;
+      compared.push_back(
+          {s.t, d.head<2>().squaredNorm(), d.z() * d.z(), dv.squaredNorm(), dv.head<2>().squaredNorm()});
+    }
+  }
+  Accumulator before, all;
+  for (const auto& c : compared) {
+    all.add(c);
+    if (!rep.glitch_t_s || c.t.seconds() < *rep.glitch_t_s) before.add(c);
+  }
+  auto rms = [](double ss, int n) { return n > 0 ? std::sqrt(ss / n) : 0.0; };
+  rep.compared = before.n;
+  rep.has_reference = before.n > 0;
+  rep.pos_h_rms_m = rms(before.h2, before.n);
+  rep.pos_v_rms_m = rms(before.v2, before.n);
+  rep.vel_rms_mps = rms(before.vel2, before.n);
+  rep.vel_h_rms_mps = rms(before.vel_h2, before.n);
+  rep.pos_h_rms_all_m = rms(all.h2, all.n);
+  rep.pos_v_rms_all_m = rms(all.v2, all.n);
+  rep.vel_rms_all_mps = rms(all.vel2, all.n);
+  rep.reference_height_offset_m = height_offset.value_or(0.0);
+  if (rep.glitch_t_s) {
+    // How far the GPS got from our estimate and from the onboard one after
+    // the glitch began (at the nearest earlier estimate of each).
+    auto at = [](const auto& tr, Timestamp t) {
+      auto it = std::upper_bound(tr.begin(), tr.end(), t,
+                                 [](Timestamp a, const auto& b) { return a < b.first; });
+      return it == tr.begin() ? tr.end() : std::prev(it);
+    };
+    for (const auto& f : fixes) {
+      if (f.t.seconds() < *rep.glitch_t_s) continue;
+      if (auto it = at(track, f.t); it != track.end()) {
+        rep.glitch_gps_distance_m = std::max(
+            rep.glitch_gps_distance_m, (f.p_W - it->second.p_WB).head<2>().norm());
+      }
+      if (auto it = at(ref_track, f.t); it != ref_track.end()) {
+        rep.glitch_reference_gps_distance_m = std::max(
+            rep.glitch_reference_gps_distance_m, (f.p_W - it->second).head<2>().norm());
+      }
     }
   }
   rep.duration_s = log.imu.empty() ? 0.0 : (log.imu.back().t - log.imu.front().t).seconds();
-  rep.has_reference = rep.compared > 0;
-  if (rep.compared > 0) {
-    rep.pos_h_rms_m = std::sqrt(sum_h / rep.compared);
-    rep.pos_v_rms_m = std::sqrt(sum_v / rep.compared);
-    rep.vel_rms_mps = std::sqrt(sum_vel / rep.compared);
-  }
   rep.gps_rejected = est.health().gps_rejected;
-  rep.gps_used = static_cast<int>(ig) - rep.gps_rejected;
+  rep.gps_used = static_cast<int>(fixes.size()) - rep.gps_rejected;
   return rep;
 }
 
 }  // namespace aerie::estimation
+

@@ -69,6 +69,10 @@ struct ProcessNoise {
   double gps_bias_tau_s = 300.0;                                    ///< correlation time [s]
 };
 
+/// Which components of a velocity measurement to fuse (horizontal and
+/// vertical GPS velocity fail differently, so each has its own gate).
+enum class VelocityAxes { kAll, kHorizontal, kVertical };
+
 /// The outcome of one measurement update.
 struct UpdateResult {
   bool accepted = false;
@@ -90,7 +94,8 @@ class Ekf {
                                    double gate);
   /// GPS antenna velocity in W [m/s]; `w_B` the (bias-corrected) body rate.
   UpdateResult update_gps_velocity(const Eigen::Vector3d& v_W, const Eigen::Matrix3d& R,
-                                   const Eigen::Vector3d& w_B, double gate);
+                                   const Eigen::Vector3d& w_B, double gate,
+                                   VelocityAxes axes = VelocityAxes::kAll);
   /// Barometric height above the W origin [m] with variance.
   UpdateResult update_baro(double height_m, double variance, double gate);
   /// Magnetometer direction (unit vector in the magnetometer frame) with

@@ -14,15 +14,20 @@
 ///    period's GPS fixes. Barometer bias from the latest pressure.
 ///    `request_reinit()` starts over (the takeoff autopilot does it after
 ///    every charging period).
-///  - Delayed measurements: a measurement is fused at its own sample time
-///    (the filter rolls back to the stored state there, updates, and
-///    re-propagates the IMU samples since); history covers `history_s`.
+///  - Delayed measurements: a measurement is fused at its own sample time.
+///    Every IMU step's predicted state is kept with the measurements fused at
+///    it; a late one rolls the filter back to its step, and the filter runs
+///    forward again, propagating and re-applying each later step's
+///    measurements -- so sensors with different delays (a barometer 350 ms
+///    late, a magnetometer 30 ms late) never undo each other's corrections.
+///    History covers `history_s`; older measurements update the current state.
 ///  - Health: per-sensor timeouts, a stuck IMU, magnetometer disturbance (field
 ///    strength off the site's), gate statistics, covariance growth and a
 ///    divergence test (mean NIS of GPS position) form `EstimatorHealth`.
 
 #include <GeographicLib/LocalCartesian.hpp>
 #include <deque>
+#include <functional>
 #include <optional>
 #include <vector>
 
@@ -47,13 +52,15 @@ struct EstimatorParams {
   double gravity_mps2 = 9.80665;
   Eigen::Vector3d gps_antenna_B = Eigen::Vector3d(0, 0, 0.12);
   double gps_noise_h_m = 0.3, gps_noise_v_m = 0.5;  ///< white part, 1 sigma
-  double gps_velocity_noise_mps = 0.1;
+  double gps_velocity_noise_mps = 0.1;    ///< horizontal, per axis
+  double gps_velocity_noise_v_mps = 0.15;
   double baro_noise_m = 0.3;
   double mag_noise = 0.02;  ///< of the unit field vector, per axis
   Eigen::Vector3d mag_hard_iron_ut = Eigen::Vector3d::Zero();  ///< from the ground calibration
   double mag_disturbance_ratio = 0.15;  ///< |m| off the site's field by more: disturbed
   // chi-square gates (probability 0.999)
   double gate_3dof = 16.27;
+  double gate_2dof = 13.82;
   double gate_1dof = 10.83;
   // initialisation
   double still_s = 1.0;
@@ -112,14 +119,21 @@ class Estimator {
   [[nodiscard]] double baro_height(const msgs::BaroSample& s) const;
 
  private:
+  using Update = std::function<UpdateResult(Ekf&)>;
+  struct Fused {
+    Timestamp t;  // sample time of the measurement
+    Update apply;
+  };
   struct Snapshot {
-    NavState x;
+    NavState x;  // predicted by the IMU step, before this step's measurements
     Covariance P;
     Eigen::Vector3d w, f;  // the IMU sample that led to this state
     double dt;
+    std::vector<Fused> fused;  // in sample-time order
   };
-  template <class F>
-  UpdateResult fuse_at(Timestamp t, F&& update);
+  /// Fuses `update` at sample time t (see the class comment); returns its
+  /// first outcome.
+  UpdateResult fuse_at(Timestamp t, Update update);
   void try_initialise();
   void update_health(Timestamp now);
 

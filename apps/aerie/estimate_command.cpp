@@ -1,0 +1,122 @@
+#include "estimate_command.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "aerie/estimation/log_replay.hpp"
+#include "aerie/runtime/vehicle_config.hpp"
+#include "cli_support.hpp"
+
+namespace aerie::cli {
+namespace {
+
+struct ReplayCliOptions {
+  std::string format = "inertialnav";
+  std::string dir;
+  std::string vehicle;
+  bool json = false;
+  bool ignore_delays = false;
+  double declination_deg = 8.5, inclination_deg = 66.0;
+};
+
+void run_replay(const ReplayCliOptions& o) {
+  const auto start = std::chrono::steady_clock::now();
+  auto vehicle = runtime::load_vehicle_config(o.vehicle.empty() ? config_path("vehicles/pelican.yaml") : o.vehicle);
+  if (!vehicle) throw CommandError(vehicle.error().message);
+  auto log = estimation::read_inertialnav_log(o.dir);
+  if (!log) throw CommandError(log.error().message);
+  // The estimator's noise model for this vehicle's own sensors does not fit a
+  // different autopilot's: relax it to that class of sensors (see docs/estimation.md).
+  estimation::EstimatorParams p = vehicle->estimator;
+  p.process.gyro_noise = 5e-3;
+  p.process.accel_noise = 0.05;
+  p.process.gyro_bias_walk = 1e-4;
+  p.process.accel_bias_walk = 1e-3;
+  p.gps_antenna_B.setZero();
+  p.mag_hard_iron_ut.setZero();
+  p.mag_disturbance_ratio = 0.5;
+  p.gps_noise_h_m = 1.0;
+  p.gps_noise_v_m = 2.0;
+  p.gps_velocity_noise_mps = 0.3;
+  p.gps_velocity_noise_v_mps = 0.5;
+  p.mag_noise = 0.05;
+  estimation::ReplayOptions ro;
+  ro.declination_deg = o.declination_deg;
+  ro.inclination_deg = o.inclination_deg;
+  ro.ignore_delays = o.ignore_delays;
+  const estimation::ReplayReport r = estimation::replay(*log, p, ro);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  auto or_null = [&](double v) { return r.has_reference ? nlohmann::json(v) : nlohmann::json(); };
+  if (o.json) {
+    nlohmann::json j = {{"duration_s", r.duration_s},
+                        {"pos_h_rms_m", or_null(r.pos_h_rms_m)},
+                        {"pos_v_rms_m", or_null(r.pos_v_rms_m)},
+                        {"vel_rms_mps", or_null(r.vel_rms_mps)},
+                        {"vel_h_rms_mps", or_null(r.vel_h_rms_mps)},
+                        {"pos_h_rms_all_m", or_null(r.pos_h_rms_all_m)},
+                        {"vel_rms_all_mps", or_null(r.vel_rms_all_mps)},
+                        {"max_jump_m", r.max_jump_m},
+                        {"max_jump_before_glitch_m", r.max_jump_before_glitch_m},
+                        {"gps_rejected", r.gps_rejected},
+                        {"gps_used", r.gps_used},
+                        {"glitch_t_s", r.glitch_t_s ? nlohmann::json(*r.glitch_t_s) : nlohmann::json()},
+                        {"glitch_gps_distance_m", r.glitch_gps_distance_m},
+                        {"glitch_reference_gps_distance_m", r.glitch_reference_gps_distance_m},
+                        {"finite", r.finite},
+                        {"wall_s", wall}};
+    if (r.hard_iron) {
+      j["mag_hard_iron_ut"] = {r.hard_iron->offset.x(), r.hard_iron->offset.y(),
+                               r.hard_iron->offset.z()};
+      j["mag_field_ut"] = r.hard_iron->radius;
+    }
+    std::cout << j.dump() << "\n";
+    return;
+  }
+  std::printf("replayed %.1f s of %s in %.2f s (%d GPS fixes fused, %d rejected by the gate)\n",
+              r.duration_s, o.dir.c_str(), wall, r.gps_used, r.gps_rejected);
+  if (r.hard_iron) {
+    std::printf("  magnetometer hard iron fitted: [%.1f %.1f %.1f] uT, field %.1f uT (residual %.2f)\n",
+                r.hard_iron->offset.x(), r.hard_iron->offset.y(), r.hard_iron->offset.z(),
+                r.hard_iron->radius, r.hard_iron->rms_residual);
+  }
+  if (r.glitch_t_s) {
+    std::printf("  GPS glitch from %.1f s: the GPS went %.1f m from our estimate (%.1f m from the onboard one)\n",
+                *r.glitch_t_s, r.glitch_gps_distance_m, r.glitch_reference_gps_distance_m);
+  }
+  if (r.has_reference) {
+    std::printf("  vs the onboard estimate%s: position %.3f m horizontal, %.3f m vertical RMS; velocity %.3f m/s RMS (%.3f horizontal)\n",
+                r.glitch_t_s ? " before the glitch" : "", r.pos_h_rms_m, r.pos_v_rms_m, r.vel_rms_mps,
+                r.vel_h_rms_mps);
+    if (r.glitch_t_s) {
+      std::printf("  over the whole log: position %.3f m horizontal RMS, velocity %.3f m/s RMS\n",
+                  r.pos_h_rms_all_m, r.vel_rms_all_mps);
+    }
+  } else {
+    std::printf("  (the log has no onboard reference to compare with)\n");
+  }
+  std::printf("  largest position jump %.3f m (%.3f m before the glitch); %s\n", r.max_jump_m,
+              r.max_jump_before_glitch_m, r.finite ? "no NaN" : "NaN in the estimate");
+}
+
+}  // namespace
+
+void add_estimate_commands(CLI::App& app) {
+  auto o = std::make_shared<ReplayCliOptions>();
+  CLI::App* est = app.add_subcommand("estimate", "State estimation tools");
+  est->require_subcommand(1);
+  CLI::App* rp = est->add_subcommand("replay", "Run the EKF over a real flight log");
+  rp->add_option("--format", o->format, "Log format")->check(CLI::IsMember({"inertialnav"}))->required();
+  rp->add_option("DIR", o->dir, "Directory of an unzipped log")->required();
+  rp->add_option("--vehicle", o->vehicle, "Vehicle YAML (estimator section)");
+  rp->add_option("--declination-deg", o->declination_deg, "Magnetic declination at the log's site");
+  rp->add_option("--inclination-deg", o->inclination_deg, "Magnetic inclination at the log's site");
+  rp->add_flag("--ignore-delays", o->ignore_delays,
+               "Fuse samples at their log time (no latency compensation)");
+  rp->add_flag("--json", o->json, "Print one JSON object");
+  rp->callback([o] { run_replay(*o); });
+}
+
+}  // namespace aerie::cli
