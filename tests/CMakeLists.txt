@@ -1,6 +1,7 @@
 # Integration tests: the `aerie` program end to end, and closed-loop SITL flights.
 aerie_add_test(cli_test LABELS cli
   SOURCES cli/mission_cli_test.cpp cli/fly_cli_test.cpp cli/vision_cli_test.cpp
+    cli/estimate_cli_test.cpp
   DEPS nlohmann_json::nlohmann_json)
 add_dependencies(cli_test aerie)
 
@@ -10,4 +11,8 @@ aerie_add_test(control_sitl_test LABELS control sitl
 
 aerie_add_test(vision_sitl_test LABELS vision sitl
   SOURCES sitl/vision_sitl_test.cpp
+  DEPS aerie::runtime)
+
+aerie_add_test(estimation_sitl_test LABELS estimation sitl
+  SOURCES sitl/estimation_sitl_test.cpp
   DEPS aerie::runtime)

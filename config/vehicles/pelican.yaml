@@ -191,10 +191,10 @@ estimator:
     drift_h_m: 0.7              # the slowly wandering part (Gauss-Markov state)
     drift_v_m: 1.2
     drift_time_constant_s: 300
-    velocity_noise_h_mps: 0.1
-    velocity_noise_v_mps: 0.15   # receivers' vertical velocity is ~1.5x worse
+    velocity_noise_h_mps: 0.06   # the receiver's 0.05, inflated for what the filter leaves out
+    velocity_noise_v_mps: 0.06   # (latency rounding, lever-arm rate); sets the Monte-Carlo NEES at its expected value
   baro:
-    noise_m: 0.3
+    noise_m: 0.15
     bias_walk_m_per_sqrt_s: 0.03
   mag:
     noise: 0.02                 # of the unit field vector
@@ -216,5 +216,6 @@ estimator:
     mag_timeout_s: 1.0
     max_position_sigma_m: 10.0
     stuck_imu_samples: 20
-    divergence_nis: 12.0
+    divergence_nis: 6.0          # mean NIS of accepted GPS fixes (3 expected)
   history_s: 0.5
+  output_smoothing_s: 0.3       # corrections reach the controllers over this time constant

@@ -94,6 +94,7 @@ EstimatorParams EstimatorParams::read(const params::Reader& root, double gravity
     h.finish();
   }
   p.history_s = e.number("history_s", Bounds::closed(0.01, 5));
+  p.output_smoothing_s = e.number("output_smoothing_s", Bounds::closed(0.0, 10.0));
   e.finish();
   return p;
 }
@@ -199,6 +200,9 @@ void Estimator::try_initialise() {
   }
   ekf_.reset(x, P);
   history_.clear();
+  output_offset_p_.setZero();
+  output_offset_v_.setZero();
+  last_gps_accepted_t_ = x.t;
   initialised_ = true;
   still_.clear();
   still_gps_.clear();
@@ -226,6 +230,11 @@ void Estimator::add_imu(const msgs::ImuSample& s) {
     return;
   }
   ekf_.propagate(s.w_B, s.f_B, dt);
+  if (p_.output_smoothing_s > 0.0) {
+    const double decay = std::exp(-dt / p_.output_smoothing_s);
+    output_offset_p_ *= decay;
+    output_offset_v_ *= decay;
+  }
   history_.push_back({ekf_.state(), ekf_.covariance(), s.w_B, s.f_B, dt, {}});
   while (!history_.empty() && (s.t - history_.front().x.t).seconds() > p_.history_s)
     history_.pop_front();
@@ -233,6 +242,19 @@ void Estimator::add_imu(const msgs::ImuSample& s) {
 }
 
 UpdateResult Estimator::fuse_at(Timestamp t, Update update) {
+  // The output absorbs the correction's step and lets it in over the
+  // smoothing time (PX4's EKF2 does the same with its output predictor):
+  // the controllers see no jump when, say, the GPS returns after an outage.
+  const Vector3d p0 = ekf_.state().p_WB, v0 = ekf_.state().v_WB;
+  const UpdateResult r = refilter(t, std::move(update));
+  if (p_.output_smoothing_s > 0.0) {
+    output_offset_p_ -= ekf_.state().p_WB - p0;
+    output_offset_v_ -= ekf_.state().v_WB - v0;
+  }
+  return r;
+}
+
+UpdateResult Estimator::refilter(Timestamp t, Update update) {
   // The step the measurement belongs to: the last predicted state at or before t.
   size_t k = history_.size();
   while (k > 0 && history_[k - 1].x.t > t) --k;
@@ -279,9 +301,15 @@ void Estimator::add_gps(const msgs::GpsFix& s) {
           .asDiagonal();
   const UpdateResult pos =
       fuse_at(s.t, [p, Rp, gate = p_.gate_3dof](Ekf& f) { return f.update_gps_position(p, Rp, gate); });
-  if (!pos.accepted) ++health_.gps_rejected;
-  gps_nis_.push_back(pos.nis);
-  if (gps_nis_.size() > 50) gps_nis_.pop_front();
+  if (pos.accepted) {
+    last_gps_accepted_t_ = s.t;
+    // Divergence shows in the fixes the gate lets through: a consistent
+    // filter's mean NIS is the dof (3); rejected ones are glitches, counted apart.
+    gps_nis_.push_back(pos.nis);
+    if (gps_nis_.size() > 50) gps_nis_.pop_front();
+  } else {
+    ++health_.gps_rejected;
+  }
   const Vector3d w_B = last_imu_ ? Vector3d(last_imu_->w_B - ekf_.state().b_w) : Vector3d::Zero();
   const Matrix3d Rv =
       Eigen::Vector3d(p_.gps_velocity_noise_mps, p_.gps_velocity_noise_mps,
@@ -349,6 +377,7 @@ void Estimator::update_health(Timestamp now) {
   h.imu_stuck = identical_imu_ >= p_.stuck_samples;
   h.gps_timeout = late(last_gps_t_, p_.gps_timeout_s);
   h.gps_lost = late(last_gps_t_, p_.gps_lost_s);
+  h.gps_inconsistent = initialised_ && !h.gps_timeout && late(last_gps_accepted_t_, p_.gps_timeout_s);
   h.baro_timeout = late(last_baro_t_, p_.baro_timeout_s);
   h.mag_timeout = late(last_mag_t_, p_.mag_timeout_s);
   const Covariance& P = ekf_.covariance();
@@ -365,8 +394,8 @@ msgs::StateEstimate Estimator::estimate() const {
   msgs::StateEstimate e;
   const NavState& x = ekf_.state();
   e.t = x.t;
-  e.p_WB = x.p_WB;
-  e.v_WB = x.v_WB;
+  e.p_WB = x.p_WB + output_offset_p_;
+  e.v_WB = x.v_WB + output_offset_v_;
   e.q_WB = x.q_WB;
   e.w_WB_B = last_imu_ ? Vector3d(last_imu_->w_B - x.b_w) : Vector3d::Zero();
   e.valid = health_.valid;

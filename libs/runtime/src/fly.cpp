@@ -67,6 +67,10 @@ Result<FlightReport> fly(const VehicleConfig& vehicle, const sim::Scenario& scen
           report.trace.push_back({t.seconds(), stack.reference().p_WB, s.p_WB, s.v_WB,
                                   stack.state().p_WB, tilt, pilot.phase()});
         }
+        if (options.observe) {
+          options.observe(t, sim,
+                          options.state == StateSourceKind::kEkf ? &ekf.estimator() : nullptr);
+        }
         if ((pilot.done() && sim.resting()) || sim.crash()) scheduler.request_stop();
       });
   scheduler.run_until(Timestamp::from_seconds(options.timeout_s));

@@ -21,6 +21,9 @@
 ///    measurements -- so sensors with different delays (a barometer 350 ms
 ///    late, a magnetometer 30 ms late) never undo each other's corrections.
 ///    History covers `history_s`; older measurements update the current state.
+///  - Output: the estimate handed to the controllers takes each correction
+///    in over `output_smoothing_s`, so a large one (GPS back after an outage)
+///    is no step for them; the filter state itself is corrected at once.
 ///  - Health: per-sensor timeouts, a stuck IMU, magnetometer disturbance (field
 ///    strength off the site's), gate statistics, covariance growth and a
 ///    divergence test (mean NIS of GPS position) form `EstimatorHealth`.
@@ -71,8 +74,10 @@ struct EstimatorParams {
   double baro_timeout_s = 1.0, mag_timeout_s = 1.0;
   double max_position_sigma_m = 10.0;
   int stuck_samples = 20;
-  double divergence_nis = 12.0;  ///< mean GPS position NIS (3 dof: 3 expected)
+  double divergence_nis = 6.0;  ///< mean NIS of accepted GPS fixes (3 dof: 3 expected)
   double history_s = 0.5;
+  /// Corrections reach the output estimate with this time constant [s] (0: at once).
+  double output_smoothing_s = 0.3;
 
   /// Reads the vehicle file's `estimator` section (finished) and the IMU
   /// densities and GPS antenna offset from `sensors` (read by the simulator too).
@@ -84,6 +89,7 @@ struct EstimatorHealth {
   bool valid = false;  ///< usable for control; false -> emergency landing controller
   bool imu_timeout = false, imu_stuck = false;
   bool gps_timeout = false, gps_lost = false;
+  bool gps_inconsistent = false;  ///< fixes arrive but the gate has rejected them for gps_timeout_s
   bool baro_timeout = false, mag_timeout = false, mag_disturbed = false;
   bool diverged = false, uncertain = false;
   int gps_rejected = 0, gps_velocity_rejected = 0, baro_rejected = 0, mag_rejected = 0;
@@ -134,6 +140,7 @@ class Estimator {
   /// Fuses `update` at sample time t (see the class comment); returns its
   /// first outcome.
   UpdateResult fuse_at(Timestamp t, Update update);
+  UpdateResult refilter(Timestamp t, Update update);
   void try_initialise();
   void update_health(Timestamp now);
 
@@ -150,7 +157,8 @@ class Estimator {
   std::optional<msgs::BaroSample> last_baro_;
   std::optional<msgs::ImuSample> last_imu_;
   int identical_imu_ = 0;
-  Timestamp last_imu_t_, last_gps_t_, last_baro_t_, last_mag_t_;
+  Timestamp last_imu_t_, last_gps_t_, last_baro_t_, last_mag_t_, last_gps_accepted_t_;
+  Eigen::Vector3d output_offset_p_ = Eigen::Vector3d::Zero(), output_offset_v_ = Eigen::Vector3d::Zero();
   std::deque<double> gps_nis_;
   EstimatorHealth health_;
   std::optional<Eigen::Vector3d> known_p_WB_;

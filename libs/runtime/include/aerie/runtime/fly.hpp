@@ -2,10 +2,12 @@
 /// One simulated flight of a mission by the scripted pilot (`aerie fly`),
 /// scored against the simulator's truth.
 
+#include <functional>
 #include <optional>
 #include <string>
 
 #include "aerie/core/result.hpp"
+#include "aerie/estimation/estimator.hpp"
 #include "aerie/guidance/mission.hpp"
 #include "aerie/runtime/scripted_flight.hpp"
 #include "aerie/runtime/vehicle_config.hpp"
@@ -25,6 +27,10 @@ struct FlyOptions {
   /// landing controller); the attitude part stays available, as the inner
   /// loops keep their own attitude estimate.
   std::optional<double> state_lost_at_s;
+  /// Called after every control tick with the simulator's truth and, with
+  /// the EKF as the state source, the estimator (else nullptr): for tests and
+  /// studies that look inside the flight.
+  std::function<void(Timestamp, const sim::Simulator&, const estimation::Estimator*)> observe;
 };
 
 /// A state source that reports the estimate as lost from a given time on.

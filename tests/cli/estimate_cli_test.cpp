@@ -1,0 +1,80 @@
+// `aerie estimate replay` on the real f450 flight log of ../shared (skipped
+// when the clone has no ../shared beside it) and on broken logs.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "run_aerie.hpp"
+
+using aerie::testing::run_aerie;
+namespace fs = std::filesystem;
+
+namespace {
+
+fs::path shared_log(const std::string& name) {
+  return fs::path(AERIE_SOURCE_DIR) / ".." / "shared" / "data" / "flight-logs" / name;
+}
+
+// Unzips a log into a fresh temporary directory (never into ../shared).
+fs::path unzip_log(const std::string& name) {
+  const fs::path dir = fs::temp_directory_path() / ("aerie_log_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string cmd =
+      "unzip -q -o '" + shared_log(name).string() + "' -d '" + dir.string() + "'";
+  if (std::system(cmd.c_str()) != 0) return {};
+  // The archive may hold the tables in a sub-directory.
+  if (fs::exists(dir / "IMU.txt")) return dir;
+  for (const auto& e : fs::recursive_directory_iterator(dir)) {
+    if (e.path().filename() == "IMU.txt") return e.path().parent_path();
+  }
+  return {};
+}
+
+TEST(EstimateCli, ReplaysTheF450GlitchLogWithinTheTargets) {
+  if (!fs::exists(shared_log("f450_glitch_log.zip")))
+    GTEST_SKIP() << "no ../shared/data/flight-logs beside the clone";
+  const fs::path dir = unzip_log("f450_glitch_log.zip");
+  ASSERT_FALSE(dir.empty()) << "could not unzip the log";
+  const auto r = run_aerie("estimate replay --format inertialnav '" + dir.string() + "' --json");
+  fs::remove_all(dir);
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"duration_s", "pos_h_rms_m", "pos_v_rms_m", "vel_rms_mps",
+                          "max_jump_m", "gps_rejected", "wall_s"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_NEAR(j["duration_s"].get<double>(), 170.4, 0.5);
+  EXPECT_TRUE(j["finite"].get<bool>());
+  // Against the onboard estimate, until the glitch (where the onboard
+  // estimator followed the GPS and ours did not).
+  EXPECT_LT(j["pos_h_rms_m"].get<double>(), 1.5);
+  EXPECT_LT(j["vel_h_rms_mps"].get<double>(), 0.5);
+  // Measured 0.94 m/s: the onboard vertical velocity differs from both the
+  // GPS climb rate and the barometer's by 1.2-1.3 m/s RMS (docs/estimation.md).
+  EXPECT_LT(j["vel_rms_mps"].get<double>(), 1.0);
+  // The glitch: detected, rejected, not followed -- the GPS ends up tens of
+  // metres from our estimate while our estimate moves smoothly.
+  ASSERT_FALSE(j["glitch_t_s"].is_null());
+  EXPECT_GT(j["gps_rejected"].get<int>(), 100);
+  EXPECT_GT(j["glitch_gps_distance_m"].get<double>(), 30.0);
+  EXPECT_LT(j["max_jump_before_glitch_m"].get<double>(), 0.5);
+}
+
+TEST(EstimateCli, TruncatedLogNamesFileAndLine) {
+  const fs::path d = fs::temp_directory_path() / ("aerie_bad_log_" + std::to_string(::getpid()));
+  fs::create_directories(d);
+  std::ofstream(d / "IMU.txt") << "0 0 0 0 0 0 0 -9.8\n25 25 0 0 0\n";
+  std::ofstream(d / "GPS.txt") << "0 3 0 0 0 0 39.8 -105.2 1800 1800 0 0 0 0\n";
+  std::ofstream(d / "MAG.txt") << "0 0 300 -90 300 0 0 0\n";
+  const auto r = run_aerie("estimate replay --format inertialnav '" + d.string() + "'");
+  fs::remove_all(d);
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("IMU.txt:2: expected at least 8 columns, got 5"), std::string::npos)
+      << r.err;
+}
+
+}  // namespace
