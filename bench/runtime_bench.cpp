@@ -9,7 +9,11 @@ namespace {
 
 // `aerie fly` of the two-minute survey (takeoff, mission, return, landing):
 // the real-time factor is the simulated time over the wall time per iteration.
+// Argument 0: controllers on the simulator's true state; 1: on the EKF.
 void BM_FlyTwoMinuteMission(benchmark::State& state) {
+  aerie::runtime::FlyOptions options;
+  options.state = state.range(0) == 0 ? aerie::runtime::StateSourceKind::kTruth
+                                      : aerie::runtime::StateSourceKind::kEkf;
   const auto scenario =
       aerie::sim::load_scenario(AERIE_SOURCE_DIR "/config/scenarios/default.yaml").value();
   const auto vehicle = aerie::runtime::load_vehicle_config(scenario.vehicle_path).value();
@@ -18,7 +22,7 @@ void BM_FlyTwoMinuteMission(benchmark::State& state) {
           .value();
   double sim_s = 0.0;
   for (auto _ : state) {
-    const auto r = aerie::runtime::fly(vehicle, scenario, mission).value();
+    const auto r = aerie::runtime::fly(vehicle, scenario, mission, options).value();
     sim_s = r.sim_s;
     benchmark::DoNotOptimize(r.tracking_rms_m);
   }
@@ -26,7 +30,7 @@ void BM_FlyTwoMinuteMission(benchmark::State& state) {
   state.counters["real_time_factor"] = benchmark::Counter(
       sim_s * static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
-BENCHMARK(BM_FlyTwoMinuteMission)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FlyTwoMinuteMission)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

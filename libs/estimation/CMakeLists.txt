@@ -5,6 +5,6 @@ target_include_directories(aerie_estimation SYSTEM PUBLIC ${GeographicLib_INCLUD
 
 if(AERIE_BUILD_TESTS)
   aerie_add_test(estimation_test LABELS estimation
-    SOURCES test/ekf_test.cpp test/log_replay_test.cpp
+    SOURCES test/ekf_test.cpp test/estimator_test.cpp test/log_replay_test.cpp
     DEPS aerie::estimation)
 endif()

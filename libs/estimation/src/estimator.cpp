@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numeric>
 #include <algorithm>
+#include <memory>
 
 #include "aerie/geometry/rotation.hpp"
 
@@ -299,8 +300,26 @@ void Estimator::add_gps(const msgs::GpsFix& s) {
       Eigen::Vector3d(p_.gps_noise_h_m * p_.gps_noise_h_m, p_.gps_noise_h_m * p_.gps_noise_h_m,
                       p_.gps_noise_v_m * p_.gps_noise_v_m)
           .asDiagonal();
+  const Vector3d w_B = last_imu_ ? Vector3d(last_imu_->w_B - ekf_.state().b_w) : Vector3d::Zero();
+  const Matrix3d Rv =
+      Eigen::Vector3d(p_.gps_velocity_noise_mps, p_.gps_velocity_noise_mps,
+                      p_.gps_velocity_noise_v_mps)
+          .cwiseAbs2()
+          .asDiagonal();
+  // Position, then velocity -- horizontal and vertical apart: a receiver's
+  // vertical velocity glitches on its own (a climb rate the barometer does
+  // not see) and must not take the horizontal aiding with it. One fusion
+  // (one re-run of the filter from the fix's time) for all three.
+  auto vel_ok = std::make_shared<bool>(false);
   const UpdateResult pos =
-      fuse_at(s.t, [p, Rp, gate = p_.gate_3dof](Ekf& f) { return f.update_gps_position(p, Rp, gate); });
+      fuse_at(s.t, [p, Rp, v = s.v_W, Rv, w_B, g3 = p_.gate_3dof, g2 = p_.gate_2dof,
+                    g1 = p_.gate_1dof, vel_ok](Ekf& f) {
+        const UpdateResult r = f.update_gps_position(p, Rp, g3);
+        const bool h = f.update_gps_velocity(v, Rv, w_B, g2, VelocityAxes::kHorizontal).accepted;
+        const bool z = f.update_gps_velocity(v, Rv, w_B, g1, VelocityAxes::kVertical).accepted;
+        *vel_ok = h && z;
+        return r;
+      });
   if (pos.accepted) {
     last_gps_accepted_t_ = s.t;
     // Divergence shows in the fixes the gate lets through: a consistent
@@ -310,23 +329,9 @@ void Estimator::add_gps(const msgs::GpsFix& s) {
   } else {
     ++health_.gps_rejected;
   }
-  const Vector3d w_B = last_imu_ ? Vector3d(last_imu_->w_B - ekf_.state().b_w) : Vector3d::Zero();
-  const Matrix3d Rv =
-      Eigen::Vector3d(p_.gps_velocity_noise_mps, p_.gps_velocity_noise_mps,
-                      p_.gps_velocity_noise_v_mps)
-          .cwiseAbs2()
-          .asDiagonal();
-  // Horizontal and vertical apart: a receiver's vertical velocity glitches on
-  // its own (a climb rate the barometer does not see) and must not take the
-  // horizontal aiding with it.
-  auto fuse_velocity = [&](VelocityAxes axes, double gate) {
-    return fuse_at(s.t, [v = s.v_W, Rv, w_B, gate, axes](Ekf& f) {
-      return f.update_gps_velocity(v, Rv, w_B, gate, axes);
-    });
-  };
-  const UpdateResult vel_h = fuse_velocity(VelocityAxes::kHorizontal, p_.gate_2dof);
-  const UpdateResult vel_v = fuse_velocity(VelocityAxes::kVertical, p_.gate_1dof);
-  const UpdateResult vel{vel_h.accepted && vel_v.accepted, vel_h.nis + vel_v.nis};
+  // (After re-runs of the filter *vel_ok holds the latest outcome, which
+  // for a fix within the history is the one at its own time.)
+  const UpdateResult vel{*vel_ok, 0.0};
   if (!vel.accepted) ++health_.gps_velocity_rejected;
 }
 
