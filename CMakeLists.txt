@@ -32,6 +32,7 @@ add_subdirectory(libs/vision)
 add_subdirectory(libs/sim)
 add_subdirectory(libs/control)
 add_subdirectory(libs/estimation)
+add_subdirectory(libs/autonomy)
 add_subdirectory(libs/runtime)
 add_subdirectory(apps/aerie)
 

@@ -11,6 +11,7 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 # libapriltag: the detector is apriltag::apriltag; the image helpers
 # (image_u8_destroy, apriltag_to_image's result) live in libapriltag-utils.
 find_package(apriltag REQUIRED)
+find_package(SQLite3 REQUIRED)
 if(AERIE_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)

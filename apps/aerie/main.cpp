@@ -8,6 +8,7 @@
 #include "estimate_command.hpp"
 #include "fly_command.hpp"
 #include "mission_commands.hpp"
+#include "sim_command.hpp"
 #include "vision_commands.hpp"
 
 int main(int argc, char** argv) {
@@ -17,6 +18,7 @@ int main(int argc, char** argv) {
   aerie::cli::add_fly_command(app);
   aerie::cli::add_vision_commands(app);
   aerie::cli::add_estimate_commands(app);
+  aerie::cli::add_sim_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

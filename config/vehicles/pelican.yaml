@@ -219,3 +219,47 @@ estimator:
     divergence_nis: 6.0          # mean NIS of accepted GPS fixes (3 expected)
   history_s: 0.5
   output_smoothing_s: 0.3       # corrections reach the controllers over this time constant
+
+# Autonomy engine (paper §7): autopilot goals, battery policy and charging
+# supervision. See docs/autonomy.md.
+autonomy:
+  state_lost_s: 0.25            # invalid estimate this long in the air: lost
+  takeoff:
+    motor_check_spin_s: 1.5     # at idle before the speeds are read
+    motor_check_tolerance_rpm: 400   # paper §7.3
+    motor_check_attempts: 10         # paper §7.3
+    estimator_timeout_s: 10
+    altitude_m: 3.0
+    climb_speed_mps: 1.0
+  landing:
+    approach_altitude_m: 4.0    # above home
+    return_speed_mps: 2.0
+    look_s: 1.0
+    search: {altitude_m: 6.0, overlap: 0.3, max_radius_m: 12.0, speed_mps: 1.0}
+    converge_timeout_s: 15
+    align_height_m: 2.0         # h_align (§4.1.2)
+    align_tolerance_m: 0.06
+    align_settle_s: 1.0
+    descent_speed_mps: 0.3
+    touchdown_height_m: 0.3     # paper §7.5
+    touchdown_speed_mps: 0.1    # paper §7.5
+    decision_height_m: 0.8
+    lateral_tolerance_m: 0.15
+    max_approaches: 3
+    pad_lost_s: 2.0
+  emergency_lander:
+    descent_speed_mps: 0.3      # paper §7.6
+    touchdown_speed_mps: 0.1    # paper §7.6
+  battery_policy:
+    reserve_fraction: 0.15
+    critical_fraction: 0.08
+    critical_v_per_cell: 3.45
+    search_allowance_s: 90
+    landing_allowance_s: 60
+    wind_allowance_mps: 4.2     # headwind assumed on the way home (15 km/h)
+    takeoff_soc: 0.95
+  charging:
+    contact_timeout_s: 10
+    min_current_a: 0.5
+    max_retries: 3
+    hop_height_m: 1.5

@@ -6,7 +6,8 @@ aerie_add_library(runtime
     src/fly.cpp
     src/bundle_study.cpp
     src/ekf_state_source.cpp
-  DEPS aerie::control aerie::estimation aerie::guidance aerie::sim aerie::vision aerie::core)
+    src/autonomy_run.cpp
+  DEPS aerie::autonomy aerie::control aerie::estimation aerie::guidance aerie::sim aerie::vision aerie::core)
 
 if(AERIE_BUILD_TESTS)
   aerie_add_test(runtime_test LABELS runtime

@@ -17,6 +17,9 @@ Result<VehicleConfig> load_vehicle_config(const std::string& path) {
     v.sim = sim::SimVehicle::read(r);
     v.control = control::ControlParams::read(r, geometry::kGravity);
     v.estimator = estimation::EstimatorParams::read(r, geometry::kGravity);
+    v.autonomy = autonomy::AutonomyParams::read(r);
+    // The motor check expects the controller's idle speed.
+    v.autonomy.takeoff.nominal_rpm = v.control.min_rotor_speed_radps * 60.0 / (2.0 * geometry::kPi);
     const std::string cam_path = std::filesystem::path(v.sim.camera_file).is_absolute()
                                      ? v.sim.camera_file
                                      : (dir / v.sim.camera_file).lexically_normal().string();

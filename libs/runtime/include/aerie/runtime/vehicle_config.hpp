@@ -10,6 +10,7 @@
 #include "aerie/estimation/estimator.hpp"
 #include "aerie/guidance/limits.hpp"
 #include "aerie/sim/simulator.hpp"
+#include "aerie/autonomy/autonomy_params.hpp"
 #include "aerie/vision/camera_file.hpp"
 
 namespace aerie::runtime {
@@ -22,6 +23,7 @@ struct VehicleConfig {
   estimation::EstimatorParams estimator;
   sim::SimVehicle sim;          ///< the physical model the simulator flies
   vision::CameraConfig camera;  ///< the navigation camera (`camera.file`)
+  autonomy::AutonomyParams autonomy;
 };
 
 [[nodiscard]] Result<VehicleConfig> load_vehicle_config(const std::string& path);

@@ -1,0 +1,78 @@
+#pragma once
+/// Parameters of the autonomy engine: the vehicle file's `autonomy` section
+/// (documented key by key in docs/autonomy.md).
+
+#include "aerie/core/params.hpp"
+#include <vector>
+
+#include "aerie/guidance/spiral_search.hpp"
+
+namespace aerie::autonomy {
+
+struct TakeoffParams {
+  double spin_s = 1.5;              ///< motors at idle before the RPM is read
+  double nominal_rpm = 1432.0;      ///< idle speed the check expects (the controller's idle)
+  double tolerance_rpm = 400.0;     ///< paper §7.3
+  int attempts = 10;                ///< paper §7.3
+  double estimator_timeout_s = 10.0;
+  double altitude_m = 3.0;          ///< above home
+  double climb_speed_mps = 1.0;
+};
+
+struct LandingParams {
+  double approach_altitude_m = 4.0;  ///< above home, where the pad is looked for
+  double return_speed_mps = 2.0;
+  double look_s = 1.0;               ///< dwell with the camera on before searching
+  guidance::SpiralSearchParams search;
+  double converge_timeout_s = 15.0;
+  double align_height_m = 2.0;       ///< h_align above the pad (§4.1.2)
+  double align_tolerance_m = 0.08;   ///< lateral error to start the descent
+  double align_settle_s = 1.0;
+  double descent_speed_mps = 0.3;
+  double touchdown_height_m = 0.3;   ///< paper §7.5
+  double touchdown_speed_mps = 0.1;  ///< paper §7.5
+  double decision_height_m = 0.8;    ///< above the pad: below it, no more corrections
+  double lateral_tolerance_m = 0.15; ///< at the decision height, else abort and retry
+  int max_approaches = 3;
+  double pad_lost_s = 2.0;           ///< no tag for this long while on the pad: lost
+};
+
+struct EmergencyLanderParams {
+  double descent_speed_mps = 0.3;    ///< paper §7.6
+  double touchdown_speed_mps = 0.1;  ///< paper §7.6
+};
+
+struct BatteryPolicyParams {
+  double capacity_ah = 6.2;            ///< from the vehicle's battery section
+  int cells = 3;
+  std::vector<double> ocv_per_cell;    ///< soc, volts pairs (the battery section's table)
+  double reserve_fraction = 0.15;      ///< of the capacity, kept after landing
+  double critical_fraction = 0.08;     ///< below: land now
+  double critical_v_per_cell = 3.45;   ///< loaded voltage below: land now
+  double search_allowance_s = 90.0;
+  double landing_allowance_s = 60.0;
+  double wind_allowance_mps = 4.2;     ///< headwind assumed on the way home (15 km/h)
+  double takeoff_soc = 0.95;           ///< charge level to fly again
+};
+
+struct ChargingParams {
+  double contact_timeout_s = 10.0;  ///< after touchdown, for the charger to report current
+  double min_current_a = 0.5;
+  int max_retries = 3;              ///< re-landings on a pad that gives no current
+  double hop_height_m = 1.5;
+};
+
+struct AutonomyParams {
+  TakeoffParams takeoff;
+  LandingParams landing;
+  EmergencyLanderParams emergency;
+  BatteryPolicyParams battery;
+  ChargingParams charging;
+  double state_lost_s = 0.25;  ///< invalid estimate this long in the air: lost
+
+  /// Reads the vehicle file's `autonomy` section (finished) and the battery
+  /// capacity and cell count from `battery`.
+  [[nodiscard]] static AutonomyParams read(const params::Reader& root);
+};
+
+}  // namespace aerie::autonomy

@@ -1,0 +1,124 @@
+#pragma once
+/// The autonomy engine (paper §7): the master state machine, the four
+/// autopilots, the battery policy, the charging supervisor, the health
+/// monitor and permanent storage, stepped together at 20 Hz. The master
+/// decides; the engine only turns what it observes into events and starts
+/// (or aborts) what the new state calls for.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "aerie/autonomy/autonomy_params.hpp"
+#include "aerie/autonomy/battery_policy.hpp"
+#include "aerie/autonomy/emergency_lander.hpp"
+#include "aerie/autonomy/health_monitor.hpp"
+#include "aerie/autonomy/landing_autopilot.hpp"
+#include "aerie/autonomy/master.hpp"
+#include "aerie/autonomy/mission_autopilot.hpp"
+#include "aerie/autonomy/storage.hpp"
+#include "aerie/autonomy/takeoff_autopilot.hpp"
+
+namespace aerie::autonomy {
+
+struct EngineConfig {
+  AutonomyParams params;
+  Planner planner;
+  /// The mission, planned relative to home (placed at home when flown).
+  std::shared_ptr<const guidance::Trajectory> mission;
+  bool cyclic = false;
+  /// The surveyed station: where B rests on the pad and the landing point,
+  /// used when the storage holds none yet (the first start).
+  Eigen::Vector3d surveyed_home_p_WB = Eigen::Vector3d::Zero();
+  PadPrior surveyed_pad;
+  double rest_height_m = 0.0;  ///< B above the landing surface at rest
+  Eigen::Quaterniond q_BC = Eigen::Quaterniond::Identity();
+  /// Stop flying once this many flights have been made (0: no limit).
+  int max_flights = 0;
+};
+
+struct EventRecord {
+  double t_s;
+  std::string event;
+  std::string from, to;
+};
+
+/// One flight as the engine saw it (the scorer adds the truth).
+struct FlightRecord {
+  int number = 0;
+  double takeoff_s = 0.0, touchdown_s = -1.0;
+  std::string outcome;  ///< pad, emergency, aborted (no touchdown on the pad), grounded
+  double mission_s = 0.0, search_s = 0.0;
+  double min_soc = 1.0;
+  int approaches = 0;
+  bool searched = false;
+};
+
+class Engine {
+ public:
+  /// `storage` may be null (no persistence: tests of the logic alone).
+  /// A storage that holds a previous run resumes it: same home, same flight
+  /// count, and the on-pad state it was in.
+  static Result<std::unique_ptr<Engine>> create(EngineConfig config, Storage* storage);
+
+  /// One 20 Hz tick.
+  void step(const VehicleInputs& in, VehicleCommands& cmd);
+  /// The operator's mission-end command: honoured on the pad.
+  void command_mission_end() { end_requested_ = true; }
+
+  [[nodiscard]] MasterState state() const { return master_.state(); }
+  [[nodiscard]] const std::vector<EventRecord>& events() const { return events_; }
+  [[nodiscard]] const std::vector<FlightRecord>& flights() const { return flights_; }
+  [[nodiscard]] int flight_count() const { return flight_count_; }
+  [[nodiscard]] const Eigen::Vector3d& home() const { return home_; }
+  [[nodiscard]] const BatteryMonitor& battery() const { return battery_; }
+  [[nodiscard]] const LandingAutopilot& landing() const { return landing_; }
+  [[nodiscard]] int charge_failures() const { return charge_failures_; }
+  /// The first storage error met (storage errors are reported, never ignored;
+  /// the engine goes on flying on what it has in memory).
+  [[nodiscard]] const std::optional<std::string>& storage_error() const { return storage_error_; }
+  /// The active autopilot's phase, for logs.
+  [[nodiscard]] std::string phase() const;
+
+ private:
+  Engine(EngineConfig config, Storage* storage);
+  Status resume();
+  void raise(Event e, const VehicleInputs& in, VehicleCommands& cmd);
+  void log(const VehicleInputs& in, const std::string& event, MasterState from, MasterState to);
+  void enter(MasterState s, const VehicleInputs& in, VehicleCommands& cmd);
+  void leave(MasterState s, VehicleCommands& cmd);
+  void charging_step(const VehicleInputs& in, VehicleCommands& cmd);
+  void check(Status s);
+  [[nodiscard]] Autopilot* active_autopilot();
+  void collect(Autopilot& a, const VehicleInputs& in, VehicleCommands& cmd);
+  /// Steps an autopilot and raises `succeeded`/`failed` on its result; true
+  /// when the master has moved on (or is about to).
+  bool run(Autopilot& a, const char* what, Event succeeded, Event failed, const VehicleInputs& in,
+           VehicleCommands& cmd);
+  [[nodiscard]] LandingGoal landing_goal(double approach_altitude_m) const;
+
+  EngineConfig c_;
+  Storage* storage_;
+  MasterStateMachine master_;
+  TakeoffAutopilot takeoff_;
+  MissionAutopilot mission_;
+  LandingAutopilot landing_;
+  EmergencyLander emergency_;
+  BatteryMonitor battery_;
+  BatteryPolicy policy_;
+  HealthMonitor health_;
+  std::vector<EventRecord> events_;
+  std::vector<FlightRecord> flights_;
+  Eigen::Vector3d home_;
+  PadPrior pad_;
+  int flight_count_ = 0;
+  bool started_ = false, end_requested_ = false, relanding_landing_ = false;
+  bool home_saved_ = false;
+  double touchdown_t_ = 0.0;
+  bool contact_ = false;
+  int charge_retries_ = 0, charge_failures_ = 0;
+  std::optional<std::string> storage_error_;
+};
+
+}  // namespace aerie::autonomy

@@ -1,0 +1,46 @@
+#pragma once
+/// Health monitor (F´-style: one place that watches everything and raises
+/// events): the state estimate (its validity and sensor timeouts), the
+/// camera's frame rate while it is on, and the motors' measured speed while
+/// armed. A lost estimate in the air becomes `Event::kStateEstimateLost`
+/// (the engine hands over to the emergency landing controller); the rest are
+/// warnings the engine logs as they start and end.
+
+#include <string>
+#include <vector>
+
+#include "aerie/autonomy/master.hpp"
+#include "aerie/autonomy/vehicle_io.hpp"
+
+namespace aerie::autonomy {
+
+struct HealthParams {
+  double state_lost_s = 0.25;
+  double min_camera_rate_hz = 3.0;
+  double min_armed_rpm = 500.0;  ///< a rotor slower than this while armed has failed
+};
+
+class HealthMonitor {
+ public:
+  explicit HealthMonitor(const HealthParams& p) : p_(p) {}
+
+  /// One 20 Hz tick; `airborne` whether the master means the vehicle to fly.
+  /// Returns the events raised.
+  std::vector<Event> update(const VehicleInputs& in, bool airborne);
+
+  /// Warnings that began (name) or ended ("~name") at the last update.
+  [[nodiscard]] const std::vector<std::string>& warnings_changed() const { return changed_; }
+  [[nodiscard]] bool state_lost() const { return lost_reported_; }
+
+ private:
+  void warn(const std::string& name, bool on);
+
+  HealthParams p_;
+  double invalid_s_ = 0.0;
+  double camera_on_s_ = 0.0;
+  double slow_s_ = 0.0;
+  bool lost_reported_ = false;
+  std::vector<std::string> active_, changed_;
+};
+
+}  // namespace aerie::autonomy

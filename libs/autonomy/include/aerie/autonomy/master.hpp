@@ -1,0 +1,75 @@
+#pragma once
+/// The master state machine (paper §7.2): it performs no computation. It
+/// reacts to events by changing state; each state names the autopilot (or
+/// the charging supervisor) that runs in it. The whole behaviour is the table
+/// `kTransitions` (master.cpp), also printed in docs/autonomy.md.
+
+#include <optional>
+#include <span>
+#include <string_view>
+
+namespace aerie::autonomy {
+
+enum class MasterState {
+  kIdle,               ///< on the pad, motors off, before the first flight
+  kTakeoff,            ///< takeoff autopilot
+  kMission,            ///< mission autopilot
+  kLanding,            ///< landing autopilot (return, search, align, descend)
+  kEmergencyLanding,   ///< emergency lander: critically low battery, land in place
+  kEmergencyControl,   ///< state estimate lost: the emergency landing controller (-2 m/s)
+  kCharging,           ///< on the charging surface, charging
+  kRelanding,          ///< no charge current: lift off and land again
+  kLandedAway,         ///< down away from the pad (after an emergency): waits for a human
+  kGrounded,           ///< a check failed on the pad: no flight until a human looks
+  kDone,               ///< mission-end command received on the pad
+};
+
+enum class Event {
+  kStart,               ///< the engine starts on the pad (or resumes)
+  kTakeoffDone,
+  kMotorCheckFailed,    ///< ten attempts failed: the takeoff is aborted
+  kTakeoffFailed,       ///< any other takeoff failure (estimator did not initialise, ...)
+  kMissionDone,
+  kBatteryLow,          ///< the energy left no longer covers return + search + landing + reserve
+  kBatteryCritical,     ///< land now
+  kPadFound,            ///< a tag of the bundle is in view (landing)
+  kPadLost,             ///< no tag in view for too long while landing on it
+  kPadNotFound,         ///< the spiral search ended without a tag
+  kApproachAborted,     ///< lateral error too large below the decision height: climb, retry
+  kLandingFailed,       ///< retries exhausted
+  kTouchdown,
+  kStateEstimateLost,
+  kChargingComplete,
+  kChargingFailed,      ///< no charge current after touchdown
+  kChargeRetriesExhausted,
+  kMissionEndCommand,
+};
+
+[[nodiscard]] std::string_view to_string(MasterState s);
+[[nodiscard]] std::string_view to_string(Event e);
+
+struct Transition {
+  MasterState from;
+  Event event;
+  MasterState to;
+};
+
+/// Every transition of the machine. An event with no entry for the current
+/// state changes nothing (it is still logged).
+[[nodiscard]] std::span<const Transition> transitions();
+
+class MasterStateMachine {
+ public:
+  explicit MasterStateMachine(MasterState initial = MasterState::kIdle) : state_(initial) {}
+
+  /// The state after `e` (unchanged when the table has no entry).
+  MasterState react(Event e);
+  [[nodiscard]] MasterState state() const { return state_; }
+  /// Whether the vehicle is (meant to be) in the air in this state.
+  [[nodiscard]] static bool airborne(MasterState s);
+
+ private:
+  MasterState state_;
+};
+
+}  // namespace aerie::autonomy

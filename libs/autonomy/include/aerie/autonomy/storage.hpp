@@ -1,0 +1,61 @@
+#pragma once
+/// Permanent storage of the engine (paper §7.3: "saving the current location
+/// to a database in permanent memory ... prevents this information from being
+/// lost in case a software reset is required"): an SQLite file in WAL mode
+/// with synchronous=FULL, so a committed write survives a power cut. It holds
+/// the home position, the pad pose prior, the flight counter, the master
+/// state and mission progress (to resume), and the event log. Every call
+/// returns its error; none is ignored.
+
+#include <Eigen/Core>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "aerie/core/result.hpp"
+
+struct sqlite3;
+
+namespace aerie::autonomy {
+
+struct PadPrior {
+  Eigen::Vector3d p_WP;
+  double yaw = 0.0;
+};
+
+class Storage {
+ public:
+  /// Opens (creating if needed) the database at `path`.
+  [[nodiscard]] static Result<std::unique_ptr<Storage>> open(const std::string& path);
+  ~Storage();
+  Storage(const Storage&) = delete;
+  Storage& operator=(const Storage&) = delete;
+
+  Status save_home(const Eigen::Vector3d& p_WB);
+  [[nodiscard]] Result<std::optional<Eigen::Vector3d>> home() const;
+  Status save_pad(const PadPrior& pad);
+  [[nodiscard]] Result<std::optional<PadPrior>> pad() const;
+  Status save_flight_count(int n);
+  [[nodiscard]] Result<int> flight_count() const;
+  /// The master state by name, and how much of the mission was flown [s].
+  Status save_state(const std::string& master_state, double mission_progress_s);
+  [[nodiscard]] Result<std::optional<std::string>> master_state() const;
+  [[nodiscard]] Result<double> mission_progress_s() const;
+  Status log_event(double t_s, const std::string& event, const std::string& from,
+                   const std::string& to);
+  [[nodiscard]] Result<int> event_count() const;
+
+  [[nodiscard]] const std::string& path() const { return path_; }
+
+ private:
+  Storage(sqlite3* db, std::string path) : db_(db), path_(std::move(path)) {}
+  Status exec(const std::string& sql);
+  Status put(const std::string& key, const std::string& value);
+  [[nodiscard]] Result<std::optional<std::string>> get(const std::string& key) const;
+  [[nodiscard]] Error error(const std::string& what) const;
+
+  sqlite3* db_;
+  std::string path_;
+};
+
+}  // namespace aerie::autonomy

@@ -1,0 +1,48 @@
+#pragma once
+/// Takeoff autopilot (paper §7.3): from motors off on the charging pad to a
+/// hover at the takeoff altitude.
+///   motor check: motors at idle, each rotor's measured speed within the
+///     tolerance of nominal; up to `attempts` tries, else the takeoff fails
+///     with `Event::kMotorCheckFailed`;
+///   estimator re-initialisation at the stored home (after charging, the
+///     estimate has been off with the navigation sensors);
+///   velocity-controlled vertical climb to the takeoff altitude.
+/// The home position is the goal: the engine read it from permanent storage
+/// (or saved it there on the very first takeoff) before starting this.
+/// A "hop" (relanding on a pad that gives no charge current) skips the check
+/// and the re-initialisation and climbs to the hop height.
+
+#include "aerie/autonomy/autonomy_params.hpp"
+#include "aerie/autonomy/autopilot.hpp"
+
+namespace aerie::autonomy {
+
+struct TakeoffGoal {
+  Eigen::Vector3d home_p_WB;  ///< where B rests on the pad
+  double yaw = 0.0;
+  bool hop = false;
+  double altitude_m = 0.0;  ///< above home; 0: the configured takeoff altitude
+};
+
+class TakeoffAutopilot final : public Autopilot {
+ public:
+  TakeoffAutopilot(const TakeoffParams& p, Planner planner) : p_(p), planner_(std::move(planner)) {}
+
+  void start(const TakeoffGoal& goal, Timestamp t);
+  void step(const VehicleInputs& in, VehicleCommands& cmd) override;
+  [[nodiscard]] int motor_check_attempts() const { return attempts_; }
+
+ private:
+  enum class Phase { kSpinUp, kCheck, kPause, kReinit, kWaitEstimator, kArm, kClimb };
+  void to(Phase p, Timestamp t);
+
+  TakeoffParams p_;
+  Planner planner_;
+  TakeoffGoal goal_;
+  Phase phase_ = Phase::kSpinUp;
+  Timestamp since_;
+  int attempts_ = 0;
+  uint64_t climb_ = 0;
+};
+
+}  // namespace aerie::autonomy

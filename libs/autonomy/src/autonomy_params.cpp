@@ -1,0 +1,91 @@
+#include "aerie/autonomy/autonomy_params.hpp"
+
+namespace aerie::autonomy {
+
+using params::Bounds;
+
+AutonomyParams AutonomyParams::read(const params::Reader& root) {
+  AutonomyParams p;
+  {
+    const params::Reader b = root.section("battery");
+    p.battery.capacity_ah = b.number("capacity_ah", Bounds::positive());
+    p.battery.cells = static_cast<int>(b.integer("cells", Bounds::closed(1, 14)));
+    p.battery.ocv_per_cell = b.number_list("ocv_per_cell", 4);
+  }
+  const params::Reader a = root.section("autonomy");
+  {
+    const params::Reader t = a.section("takeoff");
+    p.takeoff.spin_s = t.number("motor_check_spin_s", Bounds::positive());
+    p.takeoff.tolerance_rpm = t.number("motor_check_tolerance_rpm", Bounds::positive());
+    p.takeoff.attempts = static_cast<int>(t.integer("motor_check_attempts", Bounds::closed(1, 100)));
+    p.takeoff.estimator_timeout_s = t.number("estimator_timeout_s", Bounds::positive());
+    p.takeoff.altitude_m = t.number("altitude_m", Bounds::positive());
+    p.takeoff.climb_speed_mps = t.number("climb_speed_mps", Bounds::positive());
+    t.finish();
+  }
+  {
+    const params::Reader l = a.section("landing");
+    auto& L = p.landing;
+    L.approach_altitude_m = l.number("approach_altitude_m", Bounds::positive());
+    L.return_speed_mps = l.number("return_speed_mps", Bounds::positive());
+    L.look_s = l.number("look_s", Bounds::non_negative());
+    {
+      const params::Reader s = l.section("search");
+      L.search.altitude_m = s.number("altitude_m", Bounds::positive());
+      L.search.overlap = s.number("overlap", Bounds::closed(0.0, 0.9));
+      L.search.max_radius_m = s.number("max_radius_m", Bounds::positive());
+      L.search.speed_mps = s.number("speed_mps", Bounds::positive());
+      s.finish();
+    }
+    L.converge_timeout_s = l.number("converge_timeout_s", Bounds::positive());
+    L.align_height_m = l.number("align_height_m", Bounds::positive());
+    L.align_tolerance_m = l.number("align_tolerance_m", Bounds::positive());
+    L.align_settle_s = l.number("align_settle_s", Bounds::non_negative());
+    L.descent_speed_mps = l.number("descent_speed_mps", Bounds::positive());
+    L.touchdown_height_m = l.number("touchdown_height_m", Bounds::positive());
+    L.touchdown_speed_mps = l.number("touchdown_speed_mps", Bounds::positive());
+    L.decision_height_m = l.number("decision_height_m", Bounds::positive());
+    L.lateral_tolerance_m = l.number("lateral_tolerance_m", Bounds::positive());
+    L.max_approaches = static_cast<int>(l.integer("max_approaches", Bounds::closed(1, 20)));
+    L.pad_lost_s = l.number("pad_lost_s", Bounds::positive());
+    l.finish();
+    if (L.decision_height_m >= L.align_height_m) {
+      l.fail("decision_height_m", "must be below align_height_m (" +
+                                      std::to_string(L.align_height_m) + ")");
+    }
+  }
+  {
+    const params::Reader e = a.section("emergency_lander");
+    p.emergency.descent_speed_mps = e.number("descent_speed_mps", Bounds::positive());
+    p.emergency.touchdown_speed_mps = e.number("touchdown_speed_mps", Bounds::positive());
+    e.finish();
+  }
+  {
+    const params::Reader b = a.section("battery_policy");
+    auto& B = p.battery;
+    B.reserve_fraction = b.number("reserve_fraction", Bounds::closed(0.0, 0.9));
+    B.critical_fraction = b.number("critical_fraction", Bounds::closed(0.0, 0.9));
+    B.critical_v_per_cell = b.number("critical_v_per_cell", Bounds::positive());
+    B.search_allowance_s = b.number("search_allowance_s", Bounds::non_negative());
+    B.landing_allowance_s = b.number("landing_allowance_s", Bounds::non_negative());
+    B.wind_allowance_mps = b.number("wind_allowance_mps", Bounds::non_negative());
+    B.takeoff_soc = b.number("takeoff_soc", Bounds::closed(0.1, 1.0));
+    b.finish();
+    if (B.critical_fraction >= B.reserve_fraction) {
+      b.fail("critical_fraction", "must be below reserve_fraction");
+    }
+  }
+  {
+    const params::Reader c = a.section("charging");
+    p.charging.contact_timeout_s = c.number("contact_timeout_s", Bounds::positive());
+    p.charging.min_current_a = c.number("min_current_a", Bounds::positive());
+    p.charging.max_retries = static_cast<int>(c.integer("max_retries", Bounds::closed(0, 20)));
+    p.charging.hop_height_m = c.number("hop_height_m", Bounds::positive());
+    c.finish();
+  }
+  p.state_lost_s = a.number("state_lost_s", Bounds::positive());
+  a.finish();
+  return p;
+}
+
+}  // namespace aerie::autonomy

@@ -1,0 +1,323 @@
+#include "aerie/autonomy/engine.hpp"
+
+#include "aerie/geometry/rotation.hpp"
+
+namespace aerie::autonomy {
+
+using S = MasterState;
+using E = Event;
+
+Engine::Engine(EngineConfig config, Storage* storage)
+    : c_(std::move(config)),
+      storage_(storage),
+      takeoff_(c_.params.takeoff, c_.planner),
+      mission_(c_.planner),
+      landing_(c_.params.landing, c_.planner),
+      emergency_(c_.params.emergency, c_.planner),
+      battery_(c_.params.battery),
+      policy_(c_.params.battery, c_.params.landing.return_speed_mps,
+              c_.params.landing.approach_altitude_m),
+      health_(HealthParams{c_.params.state_lost_s, 3.0, 500.0}),
+      home_(c_.surveyed_home_p_WB),
+      pad_(c_.surveyed_pad) {}
+
+Result<std::unique_ptr<Engine>> Engine::create(EngineConfig config, Storage* storage) {
+  if (!config.mission || config.mission->empty()) return Error{"the engine needs a mission"};
+  std::unique_ptr<Engine> e(new Engine(std::move(config), storage));
+  if (Status s = e->resume(); !s) return s.error();
+  return e;
+}
+
+Status Engine::resume() {
+  if (!storage_) return {};
+  auto home = storage_->home();
+  if (!home) return home.error();
+  if (*home) {
+    home_ = **home;
+    home_saved_ = true;
+  } else if (Status s = storage_->save_home(home_); !s) {
+    return s;
+  }
+  auto pad = storage_->pad();
+  if (!pad) return pad.error();
+  if (*pad) {
+    pad_ = **pad;
+  } else if (Status s = storage_->save_pad(pad_); !s) {
+    return s;
+  }
+  auto n = storage_->flight_count();
+  if (!n) return n.error();
+  flight_count_ = *n;
+  auto st = storage_->master_state();
+  if (!st) return st.error();
+  // Resume only the states that are on the pad: after a restart the vehicle
+  // is where a motors-off state left it.
+  if (*st == std::string(to_string(S::kCharging))) {
+    master_ = MasterStateMachine(S::kCharging);
+  } else if (*st == std::string(to_string(S::kGrounded))) {
+    master_ = MasterStateMachine(S::kGrounded);
+  } else if (*st == std::string(to_string(S::kLandedAway))) {
+    master_ = MasterStateMachine(S::kLandedAway);
+  } else if (*st == std::string(to_string(S::kDone))) {
+    master_ = MasterStateMachine(S::kDone);
+  }
+  return {};
+}
+
+void Engine::check(Status s) {
+  if (!s && !storage_error_) storage_error_ = s.error().message;
+}
+
+std::string Engine::phase() const {
+  switch (state()) {
+    case S::kTakeoff: return takeoff_.phase();
+    case S::kMission: return mission_.phase();
+    case S::kLanding: return landing_.phase();
+    case S::kRelanding: return takeoff_.active() ? takeoff_.phase() : landing_.phase();
+    case S::kEmergencyLanding: return emergency_.phase();
+    default: return "";
+  }
+}
+
+void Engine::log(const VehicleInputs& in, const std::string& event, MasterState from,
+                 MasterState to) {
+  events_.push_back({in.t.seconds(), event, std::string(to_string(from)), std::string(to_string(to))});
+  if (storage_) {
+    check(storage_->log_event(in.t.seconds(), event, events_.back().from, events_.back().to));
+  }
+}
+
+void Engine::raise(Event e, const VehicleInputs& in, VehicleCommands& cmd) {
+  const S from = state();
+  const S to = master_.react(e);
+  log(in, std::string(to_string(e)), from, to);
+  if (to == from) return;
+  leave(from, cmd);
+  enter(to, in, cmd);
+  if (storage_) check(storage_->save_state(std::string(to_string(to)), mission_.mission_s()));
+}
+
+LandingGoal Engine::landing_goal(double approach_altitude_m) const {
+  LandingGoal g;
+  g.home_p_WB = home_;
+  g.pad_p_WP = pad_.p_WP;
+  g.pad_yaw = pad_.yaw;
+  g.rest_height_m = c_.rest_height_m;
+  g.q_BC = c_.q_BC;
+  g.approach_altitude_m = approach_altitude_m;
+  return g;
+}
+
+void Engine::leave(MasterState s, VehicleCommands& cmd) {
+  switch (s) {
+    case S::kTakeoff: takeoff_.abort(cmd); break;
+    case S::kMission: mission_.abort(cmd); break;
+    case S::kLanding: landing_.abort(cmd); break;
+    case S::kRelanding:
+      takeoff_.abort(cmd);
+      landing_.abort(cmd);
+      break;
+    case S::kEmergencyLanding: emergency_.abort(cmd); break;
+    default: break;
+  }
+}
+
+void Engine::enter(MasterState s, const VehicleInputs& in, VehicleCommands& cmd) {
+  FlightRecord* flight = flights_.empty() ? nullptr : &flights_.back();
+  switch (s) {
+    case S::kTakeoff:
+      ++flight_count_;
+      if (storage_) check(storage_->save_flight_count(flight_count_));
+      flights_.push_back({});
+      flights_.back().number = flight_count_;
+      flights_.back().takeoff_s = in.t.seconds();
+      battery_.reset_min_soc();
+      takeoff_.start({home_, 0.0, false, 0.0}, in.t);
+      break;
+    case S::kMission:
+      mission_.start({std::make_shared<const guidance::Trajectory>(c_.mission->translated(home_)),
+                      c_.cyclic});
+      break;
+    case S::kLanding:
+      if (flight) flight->mission_s = mission_.mission_s();
+      landing_.start(landing_goal(0.0), in.t);
+      break;
+    case S::kEmergencyLanding:
+      if (flight && mission_.mission_s() > flight->mission_s) flight->mission_s = mission_.mission_s();
+      emergency_.start(in.t);
+      break;
+    case S::kEmergencyControl:
+      cmd.set_camera(false);
+      cmd.engage_emergency_controller(in.t);
+      break;
+    case S::kCharging:
+      touchdown_t_ = in.t.seconds();
+      contact_ = false;
+      if (flight && flight->touchdown_s < 0.0) {
+        flight->touchdown_s = in.t.seconds();
+        flight->outcome = "pad";
+        flight->search_s = landing_.search_s();
+        flight->searched = landing_.searched();
+        flight->approaches = landing_.approaches();
+        flight->min_soc = battery_.min_soc();
+      }
+      cmd.set_camera(false);
+      break;
+    case S::kRelanding:
+      relanding_landing_ = false;
+      takeoff_.start({home_, 0.0, true, c_.params.charging.hop_height_m}, in.t);
+      break;
+    case S::kLandedAway:
+      if (flight && flight->touchdown_s < 0.0) {
+        flight->touchdown_s = in.t.seconds();
+        flight->outcome = "emergency";
+        flight->min_soc = battery_.min_soc();
+      }
+      cmd.disarm();
+      cmd.set_camera(false);
+      break;
+    case S::kGrounded:
+      if (flight && flight->touchdown_s < 0.0 && flight->outcome.empty()) {
+        flight->outcome = "grounded";
+      }
+      cmd.disarm();
+      cmd.set_navigation_sensors(false);
+      break;
+    case S::kDone:
+      cmd.set_navigation_sensors(false);
+      break;
+    case S::kIdle:
+      break;
+  }
+}
+
+void Engine::collect(Autopilot& a, const VehicleInputs& in, VehicleCommands& cmd) {
+  for (Event e : a.take_events()) raise(e, in, cmd);
+}
+
+bool Engine::run(Autopilot& a, const char* what, Event succeeded, Event failed,
+                 const VehicleInputs& in, VehicleCommands& cmd) {
+  const MasterState before = state();
+  a.step(in, cmd);
+  collect(a, in, cmd);
+  if (state() != before) return true;  // an event of the autopilot moved the master
+  if (a.status() == ActionStatus::kSucceeded) {
+    raise(succeeded, in, cmd);
+    return true;
+  }
+  if (a.status() == ActionStatus::kFailed) {
+    log(in, std::string(what) + ": " + a.result(), state(), state());
+    raise(failed, in, cmd);
+    return true;
+  }
+  return false;
+}
+
+void Engine::charging_step(const VehicleInputs& in, VehicleCommands& cmd) {
+  const auto& p = c_.params.charging;
+  const bool current = in.charger && in.charger->current_a >= p.min_current_a;
+  const bool full = in.charger && in.charger->state == msgs::ChargerState::kFull;
+  if ((current || full) && !contact_) {
+    contact_ = true;
+    charge_retries_ = 0;
+    cmd.set_navigation_sensors(false);  // the estimator restarts at takeoff
+  }
+  if (end_requested_) {
+    raise(E::kMissionEndCommand, in, cmd);
+    return;
+  }
+  if (!contact_ && in.t.seconds() - touchdown_t_ > p.contact_timeout_s) {
+    ++charge_failures_;
+    if (charge_retries_ < p.max_retries) {
+      ++charge_retries_;
+      raise(E::kChargingFailed, in, cmd);
+    } else {
+      raise(E::kChargeRetriesExhausted, in, cmd);
+    }
+    return;
+  }
+  if (contact_ && (full || battery_.soc() >= c_.params.battery.takeoff_soc)) {
+    if (c_.max_flights > 0 && flight_count_ >= c_.max_flights) {
+      end_requested_ = true;
+      raise(E::kMissionEndCommand, in, cmd);
+    } else {
+      raise(E::kChargingComplete, in, cmd);
+    }
+  }
+}
+
+void Engine::step(const VehicleInputs& in, VehicleCommands& cmd) {
+  const bool flying = MasterStateMachine::airborne(state());
+  battery_.update(in.t, in.battery, in.charger, flying && in.armed);
+  if (!started_) {
+    started_ = true;
+    if (state() == S::kIdle) {
+      raise(end_requested_ ? E::kMissionEndCommand : E::kStart, in, cmd);
+    } else {
+      log(in, "resume", state(), state());
+      if (state() == S::kCharging) enter(S::kCharging, in, cmd);
+    }
+    return;
+  }
+  // In the air: the state means it and the loops fly (not idling on the pad).
+  for (Event e : health_.update(in, flying && in.armed && !in.motors_idle)) raise(e, in, cmd);
+  for (const std::string& w : health_.warnings_changed()) log(in, "health:" + w, state(), state());
+
+  auto battery_check = [&](bool may_end_mission) {
+    const Eigen::Vector3d d = in.state.p_WB - home_;
+    const BatteryAssessment a = policy_.assess(in.t, battery_, d.head<2>().norm(), d.z());
+    if (a.critical) {
+      raise(E::kBatteryCritical, in, cmd);
+    } else if (a.low && may_end_mission) {
+      raise(E::kBatteryLow, in, cmd);
+    }
+  };
+
+  switch (state()) {
+    case S::kTakeoff:
+      if (!run(takeoff_, "takeoff", E::kTakeoffDone, E::kTakeoffFailed, in, cmd) && in.armed &&
+          !in.playing) {
+        battery_check(false);
+      }
+      return;
+    case S::kMission:
+      mission_.step(in, cmd);
+      collect(mission_, in, cmd);
+      if (state() == S::kMission) battery_check(true);
+      return;
+    case S::kLanding:
+      if (!run(landing_, "landing", E::kTouchdown, E::kLandingFailed, in, cmd)) battery_check(false);
+      return;
+    case S::kRelanding:
+      if (takeoff_.active()) {
+        takeoff_.step(in, cmd);
+        if (takeoff_.status() == ActionStatus::kSucceeded) {
+          landing_.start(landing_goal(c_.params.charging.hop_height_m), in.t);
+        } else if (takeoff_.status() == ActionStatus::kFailed) {
+          raise(E::kLandingFailed, in, cmd);
+        }
+        return;
+      }
+      run(landing_, "relanding", E::kTouchdown, E::kLandingFailed, in, cmd);
+      return;
+    case S::kEmergencyLanding:
+      emergency_.step(in, cmd);
+      if (emergency_.status() == ActionStatus::kSucceeded) raise(E::kTouchdown, in, cmd);
+      return;
+    case S::kEmergencyControl:
+      if (!in.armed) raise(E::kTouchdown, in, cmd);
+      return;
+    case S::kCharging:
+      charging_step(in, cmd);
+      return;
+    case S::kIdle:
+    case S::kGrounded:
+    case S::kLandedAway:
+      if (end_requested_) raise(E::kMissionEndCommand, in, cmd);
+      return;
+    case S::kDone:
+      return;
+  }
+}
+
+}  // namespace aerie::autonomy

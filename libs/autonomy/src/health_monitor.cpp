@@ -1,0 +1,52 @@
+#include "aerie/autonomy/health_monitor.hpp"
+
+#include <algorithm>
+
+namespace aerie::autonomy {
+
+void HealthMonitor::warn(const std::string& name, bool on) {
+  const auto it = std::find(active_.begin(), active_.end(), name);
+  if (on && it == active_.end()) {
+    active_.push_back(name);
+    changed_.push_back(name);
+  } else if (!on && it != active_.end()) {
+    active_.erase(it);
+    changed_.push_back("~" + name);
+  }
+}
+
+std::vector<Event> HealthMonitor::update(const VehicleInputs& in, bool airborne) {
+  constexpr double kDt = 1.0 / 20.0;
+  changed_.clear();
+  std::vector<Event> events;
+  // The estimate: lost when invalid for state_lost_s in the air.
+  invalid_s_ = airborne && !in.state.valid ? invalid_s_ + kDt : 0.0;
+  if (!airborne) lost_reported_ = false;
+  if (invalid_s_ >= p_.state_lost_s && !lost_reported_ && !in.emergency_controller) {
+    events.push_back(Event::kStateEstimateLost);
+    lost_reported_ = true;
+  }
+  const auto& h = in.health;
+  // On the pad the navigation sensors are off while charging: only in the air.
+  warn("imu_timeout", airborne && h.imu_timeout);
+  warn("imu_stuck", airborne && h.imu_stuck);
+  warn("gps_lost", airborne && h.gps_lost);
+  warn("gps_inconsistent", airborne && h.gps_inconsistent);
+  warn("mag_disturbed", airborne && h.mag_disturbed);
+  warn("baro_timeout", airborne && h.baro_timeout);
+  warn("estimator_diverged", h.diverged);
+  // The camera: frames must keep coming while it is on.
+  camera_on_s_ = in.camera_on ? camera_on_s_ + kDt : 0.0;
+  warn("camera_rate_low", camera_on_s_ > 2.0 && in.camera_rate_hz < p_.min_camera_rate_hz);
+  // Motors: a rotor that does not turn while the others fly.
+  bool slow = false;
+  if (in.armed && in.rpm && airborne) {
+    for (double r : in.rpm->rpm) slow = slow || r < p_.min_armed_rpm;
+  }
+  // Held 0.5 s: the first RPM windows after a spin-up still count the idle.
+  slow_s_ = slow ? slow_s_ + kDt : 0.0;
+  warn("motor_rpm_low", slow_s_ >= 0.5);
+  return events;
+}
+
+}  // namespace aerie::autonomy

@@ -1,0 +1,118 @@
+#include "aerie/autonomy/master.hpp"
+
+#include <array>
+
+namespace aerie::autonomy {
+
+namespace {
+
+using S = MasterState;
+using E = Event;
+
+// The paper's master state machine (§7.2, its figure of the master state
+// machine), plus the robustness paths this implementation adds: relanding
+// on a dirty pad, a bounded search ending in a landing in place, the
+// estimate-loss controller, and the terminal states that wait for a human.
+constexpr std::array kTable{
+    Transition{S::kIdle, E::kStart, S::kTakeoff},
+    Transition{S::kIdle, E::kMissionEndCommand, S::kDone},
+    Transition{S::kTakeoff, E::kTakeoffDone, S::kMission},
+    Transition{S::kTakeoff, E::kMotorCheckFailed, S::kGrounded},
+    Transition{S::kTakeoff, E::kTakeoffFailed, S::kGrounded},
+    Transition{S::kTakeoff, E::kBatteryCritical, S::kEmergencyLanding},
+    Transition{S::kTakeoff, E::kStateEstimateLost, S::kEmergencyControl},
+    Transition{S::kMission, E::kMissionDone, S::kLanding},
+    Transition{S::kMission, E::kBatteryLow, S::kLanding},
+    Transition{S::kMission, E::kBatteryCritical, S::kEmergencyLanding},
+    Transition{S::kMission, E::kStateEstimateLost, S::kEmergencyControl},
+    Transition{S::kLanding, E::kTouchdown, S::kCharging},
+    Transition{S::kLanding, E::kPadNotFound, S::kEmergencyLanding},
+    Transition{S::kLanding, E::kLandingFailed, S::kEmergencyLanding},
+    Transition{S::kLanding, E::kBatteryCritical, S::kEmergencyLanding},
+    Transition{S::kLanding, E::kStateEstimateLost, S::kEmergencyControl},
+    Transition{S::kRelanding, E::kTouchdown, S::kCharging},
+    Transition{S::kRelanding, E::kBatteryCritical, S::kEmergencyLanding},
+    Transition{S::kRelanding, E::kStateEstimateLost, S::kEmergencyControl},
+    Transition{S::kRelanding, E::kLandingFailed, S::kEmergencyLanding},
+    Transition{S::kEmergencyLanding, E::kTouchdown, S::kLandedAway},
+    Transition{S::kEmergencyLanding, E::kStateEstimateLost, S::kEmergencyControl},
+    Transition{S::kEmergencyControl, E::kTouchdown, S::kLandedAway},
+    Transition{S::kCharging, E::kChargingComplete, S::kTakeoff},
+    Transition{S::kCharging, E::kChargingFailed, S::kRelanding},
+    Transition{S::kCharging, E::kChargeRetriesExhausted, S::kGrounded},
+    Transition{S::kCharging, E::kMissionEndCommand, S::kDone},
+    Transition{S::kGrounded, E::kMissionEndCommand, S::kDone},
+};
+
+}  // namespace
+
+std::span<const Transition> transitions() {
+  return kTable;
+}
+
+MasterState MasterStateMachine::react(Event e) {
+  for (const Transition& t : kTable) {
+    if (t.from == state_ && t.event == e) {
+      state_ = t.to;
+      break;
+    }
+  }
+  return state_;
+}
+
+bool MasterStateMachine::airborne(MasterState s) {
+  switch (s) {
+    case S::kTakeoff:
+    case S::kMission:
+    case S::kLanding:
+    case S::kEmergencyLanding:
+    case S::kEmergencyControl:
+    case S::kRelanding:
+      return true;
+    default:
+      return false;
+  }
+}
+
+std::string_view to_string(MasterState s) {
+  switch (s) {
+    case S::kIdle: return "idle";
+    case S::kTakeoff: return "takeoff";
+    case S::kMission: return "mission";
+    case S::kLanding: return "landing";
+    case S::kEmergencyLanding: return "emergency_landing";
+    case S::kEmergencyControl: return "emergency_control";
+    case S::kCharging: return "charging";
+    case S::kRelanding: return "relanding";
+    case S::kLandedAway: return "landed_away";
+    case S::kGrounded: return "grounded";
+    case S::kDone: return "done";
+  }
+  return "?";
+}
+
+std::string_view to_string(Event e) {
+  switch (e) {
+    case E::kStart: return "start";
+    case E::kTakeoffDone: return "takeoff_done";
+    case E::kMotorCheckFailed: return "motor_check_failed";
+    case E::kTakeoffFailed: return "takeoff_failed";
+    case E::kMissionDone: return "mission_done";
+    case E::kBatteryLow: return "battery_low";
+    case E::kBatteryCritical: return "battery_critical";
+    case E::kPadFound: return "pad_found";
+    case E::kPadLost: return "pad_lost";
+    case E::kPadNotFound: return "pad_not_found";
+    case E::kApproachAborted: return "approach_aborted";
+    case E::kLandingFailed: return "landing_failed";
+    case E::kTouchdown: return "touchdown";
+    case E::kStateEstimateLost: return "state_estimate_lost";
+    case E::kChargingComplete: return "charging_complete";
+    case E::kChargingFailed: return "charging_failed";
+    case E::kChargeRetriesExhausted: return "charge_retries_exhausted";
+    case E::kMissionEndCommand: return "mission_end_command";
+  }
+  return "?";
+}
+
+}  // namespace aerie::autonomy

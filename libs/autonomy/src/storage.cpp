@@ -1,0 +1,200 @@
+#include "aerie/autonomy/storage.hpp"
+
+#include <sqlite3.h>
+
+#include <cstdio>
+#include <sstream>
+
+namespace aerie::autonomy {
+
+namespace {
+
+// Round-trip exact text for doubles.
+std::string numbers_text(std::initializer_list<double> v) {
+  std::string out;
+  char buf[32];
+  for (double x : v) {
+    std::snprintf(buf, sizeof buf, "%.17g", x);
+    if (!out.empty()) out += ' ';
+    out += buf;
+  }
+  return out;
+}
+
+std::optional<std::vector<double>> parse_numbers(const std::string& s, size_t n) {
+  std::istringstream in(s);
+  std::vector<double> v;
+  double x;
+  while (in >> x) v.push_back(x);
+  if (v.size() != n) return std::nullopt;
+  return v;
+}
+
+}  // namespace
+
+Result<std::unique_ptr<Storage>> Storage::open(const std::string& path) {
+  sqlite3* db = nullptr;
+  if (sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) !=
+      SQLITE_OK) {
+    std::string msg = db ? sqlite3_errmsg(db) : "out of memory";
+    sqlite3_close(db);
+    return Error{path + ": cannot open the storage database (" + msg + ")"};
+  }
+  std::unique_ptr<Storage> s(new Storage(db, path));
+  sqlite3_busy_timeout(db, 2000);
+  for (const char* sql : {"PRAGMA journal_mode=WAL;", "PRAGMA synchronous=FULL;",
+                          "CREATE TABLE IF NOT EXISTS kv(key TEXT PRIMARY KEY, value TEXT NOT NULL);",
+                          "CREATE TABLE IF NOT EXISTS events(id INTEGER PRIMARY KEY, t_s REAL NOT NULL, "
+                          "event TEXT NOT NULL, from_state TEXT NOT NULL, to_state TEXT NOT NULL);"}) {
+    if (Status st = s->exec(sql); !st) return st.error();
+  }
+  return s;
+}
+
+Storage::~Storage() {
+  sqlite3_close(db_);
+}
+
+Error Storage::error(const std::string& what) const {
+  return Error{path_ + ": storage " + what + " failed (" + sqlite3_errmsg(db_) + ")"};
+}
+
+Status Storage::exec(const std::string& sql) {
+  char* msg = nullptr;
+  if (sqlite3_exec(db_, sql.c_str(), nullptr, nullptr, &msg) != SQLITE_OK) {
+    const std::string m = msg ? msg : "unknown error";
+    sqlite3_free(msg);
+    return Error{path_ + ": storage statement failed (" + m + ")"};
+  }
+  return {};
+}
+
+Status Storage::put(const std::string& key, const std::string& value) {
+  sqlite3_stmt* st = nullptr;
+  if (sqlite3_prepare_v2(db_, "INSERT INTO kv(key, value) VALUES(?, ?) "
+                              "ON CONFLICT(key) DO UPDATE SET value = excluded.value;",
+                         -1, &st, nullptr) != SQLITE_OK) {
+    return error("write of " + key);
+  }
+  sqlite3_bind_text(st, 1, key.c_str(), -1, SQLITE_TRANSIENT);
+  sqlite3_bind_text(st, 2, value.c_str(), -1, SQLITE_TRANSIENT);
+  const int rc = sqlite3_step(st);
+  sqlite3_finalize(st);
+  if (rc != SQLITE_DONE) return error("write of " + key);
+  return {};
+}
+
+Result<std::optional<std::string>> Storage::get(const std::string& key) const {
+  sqlite3_stmt* st = nullptr;
+  if (sqlite3_prepare_v2(db_, "SELECT value FROM kv WHERE key = ?;", -1, &st, nullptr) !=
+      SQLITE_OK) {
+    return error("read of " + key);
+  }
+  sqlite3_bind_text(st, 1, key.c_str(), -1, SQLITE_TRANSIENT);
+  const int rc = sqlite3_step(st);
+  std::optional<std::string> out;
+  if (rc == SQLITE_ROW) {
+    out = reinterpret_cast<const char*>(sqlite3_column_text(st, 0));
+  } else if (rc != SQLITE_DONE) {
+    sqlite3_finalize(st);
+    return error("read of " + key);
+  }
+  sqlite3_finalize(st);
+  return out;
+}
+
+Status Storage::save_home(const Eigen::Vector3d& p) {
+  return put("home_p_WB", numbers_text({p.x(), p.y(), p.z()}));
+}
+
+Result<std::optional<Eigen::Vector3d>> Storage::home() const {
+  auto v = get("home_p_WB");
+  if (!v) return v.error();
+  if (!*v) return std::optional<Eigen::Vector3d>{};
+  const auto n = parse_numbers(**v, 3);
+  if (!n) return Error{path_ + ": storage key home_p_WB holds '" + **v + "', expected 3 numbers"};
+  return std::optional<Eigen::Vector3d>(Eigen::Vector3d((*n)[0], (*n)[1], (*n)[2]));
+}
+
+Status Storage::save_pad(const PadPrior& pad) {
+  return put("pad_prior", numbers_text({pad.p_WP.x(), pad.p_WP.y(), pad.p_WP.z(), pad.yaw}));
+}
+
+Result<std::optional<PadPrior>> Storage::pad() const {
+  auto v = get("pad_prior");
+  if (!v) return v.error();
+  if (!*v) return std::optional<PadPrior>{};
+  const auto n = parse_numbers(**v, 4);
+  if (!n) return Error{path_ + ": storage key pad_prior holds '" + **v + "', expected 4 numbers"};
+  return std::optional<PadPrior>(PadPrior{Eigen::Vector3d((*n)[0], (*n)[1], (*n)[2]), (*n)[3]});
+}
+
+Status Storage::save_flight_count(int n) {
+  return put("flight_count", std::to_string(n));
+}
+
+Result<int> Storage::flight_count() const {
+  auto v = get("flight_count");
+  if (!v) return v.error();
+  if (!*v) return 0;
+  try {
+    return std::stoi(**v);
+  } catch (const std::exception&) {
+    return Error{path_ + ": storage key flight_count holds '" + **v + "', expected an integer"};
+  }
+}
+
+Status Storage::save_state(const std::string& master_state, double mission_progress_s) {
+  if (Status s = exec("BEGIN;"); !s) return s;
+  Status a = put("master_state", master_state);
+  Status b = a ? put("mission_progress_s", numbers_text({mission_progress_s})) : a;
+  if (!b) {
+    (void)exec("ROLLBACK;");
+    return b;
+  }
+  return exec("COMMIT;");
+}
+
+Result<std::optional<std::string>> Storage::master_state() const {
+  return get("master_state");
+}
+
+Result<double> Storage::mission_progress_s() const {
+  auto v = get("mission_progress_s");
+  if (!v) return v.error();
+  if (!*v) return 0.0;
+  const auto n = parse_numbers(**v, 1);
+  if (!n) return Error{path_ + ": storage key mission_progress_s holds '" + **v + "'"};
+  return (*n)[0];
+}
+
+Status Storage::log_event(double t_s, const std::string& event, const std::string& from,
+                          const std::string& to) {
+  sqlite3_stmt* st = nullptr;
+  if (sqlite3_prepare_v2(db_,
+                         "INSERT INTO events(t_s, event, from_state, to_state) VALUES(?, ?, ?, ?);",
+                         -1, &st, nullptr) != SQLITE_OK) {
+    return error("event log write");
+  }
+  sqlite3_bind_double(st, 1, t_s);
+  sqlite3_bind_text(st, 2, event.c_str(), -1, SQLITE_TRANSIENT);
+  sqlite3_bind_text(st, 3, from.c_str(), -1, SQLITE_TRANSIENT);
+  sqlite3_bind_text(st, 4, to.c_str(), -1, SQLITE_TRANSIENT);
+  const int rc = sqlite3_step(st);
+  sqlite3_finalize(st);
+  if (rc != SQLITE_DONE) return error("event log write");
+  return {};
+}
+
+Result<int> Storage::event_count() const {
+  sqlite3_stmt* st = nullptr;
+  if (sqlite3_prepare_v2(db_, "SELECT COUNT(*) FROM events;", -1, &st, nullptr) != SQLITE_OK) {
+    return error("event count");
+  }
+  int n = 0;
+  if (sqlite3_step(st) == SQLITE_ROW) n = sqlite3_column_int(st, 0);
+  sqlite3_finalize(st);
+  return n;
+}
+
+}  // namespace aerie::autonomy

@@ -1,0 +1,105 @@
+#include "aerie/autonomy/takeoff_autopilot.hpp"
+
+#include <cmath>
+#include <sstream>
+
+#include "aerie/geometry/rotation.hpp"
+
+namespace aerie::autonomy {
+
+namespace {
+const char* name(int phase) {
+  static const char* kNames[] = {"motor_spin_up", "motor_check", "motor_pause",
+                                 "estimator_reinit", "estimator_wait", "arm", "climb"};
+  return kNames[phase];
+}
+}  // namespace
+
+void TakeoffAutopilot::to(Phase p, Timestamp t) {
+  phase_ = p;
+  since_ = t;
+  enter(name(static_cast<int>(p)));
+}
+
+void TakeoffAutopilot::start(const TakeoffGoal& goal, Timestamp t) {
+  goal_ = goal;
+  if (goal_.altitude_m <= 0.0) goal_.altitude_m = p_.altitude_m;
+  attempts_ = 0;
+  begin("");
+  to(goal.hop ? Phase::kArm : Phase::kSpinUp, t);
+}
+
+void TakeoffAutopilot::step(const VehicleInputs& in, VehicleCommands& cmd) {
+  if (!active()) return;
+  const double dwell = (in.t - since_).seconds();
+  switch (phase_) {
+    case Phase::kSpinUp:
+      cmd.set_navigation_sensors(true);
+      cmd.arm_idle();
+      ++attempts_;
+      to(Phase::kCheck, in.t);
+      return;
+    case Phase::kCheck: {
+      // Measured by the rotors' zero crossings (the RPM sensor), once the
+      // speed has settled.
+      if (dwell < p_.spin_s || !in.rpm || (in.t - in.rpm->t).seconds() > 0.5) return;
+      std::ostringstream bad;
+      for (int i = 0; i < 4; ++i) {
+        const double err = in.rpm->rpm[i] - p_.nominal_rpm;
+        if (std::abs(err) > p_.tolerance_rpm) {
+          bad << " motor " << i + 1 << " at " << std::lround(in.rpm->rpm[i]) << " rpm";
+        }
+      }
+      cmd.disarm();
+      if (bad.str().empty()) {
+        to(Phase::kReinit, in.t);
+      } else if (attempts_ >= p_.attempts) {
+        emit(Event::kMotorCheckFailed);
+        fail("motor check failed " + std::to_string(attempts_) + " times (nominal " +
+             std::to_string(std::lround(p_.nominal_rpm)) + " rpm):" + bad.str());
+      } else {
+        to(Phase::kPause, in.t);
+      }
+      return;
+    }
+    case Phase::kPause:
+      if (dwell >= 1.0) to(Phase::kSpinUp, in.t);
+      return;
+    case Phase::kReinit:
+      // With the motors off: the estimator's still period must be still.
+      cmd.reinitialise_estimator(goal_.home_p_WB);
+      to(Phase::kWaitEstimator, in.t);
+      return;
+    case Phase::kWaitEstimator:
+      if (in.state.valid && in.health.initialised) {
+        to(Phase::kArm, in.t);
+      } else if (dwell > p_.estimator_timeout_s) {
+        fail("the estimator did not initialise within " +
+             std::to_string(p_.estimator_timeout_s) + " s");
+      }
+      return;
+    case Phase::kArm: {
+      if (!in.state.valid) return;
+      cmd.arm(in.t);
+      goal_.yaw = geometry::yaw_of(in.state.q_WB);  // climb with the heading it has
+      const Eigen::Vector3d from = in.state.p_WB;
+      const Eigen::Vector3d top = goal_.home_p_WB + Eigen::Vector3d(0, 0, goal_.altitude_m);
+      auto climb = planner_.line(Eigen::Vector3d(from.x(), from.y(), from.z()),
+                                 Eigen::Vector3d(from.x(), from.y(), top.z()), p_.climb_speed_mps,
+                                 goal_.yaw);
+      if (!climb) {
+        cmd.disarm();
+        fail("the climb cannot be planned within the vehicle limits");
+        return;
+      }
+      climb_ = cmd.fly(climb, guidance::ElementType::kSingle, "takeoff climb");
+      to(Phase::kClimb, in.t);
+      return;
+    }
+    case Phase::kClimb:
+      if (finished(in, climb_)) succeed("at " + std::to_string(goal_.altitude_m) + " m");
+      return;
+  }
+}
+
+}  // namespace aerie::autonomy

@@ -1,0 +1,71 @@
+#pragma once
+/// The whole system in SITL (`aerie sim`): the simulator with the camera,
+/// the estimator, the flight stack, the landing vision and the autonomy
+/// engine, for a scenario's duration, scored against the simulator's truth.
+/// Nothing in the loop reads the truth; only the scoring does.
+
+#include <functional>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "aerie/autonomy/engine.hpp"
+#include "aerie/core/result.hpp"
+#include "aerie/guidance/mission.hpp"
+#include "aerie/runtime/vehicle_config.hpp"
+#include "aerie/sim/scenario.hpp"
+
+namespace aerie::runtime {
+
+struct AutonomyRunOptions {
+  double duration_s = 3600.0;
+  /// The engine's permanent storage (empty: a fresh file is not kept).
+  std::string storage_path;
+  /// Declare the state estimate lost at this time (tests the hand-over to
+  /// the emergency landing controller).
+  std::optional<double> estimate_lost_at_s;
+  /// Stop the engine at this time and start a new one on the same storage
+  /// (tests resuming from permanent storage).
+  std::optional<double> restart_engine_at_s;
+  /// Stop after this many flights have ended (0: run for the duration).
+  int max_flights = 0;
+  /// Called about once per simulated minute with the time [s] (progress).
+  std::function<void(double sim_s, int flights)> progress;
+};
+
+/// One flight with the truth added.
+struct ScoredFlight {
+  autonomy::FlightRecord engine;
+  std::string outcome;  ///< pad, off_pad, emergency, crash, aborted
+  Eigen::Vector2d touchdown_P = Eigen::Vector2d::Zero();  ///< B's rest position in the pad frame
+  double error_m = 0.0;
+  bool has_touchdown = false;
+};
+
+struct AutonomyRunReport {
+  double sim_s = 0.0, wall_s = 0.0;
+  std::vector<ScoredFlight> flights;
+  std::vector<autonomy::EventRecord> events;
+  std::map<std::string, double> time_in_state_s;
+  int landed_on_pad = 0, landed_off_pad = 0, emergency_landings = 0, crashes = 0;
+  int searches = 0, aborted_approaches = 0, charge_failures = 0;
+  double landing_error_2sigma_major_m = 0.0, landing_error_2sigma_minor_m = 0.0;
+  double data_flight_fraction = 0.0;
+  std::string final_state;
+  std::optional<std::string> crash_reason;
+  std::optional<std::string> storage_error;
+  int engine_flight_count = 0;
+};
+
+[[nodiscard]] Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle,
+                                                     const sim::Scenario& scenario,
+                                                     const guidance::MissionSpec& mission,
+                                                     const AutonomyRunOptions& options);
+
+/// The 2-sigma half-axes of the touchdown positions about the landing point
+/// (2 sqrt of the eigenvalues of their second-moment matrix, so a bias counts).
+[[nodiscard]] std::pair<double, double> landing_error_2sigma(
+    const std::vector<Eigen::Vector2d>& touchdowns_P);
+
+}  // namespace aerie::runtime

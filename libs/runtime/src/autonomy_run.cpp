@@ -1,0 +1,295 @@
+#include "aerie/runtime/autonomy_run.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <chrono>
+#include <cmath>
+#include <deque>
+#include <filesystem>
+
+#include "aerie/geometry/rotation.hpp"
+#include "aerie/runtime/ekf_state_source.hpp"
+#include "aerie/runtime/fly.hpp"
+#include "aerie/runtime/flight_stack.hpp"
+#include "aerie/vision/landing_vision.hpp"
+#include "aerie/vision/pose_buffer.hpp"
+#include "aerie/vision/tag_bundle.hpp"
+
+namespace aerie::runtime {
+
+using autonomy::MasterState;
+using Eigen::Vector2d;
+using Eigen::Vector3d;
+
+namespace {
+
+// The engine's commands, carried out on the simulated vehicle.
+class SimVehicleIo final : public autonomy::VehicleCommands {
+ public:
+  SimVehicleIo(FlightStack& stack, sim::Simulator& sim, EkfStateSource& ekf,
+               vision::LandingVision& vision, double ground_z_m)
+      : stack_(stack), sim_(sim), ekf_(ekf), vision_(vision), ground_z_m_(ground_z_m) {}
+
+  uint64_t fly(std::shared_ptr<const guidance::Trajectory> t, guidance::ElementType type,
+               std::string label) override {
+    if (!t || t->empty()) return 0;
+    return stack_.sequencer().append(std::move(t), type, std::move(label));
+  }
+  void stop_trajectories() override { stack_.sequencer().clear(); }
+  void arm_idle() override { stack_.arm_idle(); }
+  void arm(Timestamp t) override { stack_.arm(t); }
+  void disarm() override { stack_.disarm(); }
+  void engage_emergency_controller(Timestamp t) override {
+    stack_.sequencer().clear();
+    stack_.controller().engage_emergency_landing(t, stack_.state(), ground_z_m_);
+  }
+  void reinitialise_estimator(const Vector3d& known_p_WB) override {
+    ekf_.estimator().request_reinit(known_p_WB);
+  }
+  void set_navigation_sensors(bool on) override {
+    if (on != nav_on_) sim_.set_navigation_sensors(on);
+    nav_on_ = on;
+  }
+  void set_camera(bool on) override {
+    if (on != camera_on_) sim_.set_camera(on);
+    camera_on_ = on;
+  }
+  void reset_pad_filter() override { vision_.filter().reset(); }
+  [[nodiscard]] bool camera_on() const { return camera_on_; }
+
+ private:
+  FlightStack& stack_;
+  sim::Simulator& sim_;
+  EkfStateSource& ekf_;
+  vision::LandingVision& vision_;
+  double ground_z_m_;
+  bool nav_on_ = true, camera_on_ = false;
+};
+
+Vector2d in_pad_frame(const sim::PadParams& pad, const Vector3d& p_W) {
+  const Eigen::Rotation2Dd R(-pad.yaw_rad);
+  return R * Vector2d(p_W.x() - pad.x_m, p_W.y() - pad.y_m);
+}
+
+}  // namespace
+
+std::pair<double, double> landing_error_2sigma(const std::vector<Vector2d>& touchdowns_P) {
+  if (touchdowns_P.empty()) return {0.0, 0.0};
+  Eigen::Matrix2d M = Eigen::Matrix2d::Zero();
+  for (const auto& p : touchdowns_P) M += p * p.transpose();
+  M /= static_cast<double>(touchdowns_P.size());
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(M);
+  return {2.0 * std::sqrt(std::max(0.0, es.eigenvalues()(1))),
+          2.0 * std::sqrt(std::max(0.0, es.eigenvalues()(0)))};
+}
+
+Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::Scenario& scenario,
+                                       const guidance::MissionSpec& mission,
+                                       const AutonomyRunOptions& options) {
+  auto planned = guidance::build_mission_trajectory(mission, vehicle.limits, vehicle.planner);
+  if (!planned) return Error{"mission " + mission.name + ": " + planned.error().message};
+  auto bundle = vision::load_bundle_file(scenario.bundle_path);
+  if (!bundle) return bundle.error();
+
+  const auto wall_start = std::chrono::steady_clock::now();
+  Scheduler scheduler;
+  sim::Simulator sim(vehicle.sim, scenario, scheduler);
+  sim.attach_camera(vehicle.camera, *bundle);
+  const estimation::Site site = site_of(scenario, vehicle.sim.model);
+  EkfStateSource ekf(sim, vehicle.estimator, site);
+  std::optional<Timestamp> lost_at;
+  if (options.estimate_lost_at_s) lost_at = Timestamp::from_seconds(*options.estimate_lost_at_s);
+  LossyStateSource lossy(ekf, lost_at);
+  FlightStack stack(vehicle, sim, scheduler, lossy);
+  // Quad detection on the image decimated by 2: 2.5x faster than full
+  // resolution, the corners still refined on the full image; accuracy is
+  // unchanged up to 7 m and the bundle is still found from 10 m
+  // (docs/autonomy.md) -- the landing flies at 2-6 m.
+  vision::LandingVisionParams vision_params;
+  vision_params.detector.quad_decimate = 2.0f;
+  vision::LandingVision vision(vehicle.camera, *bundle, vision_params);
+  vision::PoseBuffer poses;
+
+  // The station as surveyed: B at rest on the pad centre, the landing point.
+  const Vector3d home = *site.home_p_WB;
+  const double rest_height = home.z();  // the pad surface is W's z = 0
+  autonomy::EngineConfig config;
+  config.params = vehicle.autonomy;
+  config.planner = {vehicle.limits, vehicle.planner};
+  config.mission = std::make_shared<const guidance::Trajectory>(std::move(planned).value());
+  config.cyclic = mission.repeat == guidance::Repeat::kCyclic;
+  config.surveyed_home_p_WB = home;
+  config.surveyed_pad = {Vector3d(scenario.pad.x_m, scenario.pad.y_m, 0.0), scenario.pad.yaw_rad};
+  config.rest_height_m = rest_height;
+  config.q_BC = vehicle.camera.T_BC.q;
+  config.max_flights = options.max_flights;
+
+  std::unique_ptr<autonomy::Storage> storage;
+  std::string storage_path = options.storage_path;
+  if (storage_path.empty()) {
+    storage_path = (std::filesystem::temp_directory_path() /
+                    ("aerie_engine_" + std::to_string(::getpid()) + ".sqlite"))
+                       .string();
+    for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(storage_path + suffix);
+  }
+  auto opened = autonomy::Storage::open(storage_path);
+  if (!opened) return opened.error();
+  storage = std::move(opened).value();
+  auto created = autonomy::Engine::create(config, storage.get());
+  if (!created) return created.error();
+  std::unique_ptr<autonomy::Engine> engine = std::move(created).value();
+
+  SimVehicleIo io(stack, sim, ekf, vision, home.z());
+  AutonomyRunReport report;
+  autonomy::VehicleInputs in;
+  std::deque<Timestamp> frame_times;
+  std::optional<msgs::BatteryStatus> battery;
+  std::optional<msgs::ChargerStatus> charger;
+  std::optional<msgs::RpmSample> rpm;
+  MasterState last_state = engine->state();
+  std::vector<autonomy::EventRecord> earlier_events;  // of engines stopped by a restart
+  std::vector<autonomy::FlightRecord> earlier_flights;
+  std::map<int, ScoredFlight> truth;  // by flight number
+  bool restarted = false;
+  double last_progress = 0.0;
+  const double end_s = options.duration_s;
+
+  // Vehicle poses for the camera's latency compensation.
+  scheduler.add("poses", Duration::period_of(50.0), [&](Timestamp t) {
+    if (!io.camera_on()) return;
+    const msgs::StateEstimate e = stack.state();
+    poses.add(t, geometry::Pose{e.q_WB, e.p_WB});
+  });
+  // The landing vision: every frame delivered, while the camera is on.
+  scheduler.add("vision", Duration::period_of(kGuidanceRateHz), [&](Timestamp t) {
+    for (const auto& frame : sim.take_camera(t)) {
+      const vision::FrameResult r = vision.process(frame.image, frame.t, poses.at(frame.t));
+      frame_times.push_back(frame.t);
+      if (!r.detections.empty()) in.last_tag_seen = frame.t;
+    }
+    while (!frame_times.empty() && (t - frame_times.front()).seconds() > 2.0) frame_times.pop_front();
+  });
+
+  stack.set_pilot([&](Timestamp t) {
+    for (auto& b : sim.take_battery(t)) battery = b;
+    for (auto& c : sim.take_charger(t)) charger = c;
+    for (auto& r : sim.take_rpm(t)) rpm = r;
+    in.t = t;
+    in.state = lossy.estimate(t);
+    in.health = ekf.estimator().health();
+    if (lost_at && t >= *lost_at) in.health.valid = false;
+    in.reference = stack.reference();
+    const auto* cur = stack.sequencer().current();
+    in.playing = cur ? std::optional<uint64_t>(cur->id) : std::nullopt;
+    in.armed = stack.controller().armed();
+    in.motors_idle = stack.controller().idle();
+    in.emergency_controller = stack.controller().emergency();
+    in.thrust_mps2 = stack.controller().rate_setpoint().thrust_mps2;
+    in.hover_thrust_mps2 = stack.controller().hover_thrust();
+    in.camera_on = io.camera_on();
+    in.camera_rate_hz = static_cast<double>(frame_times.size()) / 2.0;
+    in.pad = &vision.filter();
+    in.battery = battery;
+    in.charger = charger;
+    in.rpm = rpm;
+
+    if (options.restart_engine_at_s && !restarted && t.seconds() >= *options.restart_engine_at_s) {
+      // A software reset: the engine's memory is gone, the storage is not.
+      restarted = true;
+      earlier_events.insert(earlier_events.end(), engine->events().begin(), engine->events().end());
+      earlier_flights.insert(earlier_flights.end(), engine->flights().begin(),
+                             engine->flights().end());
+      engine.reset();
+      auto again = autonomy::Engine::create(config, storage.get());
+      if (!again) {
+        report.storage_error = again.error().message;
+        scheduler.request_stop();
+        return;
+      }
+      engine = std::move(again).value();
+    }
+    engine->step(in, io);
+    const MasterState s = engine->state();
+    report.time_in_state_s[std::string(autonomy::to_string(s))] += 1.0 / kGuidanceRateHz;
+    if (s != last_state && (s == MasterState::kCharging || s == MasterState::kLandedAway)) {
+      // A touchdown: score where the vehicle really is, in the pad frame.
+      ScoredFlight& f = truth[engine->flight_count()];
+      f.has_touchdown = true;
+      f.touchdown_P = in_pad_frame(scenario.pad, sim.state().p_WB);
+      f.error_m = f.touchdown_P.norm();
+    }
+    last_state = s;
+    if (options.progress && t.seconds() - last_progress >= 60.0) {
+      last_progress = t.seconds();
+      options.progress(t.seconds(), engine->flight_count());
+    }
+    const bool terminal = s == MasterState::kDone || s == MasterState::kGrounded ||
+                          s == MasterState::kLandedAway;
+    if (sim.crash() || terminal || t.seconds() >= end_s) scheduler.request_stop();
+  });
+  scheduler.run_until(Timestamp::from_seconds(end_s + 1.0));
+
+  report.sim_s = scheduler.now().seconds();
+  report.wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  report.events = earlier_events;
+  report.events.insert(report.events.end(), engine->events().begin(), engine->events().end());
+  std::vector<autonomy::FlightRecord> flights = earlier_flights;
+  for (const auto& f : engine->flights()) {
+    // A resumed engine continues the flight it was charging after.
+    if (!flights.empty() && flights.back().number == f.number) {
+      flights.back() = f;
+    } else {
+      flights.push_back(f);
+    }
+  }
+  if (sim.crash()) {
+    report.crash_reason = sim.crash()->reason;
+    ++report.crashes;
+  }
+  std::vector<Vector2d> touchdowns;
+  for (const auto& f : flights) {
+    ScoredFlight sf;
+    sf.engine = f;
+    if (auto it = truth.find(f.number); it != truth.end()) {
+      sf.has_touchdown = it->second.has_touchdown;
+      sf.touchdown_P = it->second.touchdown_P;
+      sf.error_m = it->second.error_m;
+    }
+    const bool last = &f == &flights.back();
+    if (last && sim.crash()) {
+      sf.outcome = "crash";
+    } else if (f.outcome == "pad") {
+      const double half = scenario.pad.size_m / 2.0;
+      const bool on = std::abs(sf.touchdown_P.x()) <= half && std::abs(sf.touchdown_P.y()) <= half;
+      sf.outcome = on ? "pad" : "off_pad";
+      touchdowns.push_back(sf.touchdown_P);
+      ++(on ? report.landed_on_pad : report.landed_off_pad);
+    } else if (f.outcome == "emergency") {
+      sf.outcome = "emergency";
+      ++report.emergency_landings;
+    } else {
+      sf.outcome = "aborted";  // grounded, or still flying when the run ended
+    }
+    if (f.searched) ++report.searches;
+    report.flights.push_back(sf);
+  }
+  for (const auto& e : report.events) {
+    if (e.event == "charging_failed" || e.event == "charge_retries_exhausted") ++report.charge_failures;
+    if (e.event == "approach_aborted") ++report.aborted_approaches;
+  }
+  const auto [major, minor] = landing_error_2sigma(touchdowns);
+  report.landing_error_2sigma_major_m = major;
+  report.landing_error_2sigma_minor_m = minor;
+  report.data_flight_fraction =
+      report.sim_s > 0.0 ? report.time_in_state_s["mission"] / report.sim_s : 0.0;
+  report.final_state = std::string(autonomy::to_string(engine->state()));
+  report.engine_flight_count = engine->flight_count();
+  if (!report.storage_error) report.storage_error = engine->storage_error();
+  if (options.storage_path.empty()) {
+    storage.reset();
+    for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(storage_path + suffix);
+  }
+  return report;
+}
+
+}  // namespace aerie::runtime
