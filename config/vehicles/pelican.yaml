@@ -152,7 +152,8 @@ control:
     yaw_bandwidth_radps: 2.5
     max_rate_radps: 4.0
   body_rate:
-    bandwidth_radps: 40.0       # paper: about 40 rad/s
+    bandwidth_radps: 40.0       # roll/pitch; paper: about 40 rad/s
+    yaw_bandwidth_radps: 12.0   # rotor-drag yaw torque is weak: see control_params.hpp
   mixer:
     motor_map: [9.9865e-6, 0.0, 0.0]   # thrust = k2 w^2 + k1 w + k0 [N], w in rad/s
     min_rotor_speed_radps: 150.0

@@ -85,6 +85,7 @@ ControlParams ControlParams::read(const params::Reader& root, double gravity_mps
   {
     const params::Reader b = c.section("body_rate");
     p.body_rate_bandwidth_radps = b.number("bandwidth_radps", Bounds::positive());
+    p.yaw_rate_bandwidth_radps = b.number("yaw_bandwidth_radps", Bounds::positive());
     b.finish();
   }
   {
@@ -107,13 +108,20 @@ ControlParams ControlParams::read(const params::Reader& root, double gravity_mps
     e.finish();
   }
   // Each loop sees the next-inner one as a first-order lag of 1/bandwidth.
-  p.rate_gain = gain_for_bandwidth(p.body_rate_bandwidth_radps, p.plant.motor_time_constant_s);
+  const double tilt_rate_gain =
+      gain_for_bandwidth(p.body_rate_bandwidth_radps, p.plant.motor_time_constant_s);
+  p.rate_gain = {tilt_rate_gain, tilt_rate_gain,
+                 gain_for_bandwidth(p.yaw_rate_bandwidth_radps, p.plant.motor_time_constant_s)};
   p.attitude_gain =
       gain_for_bandwidth(p.attitude_bandwidth_radps, 1.0 / p.body_rate_bandwidth_radps);
-  p.yaw_gain = gain_for_bandwidth(p.yaw_bandwidth_radps, 1.0 / p.body_rate_bandwidth_radps);
+  p.yaw_gain = gain_for_bandwidth(p.yaw_bandwidth_radps, 1.0 / p.yaw_rate_bandwidth_radps);
   if (p.translation_bandwidth_radps >= p.attitude_bandwidth_radps ||
       p.attitude_bandwidth_radps >= p.body_rate_bandwidth_radps) {
     c.fail("the loop bandwidths must increase inwards: translation < attitude < body_rate");
+  }
+  if (p.yaw_bandwidth_radps >= p.yaw_rate_bandwidth_radps) {
+    c.fail("the yaw bandwidths must increase inwards: attitude.yaw_bandwidth_radps < "
+           "body_rate.yaw_bandwidth_radps");
   }
   c.finish();
   return p;

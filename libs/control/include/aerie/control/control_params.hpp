@@ -54,9 +54,14 @@ struct ControlParams {
 
   // Body rates (feedback linearising).
   double body_rate_bandwidth_radps = 40.0;
+  /// Yaw-rate bandwidth: yaw torque comes from rotor drag, about 25 times
+  /// weaker per unit of rotor speed than roll/pitch torque, so a fast yaw-rate
+  /// loop turns gyro noise into large rotor-speed swings (lost spin-up power)
+  /// while the yaw attitude loop above it only needs a few rad/s.
+  double yaw_rate_bandwidth_radps = 40.0;
 
   // Loop gains derived from the bandwidths (see gain_for_bandwidth).
-  double rate_gain = 29.0;
+  Eigen::Vector3d rate_gain{29.0, 29.0, 29.0};  ///< per body axis
   double attitude_gain = 6.0;
   double yaw_gain = 2.4;
 

@@ -20,7 +20,7 @@ class RateController {
   [[nodiscard]] Eigen::Vector3d update(const Eigen::Vector3d& w_ref_B,
                                        const Eigen::Vector3d& w_B) const {
     const Eigen::Vector3d& J = p_.plant.inertia_kgm2;
-    return J.cwiseProduct(p_.rate_gain * (w_ref_B - w_B)) + w_B.cross(J.cwiseProduct(w_B));
+    return J.cwiseProduct(p_.rate_gain.cwiseProduct(w_ref_B - w_B)) + w_B.cross(J.cwiseProduct(w_B));
   }
 
  private:
