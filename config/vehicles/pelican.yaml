@@ -248,16 +248,16 @@ autonomy:
     lateral_tolerance_m: 0.15
     max_approaches: 3
     pad_lost_s: 2.0
+    centre_distance_m: 1.0      # pad first seen farther off than this: move over it
   emergency_lander:
     descent_speed_mps: 0.3      # paper §7.6
     touchdown_speed_mps: 0.1    # paper §7.6
   battery_policy:
     reserve_fraction: 0.15
     critical_fraction: 0.08
-    critical_v_per_cell: 3.45
+    critical_v_per_cell: 3.7    # I*R-compensated, held 2 s: about 10 % left (OCV table)
     search_allowance_s: 90
     landing_allowance_s: 60
-    wind_allowance_mps: 4.2     # headwind assumed on the way home (15 km/h)
     takeoff_soc: 0.95
   charging:
     contact_timeout_s: 10

@@ -11,6 +11,11 @@ AutonomyParams AutonomyParams::read(const params::Reader& root) {
     p.battery.capacity_ah = b.number("capacity_ah", Bounds::positive());
     p.battery.cells = static_cast<int>(b.integer("cells", Bounds::closed(1, 14)));
     p.battery.ocv_per_cell = b.number_list("ocv_per_cell", 4);
+    p.battery.series_resistance_ohm = b.number("series_resistance_ohm", Bounds::non_negative());
+    p.battery.polarization_resistance_ohm =
+        b.number("polarization_resistance_ohm", Bounds::non_negative());
+    p.battery.polarization_time_constant_s =
+        b.number("polarization_time_constant_s", Bounds::positive());
   }
   const params::Reader a = root.section("autonomy");
   {
@@ -48,6 +53,7 @@ AutonomyParams AutonomyParams::read(const params::Reader& root) {
     L.lateral_tolerance_m = l.number("lateral_tolerance_m", Bounds::positive());
     L.max_approaches = static_cast<int>(l.integer("max_approaches", Bounds::closed(1, 20)));
     L.pad_lost_s = l.number("pad_lost_s", Bounds::positive());
+    L.centre_distance_m = l.number("centre_distance_m", Bounds::positive());
     l.finish();
     if (L.decision_height_m >= L.align_height_m) {
       l.fail("decision_height_m", "must be below align_height_m (" +
@@ -68,7 +74,6 @@ AutonomyParams AutonomyParams::read(const params::Reader& root) {
     B.critical_v_per_cell = b.number("critical_v_per_cell", Bounds::positive());
     B.search_allowance_s = b.number("search_allowance_s", Bounds::non_negative());
     B.landing_allowance_s = b.number("landing_allowance_s", Bounds::non_negative());
-    B.wind_allowance_mps = b.number("wind_allowance_mps", Bounds::non_negative());
     B.takeoff_soc = b.number("takeoff_soc", Bounds::closed(0.1, 1.0));
     b.finish();
     if (B.critical_fraction >= B.reserve_fraction) {

@@ -23,6 +23,17 @@ void BatteryMonitor::update(Timestamp t, const std::optional<msgs::BatteryStatus
   const double capacity_as = p_.capacity_ah * 3600.0;
   if (battery && (!last_battery_t_ || battery->t > *last_battery_t_)) {
     v_cell_ = battery->voltage_v / p_.cells;
+    // The sag of the Thevenin model: R0 I now, plus the R1 || C1 branch
+    // that follows the current with its time constant (so a load that has
+    // just dropped does not look like an empty pack while it relaxes).
+    const double current = std::max(0.0, battery->current_a);
+    if (last_battery_t_) {
+      const double dt = (battery->t - *last_battery_t_).seconds();
+      const double decay = std::exp(-dt / p_.polarization_time_constant_s);
+      polarization_v_ = polarization_v_ * decay + p_.polarization_resistance_ohm * current * (1.0 - decay);
+    }
+    v_rest_cell_ =
+        (battery->voltage_v + current * p_.series_resistance_ohm + polarization_v_) / p_.cells;
     if (!soc_) {
       soc_ = soc_from_rest_voltage(v_cell_);
     } else if (last_battery_t_) {
@@ -57,16 +68,16 @@ BatteryAssessment BatteryPolicy::assess(Timestamp t, const BatteryMonitor& m,
                                         double distance_home_m, double height_m) {
   BatteryAssessment a;
   if (!m.known()) return a;
-  // Time to get home against the assumed headwind, down to the approach
-  // altitude, then search and land; at the measured flight power.
-  const double ground_speed = std::max(0.5, return_speed_mps_ - p_.wind_allowance_mps);
-  const double time_s = distance_home_m / ground_speed +
+  // Time to get home, down to the approach altitude, then search and land;
+  // at the measured flight power.
+  const double time_s = distance_home_m / return_speed_mps_ +
                         std::abs(height_m - approach_altitude_m_) / 1.0 + p_.search_allowance_s +
                         p_.landing_allowance_s;
   const double energy_wh_full = p_.capacity_ah * p_.cells * 3.7;
   a.needed_fraction = m.flight_power_w() * time_s / 3600.0 / energy_wh_full;
   a.low = m.soc() - a.needed_fraction < p_.reserve_fraction;
-  const bool low_voltage = m.voltage_per_cell() > 0.0 && m.voltage_per_cell() < p_.critical_v_per_cell;
+  const bool low_voltage = m.compensated_voltage_per_cell() > 0.0 &&
+                           m.compensated_voltage_per_cell() < p_.critical_v_per_cell;
   if (low_voltage) {
     if (!low_voltage_since_) low_voltage_since_ = t;
   } else {

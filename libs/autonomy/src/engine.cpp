@@ -48,6 +48,9 @@ Status Engine::resume() {
   auto n = storage_->flight_count();
   if (!n) return n.error();
   flight_count_ = *n;
+  auto soc = storage_->state_of_charge();
+  if (!soc) return soc.error();
+  if (*soc) battery_.restore(**soc);
   auto st = storage_->master_state();
   if (!st) return st.error();
   // Resume only the states that are on the pad: after a restart the vehicle
@@ -60,6 +63,13 @@ Status Engine::resume() {
     master_ = MasterStateMachine(S::kLandedAway);
   } else if (*st == std::string(to_string(S::kDone))) {
     master_ = MasterStateMachine(S::kDone);
+  } else if (*st) {
+    // A state in the air: if the vehicle still flies at the first step, the
+    // safe continuation is to go home and land (the mission is abandoned).
+    for (MasterState s : {S::kTakeoff, S::kMission, S::kLanding, S::kRelanding,
+                          S::kEmergencyLanding, S::kEmergencyControl}) {
+      if (*st == std::string(to_string(s))) resumed_airborne_ = true;
+    }
   }
   return {};
 }
@@ -112,7 +122,16 @@ void Engine::leave(MasterState s, VehicleCommands& cmd) {
   switch (s) {
     case S::kTakeoff: takeoff_.abort(cmd); break;
     case S::kMission: mission_.abort(cmd); break;
-    case S::kLanding: landing_.abort(cmd); break;
+    case S::kLanding:
+      landing_.abort(cmd);
+      if (!flights_.empty()) {
+        // The landing's record, however it ended (touchdown or not).
+        FlightRecord& f = flights_.back();
+        f.search_s = landing_.search_s();
+        f.searched = landing_.searched();
+        f.approaches = landing_.approaches();
+      }
+      break;
     case S::kRelanding:
       takeoff_.abort(cmd);
       landing_.abort(cmd);
@@ -147,6 +166,7 @@ void Engine::enter(MasterState s, const VehicleInputs& in, VehicleCommands& cmd)
       emergency_.start(in.t);
       break;
     case S::kEmergencyControl:
+      if (flight && mission_.mission_s() > flight->mission_s) flight->mission_s = mission_.mission_s();
       cmd.set_camera(false);
       cmd.engage_emergency_controller(in.t);
       break;
@@ -156,9 +176,6 @@ void Engine::enter(MasterState s, const VehicleInputs& in, VehicleCommands& cmd)
       if (flight && flight->touchdown_s < 0.0) {
         flight->touchdown_s = in.t.seconds();
         flight->outcome = "pad";
-        flight->search_s = landing_.search_s();
-        flight->searched = landing_.searched();
-        flight->approaches = landing_.approaches();
         flight->min_soc = battery_.min_soc();
       }
       cmd.set_camera(false);
@@ -215,6 +232,10 @@ bool Engine::run(Autopilot& a, const char* what, Event succeeded, Event failed,
 
 void Engine::charging_step(const VehicleInputs& in, VehicleCommands& cmd) {
   const auto& p = c_.params.charging;
+  if (storage_ && battery_.known() && in.t.seconds() - soc_saved_s_ >= 60.0) {
+    check(storage_->save_state_of_charge(battery_.soc()));
+    soc_saved_s_ = in.t.seconds();
+  }
   const bool current = in.charger && in.charger->current_a >= p.min_current_a;
   const bool full = in.charger && in.charger->state == msgs::ChargerState::kFull;
   if ((current || full) && !contact_) {
@@ -251,7 +272,14 @@ void Engine::step(const VehicleInputs& in, VehicleCommands& cmd) {
   battery_.update(in.t, in.battery, in.charger, flying && in.armed);
   if (!started_) {
     started_ = true;
-    if (state() == S::kIdle) {
+    if (state() == S::kIdle && resumed_airborne_ && in.armed && !in.motors_idle) {
+      // The flight in progress continues under the new engine.
+      flights_.push_back({});
+      flights_.back().number = flight_count_;
+      flights_.back().takeoff_s = -1.0;  // before the restart
+      battery_.reset_min_soc();
+      raise(E::kResumedInFlight, in, cmd);
+    } else if (state() == S::kIdle) {
       raise(end_requested_ ? E::kMissionEndCommand : E::kStart, in, cmd);
     } else {
       log(in, "resume", state(), state());

@@ -144,12 +144,24 @@ void LandingAutopilot::step(const VehicleInputs& in, VehicleCommands& cmd) {
         msgs::TrajectoryPoint goal;
         goal.p_WB = align_p_WB_;
         goal.yaw = align_yaw_;
+        cmd.stop_trajectories();  // a move over the pad may still be playing
         element_ = cmd.fly(planner_.transfer(in.reference, goal), guidance::ElementType::kSingle,
                            "align");
         to(Phase::kAlign, in.t);
       } else if (pad_lost(in) && dwell > p_.pad_lost_s) {
         emit(Event::kPadLost);
         to(Phase::kLook, in.t);
+      } else if (in.pad && in.pad->initialised() && finished(in, element_)) {
+        // Seen at the edge of the view (a search): move over the pad while the
+        // estimate converges, so that it stays in view.
+        const Vector3d above(in.pad->p_WP().x(), in.pad->p_WP().y(), in.reference.p_WB.z());
+        if ((above - in.reference.p_WB).head<2>().norm() > p_.centre_distance_m) {
+          msgs::TrajectoryPoint goal;
+          goal.p_WB = above;
+          goal.yaw = yaw;
+          element_ = cmd.fly(planner_.transfer(in.reference, goal),
+                             guidance::ElementType::kSingle, "over the pad");
+        }
       } else if (dwell > p_.converge_timeout_s) {
         restart_approach(in, cmd, "the pad estimate did not converge");
       }

@@ -16,6 +16,7 @@ using E = Event;
 constexpr std::array kTable{
     Transition{S::kIdle, E::kStart, S::kTakeoff},
     Transition{S::kIdle, E::kMissionEndCommand, S::kDone},
+    Transition{S::kIdle, E::kResumedInFlight, S::kLanding},
     Transition{S::kTakeoff, E::kTakeoffDone, S::kMission},
     Transition{S::kTakeoff, E::kMotorCheckFailed, S::kGrounded},
     Transition{S::kTakeoff, E::kTakeoffFailed, S::kGrounded},
@@ -94,6 +95,7 @@ std::string_view to_string(MasterState s) {
 std::string_view to_string(Event e) {
   switch (e) {
     case E::kStart: return "start";
+    case E::kResumedInFlight: return "resumed_in_flight";
     case E::kTakeoffDone: return "takeoff_done";
     case E::kMotorCheckFailed: return "motor_check_failed";
     case E::kTakeoffFailed: return "takeoff_failed";

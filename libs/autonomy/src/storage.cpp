@@ -159,13 +159,27 @@ Result<std::optional<std::string>> Storage::master_state() const {
   return get("master_state");
 }
 
-Result<double> Storage::mission_progress_s() const {
-  auto v = get("mission_progress_s");
+Result<std::optional<double>> Storage::get_number(const std::string& key) const {
+  auto v = get(key);
   if (!v) return v.error();
-  if (!*v) return 0.0;
+  if (!*v) return std::optional<double>{};
   const auto n = parse_numbers(**v, 1);
-  if (!n) return Error{path_ + ": storage key mission_progress_s holds '" + **v + "'"};
-  return (*n)[0];
+  if (!n) return Error{path_ + ": storage key " + key + " holds '" + **v + "', expected a number"};
+  return std::optional<double>((*n)[0]);
+}
+
+Result<double> Storage::mission_progress_s() const {
+  auto v = get_number("mission_progress_s");
+  if (!v) return v.error();
+  return v->value_or(0.0);
+}
+
+Status Storage::save_state_of_charge(double soc) {
+  return put("state_of_charge", numbers_text({soc}));
+}
+
+Result<std::optional<double>> Storage::state_of_charge() const {
+  return get_number("state_of_charge");
 }
 
 Status Storage::log_event(double t_s, const std::string& event, const std::string& from,

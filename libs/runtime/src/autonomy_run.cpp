@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <chrono>
 #include <cmath>
+#include <algorithm>
 #include <deque>
 #include <filesystem>
 
@@ -96,10 +97,7 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
   sim.attach_camera(vehicle.camera, *bundle);
   const estimation::Site site = site_of(scenario, vehicle.sim.model);
   EkfStateSource ekf(sim, vehicle.estimator, site);
-  std::optional<Timestamp> lost_at;
-  if (options.estimate_lost_at_s) lost_at = Timestamp::from_seconds(*options.estimate_lost_at_s);
-  LossyStateSource lossy(ekf, lost_at);
-  FlightStack stack(vehicle, sim, scheduler, lossy);
+  FlightStack stack(vehicle, sim, scheduler, ekf);
   // Quad detection on the image decimated by 2: 2.5x faster than full
   // resolution, the corners still refined on the full image; accuracy is
   // unchanged up to 7 m and the bundle is still found from 10 m
@@ -149,8 +147,14 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
   std::vector<autonomy::EventRecord> earlier_events;  // of engines stopped by a restart
   std::vector<autonomy::FlightRecord> earlier_flights;
   std::map<int, ScoredFlight> truth;  // by flight number
-  bool restarted = false;
+  // The scenario's on-board computer resets, in time order.
+  std::deque<double> resets_s;
+  for (const auto& f : scenario.faults) {
+    if (f.type == sim::FaultType::kComputerReset) resets_s.push_back(f.at_s);
+  }
+  std::sort(resets_s.begin(), resets_s.end());
   double last_progress = 0.0;
+  std::optional<double> terminal_since;
   const double end_s = options.duration_s;
 
   // Vehicle poses for the camera's latency compensation.
@@ -174,9 +178,8 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
     for (auto& c : sim.take_charger(t)) charger = c;
     for (auto& r : sim.take_rpm(t)) rpm = r;
     in.t = t;
-    in.state = lossy.estimate(t);
+    in.state = ekf.estimate(t);
     in.health = ekf.estimator().health();
-    if (lost_at && t >= *lost_at) in.health.valid = false;
     in.reference = stack.reference();
     const auto* cur = stack.sequencer().current();
     in.playing = cur ? std::optional<uint64_t>(cur->id) : std::nullopt;
@@ -192,9 +195,9 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
     in.charger = charger;
     in.rpm = rpm;
 
-    if (options.restart_engine_at_s && !restarted && t.seconds() >= *options.restart_engine_at_s) {
+    if (!resets_s.empty() && t.seconds() >= resets_s.front()) {
       // A software reset: the engine's memory is gone, the storage is not.
-      restarted = true;
+      resets_s.pop_front();
       earlier_events.insert(earlier_events.end(), engine->events().begin(), engine->events().end());
       earlier_flights.insert(earlier_flights.end(), engine->flights().begin(),
                              engine->flights().end());
@@ -224,9 +227,16 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
     }
     const bool terminal = s == MasterState::kDone || s == MasterState::kGrounded ||
                           s == MasterState::kLandedAway;
-    if (sim.crash() || terminal || t.seconds() >= end_s) scheduler.request_stop();
+    // A flight in the air at the end is flown to its end, not cut.
+    const bool airborne = autonomy::MasterStateMachine::airborne(s);
+    const bool over = t.seconds() >= end_s && (!airborne || t.seconds() >= end_s + options.finish_flight_s);
+    // A terminal state ends the run once the vehicle is at rest (a touchdown
+    // misjudged in the air must still fall and be scored).
+    if (terminal && !terminal_since) terminal_since = t.seconds();
+    const bool settled = terminal && (sim.resting() || t.seconds() - *terminal_since > 60.0);
+    if (sim.crash() || settled || over) scheduler.request_stop();
   });
-  scheduler.run_until(Timestamp::from_seconds(end_s + 1.0));
+  scheduler.run_until(Timestamp::from_seconds(end_s + options.finish_flight_s + 1.0));
 
   report.sim_s = scheduler.now().seconds();
   report.wall_s =

@@ -77,12 +77,12 @@ void Battery::integrate(double current_a, double dt_s) {
   const double decay = std::exp(-dt_s / p_.polarization_time_constant_s);
   polarization_v_ =
       polarization_v_ * decay + p_.polarization_resistance_ohm * current_a * (1.0 - decay);
-  terminal_v_ = open_circuit_voltage() - polarization_v_ - p_.series_resistance_ohm * current_a;
+  terminal_v_ = open_circuit_voltage() - polarization_v_ - series_resistance() * current_a;
 }
 
 double Battery::discharge(double power_w, double dt_s) {
   const double e = open_circuit_voltage() - polarization_v_;
-  const double r0 = p_.series_resistance_ohm;
+  const double r0 = series_resistance();
   // P = (E - I R0) I  =>  I = (E - sqrt(E^2 - 4 R0 P)) / (2 R0)
   const double disc = e * e - 4.0 * r0 * std::max(0.0, power_w);
   double current = 0.0;
@@ -102,7 +102,7 @@ double Battery::discharge(double power_w, double dt_s) {
 
 msgs::ChargerState Battery::charge(const ChargerParams& c, double dt_s) {
   const double e = open_circuit_voltage() - polarization_v_;
-  const double r0 = p_.series_resistance_ohm;
+  const double r0 = series_resistance();
   const double v_cv = c.voltage_per_cell_v * p_.cells;
   // Constant current unless that would push the terminal above the CV limit.
   double current = c.current_a;
@@ -128,7 +128,7 @@ void Battery::lose_capacity(double fraction) {
   const double lost = std::clamp(fraction, 0.0, 1.0) * capacity_ah_;
   capacity_ah_ -= lost;
   charge_ah_ = std::clamp(charge_ah_ - lost, 0.0, capacity_ah_);
-  terminal_v_ = open_circuit_voltage() - polarization_v_ - p_.series_resistance_ohm * current_a_;
+  terminal_v_ = open_circuit_voltage() - polarization_v_ - series_resistance() * current_a_;
 }
 
 }  // namespace aerie::sim

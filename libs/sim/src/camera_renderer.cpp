@@ -304,15 +304,20 @@ void CameraRenderer::sample_scene(const geometry::Pose& T_WC, cv::Mat& albedo) {
     }
     if (all_in_front) {
       // A margin for the bowing of edges under lens distortion.
+      // The bounds are clamped as doubles first: a pad far outside the view
+      // projects to pixels beyond int range, and its box may miss the image.
       const double margin = 0.05 * std::max(u_hi - u_lo, v_hi - v_lo) + 2.0;
-      c0 = std::max(0, static_cast<int>(u_lo - margin));
-      c1 = std::min(model_.width() - 1, static_cast<int>(u_hi + margin));
-      r0 = std::max(0, static_cast<int>(v_lo - margin));
-      r1 = std::min(model_.height() - 1, static_cast<int>(v_hi + margin));
+      const auto clamp_px = [](double x, int hi) {
+        return static_cast<int>(std::clamp(x, -1.0, static_cast<double>(hi) + 1.0));
+      };
+      c0 = std::max(0, clamp_px(u_lo - margin, model_.width()));
+      c1 = std::min(model_.width() - 1, clamp_px(u_hi + margin, model_.width()));
+      r0 = std::max(0, clamp_px(v_lo - margin, model_.height()));
+      r1 = std::min(model_.height() - 1, clamp_px(v_hi + margin, model_.height()));
     }
   }
   cv::remap(ground.levels[lg], albedo, map_gx_, map_gy_, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
-  if (r1 >= r0) {
+  if (r1 >= r0 && c1 >= c0) {
     const cv::Rect roi(c0, r0, c1 - c0 + 1, r1 - r0 + 1);
     cv::Mat dst = albedo(roi);
     cv::remap(pad_tex, dst, map_px_(roi), map_py_(roi), cv::INTER_LINEAR, cv::BORDER_TRANSPARENT);

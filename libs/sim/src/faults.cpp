@@ -42,9 +42,10 @@ Fault read_fault(const params::Reader& r) {
   Fault f;
   const std::string type = r.choice(
       "type", {"gps_outage", "gps_glitch", "sensor_dropout", "sensor_stuck", "mag_disturbance",
-               "motor_degradation", "battery_capacity_loss", "wind_gust"});
+               "motor_degradation", "battery_capacity_loss", "wind_gust", "power_drain",
+               "battery_resistance", "computer_reset"});
   f.at_s = r.number("at_s", Bounds::non_negative());
-  if (type != "battery_capacity_loss") {
+  if (type != "battery_capacity_loss" && type != "computer_reset") {
     f.duration_s = r.number_or("duration_s", f.duration_s, Bounds::positive());
   }
   if (type == "gps_outage") {
@@ -65,6 +66,14 @@ Fault read_fault(const params::Reader& r) {
   } else if (type == "battery_capacity_loss") {
     f.type = FaultType::kBatteryCapacityLoss;
     f.value = r.number("fraction", Bounds::open_closed(0, 1));
+  } else if (type == "power_drain") {
+    f.type = FaultType::kPowerDrain;
+    f.value = r.number("power_w", Bounds::positive());
+  } else if (type == "battery_resistance") {
+    f.type = FaultType::kBatteryResistance;
+    f.value = r.number("resistance_ohm", Bounds::positive());
+  } else if (type == "computer_reset") {
+    f.type = FaultType::kComputerReset;
   } else {
     f.type = FaultType::kWindGust;
     f.vector = vec3(r, "velocity_mps");

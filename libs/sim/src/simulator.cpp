@@ -207,6 +207,10 @@ void Simulator::apply_faults(Timestamp t) {
       one_shot_done_[i] = true;
     }
   }
+  const Fault* resistance = faults_.active(FaultType::kBatteryResistance, t);
+  battery_.set_added_resistance(resistance ? resistance->value : 0.0);
+  const Fault* drain = faults_.active(FaultType::kPowerDrain, t);
+  drain_w_ = drain ? drain->value : 0.0;
   const Fault* gust = faults_.active(FaultType::kWindGust, t);
   wind_.set_gust(gust ? gust->vector : Vector3d::Zero());
 }
@@ -231,7 +235,7 @@ void Simulator::rest_update(double dt) {
   } else if (charging_contact_) {
     battery_.rest(dt);  // full: the charger powers the avionics and waits
   } else {
-    battery_.discharge(vehicle_.avionics_power_w, dt);
+    battery_.discharge(vehicle_.avionics_power_w + drain_w_, dt);
   }
 }
 
@@ -243,7 +247,7 @@ void Simulator::flight_update(Timestamp t, double dt) {
   }
   const BodyRates r = dynamics_.rates(state_, in);
   const double power = dynamics_.rotor_power_w(state_, r) / vehicle_.model.motor_efficiency +
-                       vehicle_.avionics_power_w;
+                       vehicle_.avionics_power_w + drain_w_;
   battery_.discharge(power, dt);
   check_contact(t);
   if (crash_) return;

@@ -35,6 +35,7 @@ struct LandingParams {
   double lateral_tolerance_m = 0.15; ///< at the decision height, else abort and retry
   int max_approaches = 3;
   double pad_lost_s = 2.0;           ///< no tag for this long while on the pad: lost
+  double centre_distance_m = 1.0;    ///< converging this far off the pad: move over it
 };
 
 struct EmergencyLanderParams {
@@ -46,12 +47,15 @@ struct BatteryPolicyParams {
   double capacity_ah = 6.2;            ///< from the vehicle's battery section
   int cells = 3;
   std::vector<double> ocv_per_cell;    ///< soc, volts pairs (the battery section's table)
+  // The pack's Thevenin model (battery section): R0 in series, R1 || C1.
+  double series_resistance_ohm = 0.03;
+  double polarization_resistance_ohm = 0.015;
+  double polarization_time_constant_s = 30.0;
   double reserve_fraction = 0.15;      ///< of the capacity, kept after landing
   double critical_fraction = 0.08;     ///< below: land now
-  double critical_v_per_cell = 3.45;   ///< loaded voltage below: land now
+  double critical_v_per_cell = 3.45;   ///< load-compensated cell voltage below: land now
   double search_allowance_s = 90.0;
   double landing_allowance_s = 60.0;
-  double wind_allowance_mps = 4.2;     ///< headwind assumed on the way home (15 km/h)
   double takeoff_soc = 0.95;           ///< charge level to fly again
 };
 

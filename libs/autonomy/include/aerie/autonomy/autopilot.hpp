@@ -66,7 +66,9 @@ struct Planner {
 
 /// Whether the element `id` has finished playing.
 [[nodiscard]] inline bool finished(const VehicleInputs& in, uint64_t id) {
-  return !in.playing || *in.playing != id;
+  // Sequencer ids increase: an element queued behind others is not finished
+  // while those play.
+  return !in.playing || *in.playing > id;
 }
 
 }  // namespace aerie::autonomy

@@ -114,6 +114,8 @@ class Engine {
   PadPrior pad_;
   int flight_count_ = 0;
   bool started_ = false, end_requested_ = false, relanding_landing_ = false;
+  bool resumed_airborne_ = false;  ///< the storage says the vehicle was flying
+  double soc_saved_s_ = -1e9;      ///< when the charge count was last stored
   bool home_saved_ = false;
   double touchdown_t_ = 0.0;
   bool contact_ = false;

@@ -26,6 +26,7 @@ enum class MasterState {
 
 enum class Event {
   kStart,               ///< the engine starts on the pad (or resumes)
+  kResumedInFlight,     ///< restarted while the vehicle flies: go home and land
   kTakeoffDone,
   kMotorCheckFailed,    ///< ten attempts failed: the takeoff is aborted
   kTakeoffFailed,       ///< any other takeoff failure (estimator did not initialise, ...)

@@ -41,6 +41,10 @@ class Storage {
   Status save_state(const std::string& master_state, double mission_progress_s);
   [[nodiscard]] Result<std::optional<std::string>> master_state() const;
   [[nodiscard]] Result<double> mission_progress_s() const;
+  /// The battery's counted state of charge (a restart on the charger cannot
+  /// read it from the charging voltage).
+  Status save_state_of_charge(double soc);
+  [[nodiscard]] Result<std::optional<double>> state_of_charge() const;
   Status log_event(double t_s, const std::string& event, const std::string& from,
                    const std::string& to);
   [[nodiscard]] Result<int> event_count() const;
@@ -52,6 +56,7 @@ class Storage {
   Status exec(const std::string& sql);
   Status put(const std::string& key, const std::string& value);
   [[nodiscard]] Result<std::optional<std::string>> get(const std::string& key) const;
+  [[nodiscard]] Result<std::optional<double>> get_number(const std::string& key) const;
   [[nodiscard]] Error error(const std::string& what) const;
 
   sqlite3* db_;

@@ -22,12 +22,9 @@ struct AutonomyRunOptions {
   double duration_s = 3600.0;
   /// The engine's permanent storage (empty: a fresh file is not kept).
   std::string storage_path;
-  /// Declare the state estimate lost at this time (tests the hand-over to
-  /// the emergency landing controller).
-  std::optional<double> estimate_lost_at_s;
-  /// Stop the engine at this time and start a new one on the same storage
-  /// (tests resuming from permanent storage).
-  std::optional<double> restart_engine_at_s;
+  /// A flight still in the air at the end of the duration is flown to its
+  /// end, for at most this long [s].
+  double finish_flight_s = 900.0;
   /// Stop after this many flights have ended (0: run for the duration).
   int max_flights = 0;
   /// Called about once per simulated minute with the time [s] (progress).

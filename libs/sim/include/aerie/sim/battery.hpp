@@ -59,6 +59,8 @@ class Battery {
 
   /// Sudden loss of a fraction of the rated capacity, with the charge it held.
   void lose_capacity(double fraction);
+  /// Series resistance on top of the pack's own (a fault) [ohm].
+  void set_added_resistance(double ohm) { added_resistance_ohm_ = ohm; }
 
   [[nodiscard]] double state_of_charge() const { return charge_ah_ / capacity_ah_; }
   [[nodiscard]] double charge_ah() const { return charge_ah_; }
@@ -76,8 +78,13 @@ class Battery {
   double ocv_at(double soc) const;
 
   BatteryParams p_;
+  [[nodiscard]] double series_resistance() const {
+    return p_.series_resistance_ohm + added_resistance_ohm_;
+  }
+
   double capacity_ah_;
   double charge_ah_;
+  double added_resistance_ohm_ = 0.0;
   double polarization_v_ = 0.0;
   double terminal_v_ = 0.0;
   double current_a_ = 0.0;

@@ -10,9 +10,19 @@
 ///     - {type: motor_degradation, at_s: 0, motor: 2, efficiency: 0.7}
 ///     - {type: battery_capacity_loss, at_s: 300, fraction: 0.3}
 ///     - {type: wind_gust, at_s: 100, duration_s: 3, velocity_mps: [5, 0, 0]}
+///     - {type: power_drain, at_s: 700, duration_s: 150, power_w: 400}
+///     - {type: battery_resistance, at_s: 2000, resistance_ohm: 0.05}
+///     - {type: computer_reset, at_s: 900}
 ///
 /// `duration_s` is optional (default: until the end of the run); a capacity
-/// loss happens once at `at_s`.
+/// loss and a computer reset happen once at `at_s`.
+///
+/// - power_drain: an extra electrical load on the battery (a payload heater
+///   stuck on, a shorted servo), in the air and on the ground.
+/// - battery_resistance: series resistance added to the pack (a damaged cell,
+///   a loose power connector): the voltage sags under load.
+/// - computer_reset: the on-board computer reboots; the simulator does not act
+///   on it, the SITL harness restarts the autonomy engine from its storage.
 
 #include <Eigen/Core>
 #include <limits>
@@ -33,6 +43,9 @@ enum class FaultType {
   kMotorDegradation,
   kBatteryCapacityLoss,
   kWindGust,
+  kPowerDrain,
+  kBatteryResistance,
+  kComputerReset,
 };
 
 enum class SensorId { kImu, kGps, kBaro, kMag, kRpm, kPower, kCamera };
@@ -43,7 +56,7 @@ struct Fault {
   double duration_s = std::numeric_limits<double>::infinity();
   SensorId sensor = SensorId::kImu;
   int motor = 0;
-  double value = 0.0;                                ///< efficiency (motor) or fraction (battery)
+  double value = 0.0;  ///< efficiency, capacity fraction, drain [W] or resistance [ohm]
   Eigen::Vector3d vector = Eigen::Vector3d::Zero();  ///< offset [m], gust [m/s], field [uT]
 
   [[nodiscard]] bool active(Timestamp t) const {

@@ -172,6 +172,7 @@ class Simulator {
   std::array<double, 4> revolutions_{};
   std::array<double, 4> revolutions_at_rpm_{};
   std::vector<bool> one_shot_done_;
+  double drain_w_ = 0.0;  ///< load of an active power_drain fault [W]
   std::optional<CrashReport> crash_;
   bool nav_sensors_on_ = true;
   Scheduler::TaskId physics_task_ = 0;
