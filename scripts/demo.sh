@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
-# The main job: builds aerie, checks the two-minute survey mission and flies
-# it in SITL, in still air and in a 30 km/h turbulent wind.
+# The main job: builds aerie and runs the whole autonomous system in SITL for
+# the paper's 4 h outdoor experiment (config/scenarios/outdoor-4h.yaml): take
+# off from the charging pad, fly the mission, find the pad with the camera,
+# land, recharge, again and again. A progress line while it runs, the summary
+# at the end; summary.json, flights.csv and events.csv in build/outdoor-4h/.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 bash scripts/build.sh
-mission=config/missions/survey-2min.yaml
-build/bin/aerie mission check "$mission"
-build/bin/aerie fly "$mission"
-build/bin/aerie fly "$mission" --set wind.mean_kmh=30 --set wind.turbulence=1
+build/bin/aerie sim --out build/outdoor-4h

@@ -5,6 +5,16 @@ aerie_add_test(cli_test LABELS cli
   DEPS nlohmann_json::nlohmann_json)
 add_dependencies(cli_test aerie)
 
+aerie_add_test(sim_cli_test LABELS cli sitl
+  SOURCES cli/sim_cli_test.cpp
+  DEPS nlohmann_json::nlohmann_json)
+add_dependencies(sim_cli_test aerie)
+
+aerie_add_test(sim_long_test LABELS cli sitl long
+  SOURCES cli/sim_long_test.cpp
+  DEPS nlohmann_json::nlohmann_json)
+add_dependencies(sim_long_test aerie)
+
 aerie_add_test(control_sitl_test LABELS control sitl
   SOURCES sitl/control_sitl_test.cpp
   DEPS aerie::runtime)
@@ -15,4 +25,8 @@ aerie_add_test(vision_sitl_test LABELS vision sitl
 
 aerie_add_test(estimation_sitl_test LABELS estimation sitl
   SOURCES sitl/estimation_sitl_test.cpp
+  DEPS aerie::runtime)
+
+aerie_add_test(autonomy_sitl_test LABELS autonomy sitl
+  SOURCES sitl/autonomy_sitl_test.cpp
   DEPS aerie::runtime)

@@ -157,9 +157,10 @@ void run_sim(const SimOptions& o) {
                 100.0 * r.data_flight_fraction);
     std::printf("  final state %s%s\n", r.final_state.c_str(),
                 r.crash_reason ? (" (crash: " + *r.crash_reason + ")").c_str() : "");
-    if (r.storage_error) std::printf("  storage error: %s\n", r.storage_error->c_str());
     if (!out.empty()) std::printf("  written to %s\n", out.string().c_str());
   }
+  // The run's files are written; a storage failure still fails the command.
+  if (r.storage_error) throw CommandError("storage: " + *r.storage_error);
 }
 
 }  // namespace

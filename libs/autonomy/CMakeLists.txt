@@ -4,3 +4,9 @@ aerie_add_library(autonomy
     src/battery_policy.cpp src/health_monitor.cpp src/storage.cpp src/engine.cpp
   DEPS aerie::vision aerie::estimation aerie::guidance aerie::control aerie::msgs
     aerie::geometry aerie::core SQLite::SQLite3)
+
+if(AERIE_BUILD_TESTS)
+  aerie_add_test(autonomy_test LABELS autonomy
+    SOURCES test/master_test.cpp test/storage_test.cpp test/battery_policy_test.cpp
+    DEPS aerie::autonomy SQLite::SQLite3)
+endif()

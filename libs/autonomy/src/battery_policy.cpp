@@ -27,24 +27,27 @@ void BatteryMonitor::update(Timestamp t, const std::optional<msgs::BatteryStatus
     // that follows the current with its time constant (so a load that has
     // just dropped does not look like an empty pack while it relaxes).
     const double current = std::max(0.0, battery->current_a);
+    const double dt = last_battery_t_ ? (battery->t - *last_battery_t_).seconds() : 0.0;
     if (last_battery_t_) {
-      const double dt = (battery->t - *last_battery_t_).seconds();
       const double decay = std::exp(-dt / p_.polarization_time_constant_s);
-      polarization_v_ = polarization_v_ * decay + p_.polarization_resistance_ohm * current * (1.0 - decay);
+      polarization_v_ =
+          polarization_v_ * decay + p_.polarization_resistance_ohm * current * (1.0 - decay);
+    } else {
+      // First sample: assume the load has been steady.
+      polarization_v_ = p_.polarization_resistance_ohm * current;
     }
     v_rest_cell_ =
         (battery->voltage_v + current * p_.series_resistance_ohm + polarization_v_) / p_.cells;
     if (!soc_) {
-      soc_ = soc_from_rest_voltage(v_cell_);
-    } else if (last_battery_t_) {
-      const double dt = (battery->t - *last_battery_t_).seconds();
+      soc_ = soc_from_rest_voltage(v_rest_cell_);
+    } else {
       // Coulomb counting of the discharge (the charger's current is counted below).
-      *soc_ -= std::max(0.0, battery->current_a) * dt / capacity_as;
+      *soc_ -= current * dt / capacity_as;
     }
     if (flying) {
       const double power = battery->voltage_v * battery->current_a;
       // 20 s moving mean of the flight power.
-      const double a = flight_power_w_ == 0.0 ? 1.0 : std::min(1.0, 0.1 / 20.0);
+      const double a = flight_power_w_ == 0.0 ? 1.0 : 1.0 - std::exp(-dt / 20.0);
       flight_power_w_ += a * (power - flight_power_w_);
     }
     last_battery_t_ = battery->t;

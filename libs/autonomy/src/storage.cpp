@@ -200,6 +200,17 @@ Status Storage::log_event(double t_s, const std::string& event, const std::strin
   return {};
 }
 
+Result<int> Storage::synchronous() const {
+  sqlite3_stmt* st = nullptr;
+  if (sqlite3_prepare_v2(db_, "PRAGMA synchronous;", -1, &st, nullptr) != SQLITE_OK) {
+    return error("pragma read");
+  }
+  int n = -1;
+  if (sqlite3_step(st) == SQLITE_ROW) n = sqlite3_column_int(st, 0);
+  sqlite3_finalize(st);
+  return n;
+}
+
 Result<int> Storage::event_count() const {
   sqlite3_stmt* st = nullptr;
   if (sqlite3_prepare_v2(db_, "SELECT COUNT(*) FROM events;", -1, &st, nullptr) != SQLITE_OK) {

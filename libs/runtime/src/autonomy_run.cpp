@@ -290,8 +290,10 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
   const auto [major, minor] = landing_error_2sigma(touchdowns);
   report.landing_error_2sigma_major_m = major;
   report.landing_error_2sigma_minor_m = minor;
-  report.data_flight_fraction =
-      report.sim_s > 0.0 ? report.time_in_state_s["mission"] / report.sim_s : 0.0;
+  const auto mission_time = report.time_in_state_s.find("mission");
+  if (mission_time != report.time_in_state_s.end() && report.sim_s > 0.0) {
+    report.data_flight_fraction = mission_time->second / report.sim_s;
+  }
   report.final_state = std::string(autonomy::to_string(engine->state()));
   report.engine_flight_count = engine->flight_count();
   if (!report.storage_error) report.storage_error = engine->storage_error();

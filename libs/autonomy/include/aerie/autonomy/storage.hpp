@@ -48,6 +48,8 @@ class Storage {
   Status log_event(double t_s, const std::string& event, const std::string& from,
                    const std::string& to);
   [[nodiscard]] Result<int> event_count() const;
+  /// The connection's PRAGMA synchronous (2 = FULL).
+  [[nodiscard]] Result<int> synchronous() const;
 
   [[nodiscard]] const std::string& path() const { return path_; }
 

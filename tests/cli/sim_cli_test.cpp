@@ -1,0 +1,153 @@
+// `aerie sim`: the whole system in SITL from the command line. The paper's
+// four-flight demonstration (§8.2) is asserted from events.csv.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "run_aerie.hpp"
+
+using aerie::testing::run_aerie;
+using aerie::testing::slurp;
+using aerie::testing::source_path;
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct TempDir {
+  fs::path path = fs::temp_directory_path() /
+                  ("aerie_sim_" + std::to_string(::getpid()) + "_" +
+                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  TempDir() {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() { fs::remove_all(path); }
+};
+
+std::vector<std::vector<std::string>> csv(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::istringstream l(line);
+    for (std::string c; std::getline(l, c, ',');) cells.push_back(c);
+    if (!line.empty() && line.back() == ',') cells.emplace_back();
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+// Per flight: the master states it went through and the events that moved it.
+struct FlightStates {
+  std::vector<std::string> states, causes;
+};
+
+std::vector<FlightStates> flights_from_events(const std::vector<std::vector<std::string>>& rows) {
+  std::vector<FlightStates> flights;
+  for (size_t i = 1; i < rows.size(); ++i) {
+    const auto& r = rows[i];  // t_s, event, from, to
+    if (r[2] == r[3]) continue;
+    if (r[3] == "takeoff") flights.emplace_back();
+    if (flights.empty()) continue;
+    flights.back().states.push_back(r[3]);
+    flights.back().causes.push_back(r[1]);
+  }
+  return flights;
+}
+
+TEST(SimCli, FourFlightsFollowThePapersSequence) {
+  TempDir out;
+  const auto r = run_aerie("sim " + source_path("config/scenarios/four-flights.yaml") + " --out " +
+                           out.path.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto flights = flights_from_events(csv(slurp(out.path / "events.csv")));
+  ASSERT_EQ(flights.size(), 4u);
+  using V = std::vector<std::string>;
+  // (1) nominal
+  EXPECT_EQ(flights[0].states, (V{"takeoff", "mission", "landing", "charging"}));
+  EXPECT_EQ(flights[0].causes, (V{"start", "takeoff_done", "mission_done", "touchdown"}));
+  // (2) a low battery aborts the mission
+  EXPECT_EQ(flights[1].states, (V{"takeoff", "mission", "landing", "charging"}));
+  EXPECT_EQ(flights[1].causes, (V{"charging_complete", "takeoff_done", "battery_low", "touchdown"}));
+  // (3) the pad is not visible on return: spiral search (below, from flights.csv)
+  EXPECT_EQ(flights[2].states, (V{"takeoff", "mission", "landing", "charging"}));
+  EXPECT_EQ(flights[2].causes, (V{"charging_complete", "takeoff_done", "mission_done", "touchdown"}));
+  // (4) a critically low battery: emergency landing in place
+  EXPECT_EQ(flights[3].states, (V{"takeoff", "mission", "emergency_landing", "landed_away"}));
+  EXPECT_EQ(flights[3].causes,
+            (V{"charging_complete", "takeoff_done", "battery_critical", "touchdown"}));
+
+  const auto rows = csv(slurp(out.path / "flights.csv"));
+  ASSERT_EQ(rows.size(), 5u);
+  EXPECT_EQ(rows[0], (V{"flight", "takeoff_s", "touchdown_s", "outcome", "touchdown_x_m",
+                        "touchdown_y_m", "error_m", "mission_s", "search_s", "min_soc"}));
+  EXPECT_EQ(rows[1][3], "pad");
+  EXPECT_EQ(rows[2][3], "pad");
+  EXPECT_EQ(rows[3][3], "pad");
+  EXPECT_EQ(rows[4][3], "emergency");
+  EXPECT_EQ(std::stod(rows[1][8]), 0.0);
+  EXPECT_EQ(std::stod(rows[2][8]), 0.0);
+  EXPECT_GT(std::stod(rows[3][8]), 0.0);  // only flight 3 searched
+  // Flight 2 ended its mission early; flight 4 landed with most of its charge.
+  EXPECT_LT(std::stod(rows[2][7]), std::stod(rows[1][7]) - 20.0);
+  for (int i = 1; i <= 3; ++i) EXPECT_LT(std::stod(rows[i][6]), 0.45) << "flight " << i;
+
+  const auto j = nlohmann::json::parse(slurp(out.path / "summary.json"));
+  for (const char* key : {"sim_s", "wall_s", "flights", "landed_on_pad", "landed_off_pad",
+                          "emergency_landings", "crashes", "searches", "aborted_approaches",
+                          "charge_failures", "time_in_state_s", "landing_error_2sigma_major_m",
+                          "landing_error_2sigma_minor_m", "data_flight_fraction"}) {
+    EXPECT_TRUE(j.contains(key)) << key;
+  }
+  EXPECT_EQ(j["flights"], 4);
+  EXPECT_EQ(j["landed_on_pad"], 3);
+  EXPECT_EQ(j["emergency_landings"], 1);
+  EXPECT_EQ(j["crashes"], 0);
+  EXPECT_EQ(j["searches"], 1);
+  EXPECT_TRUE(fs::exists(out.path / "scenario.yaml"));
+  EXPECT_TRUE(fs::exists(out.path / "engine.sqlite"));
+  EXPECT_NE(r.out.find("flights 4: 3 on the pad"), std::string::npos) << r.out;
+}
+
+TEST(SimCli, JsonSummaryAndSeedOverride) {
+  const auto r = run_aerie("sim " + source_path("config/scenarios/estimator-loss.yaml") +
+                           " --seed 3 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["flights"], 1);
+  EXPECT_EQ(j["emergency_landings"], 1);
+  EXPECT_EQ(j["final_state"], "landed_away");
+}
+
+TEST(SimCli, BadInputFailsWithOneSentence) {
+  const std::string s = source_path("config/scenarios/estimator-loss.yaml");
+  auto r = run_aerie("sim " + s + " --duration 3 parsecs");
+  EXPECT_NE(r.exit_code, 0);
+  r = run_aerie("sim " + s + " --duration 3parsecs");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("--duration"), std::string::npos) << r.err;
+  r = run_aerie("sim /nonexistent/s.yaml");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("/nonexistent/s.yaml"), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  r = run_aerie("sim " + s + " --set wind.speed=3");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("wind.speed"), std::string::npos) << r.err;
+}
+
+TEST(SimCli, StorageThatCannotBeOpenedIsAnError) {
+  TempDir out;
+  // A non-empty directory where the database file should be.
+  fs::create_directories(out.path / "engine.sqlite" / "x");
+  const auto r = run_aerie("sim " + source_path("config/scenarios/estimator-loss.yaml") + " --out " +
+                           out.path.string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("engine.sqlite: cannot open the storage database"), std::string::npos)
+      << r.err;
+}
+
+}  // namespace

@@ -1,0 +1,159 @@
+// The failure paths of the autonomy engine (paper §7), each its own scenario
+// in config/scenarios/, flown in full SITL: EKF state, rendered camera frames
+// through the landing vision, the simulator's truth only for scoring.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "aerie/autonomy/storage.hpp"
+#include "aerie/runtime/autonomy_run.hpp"
+#include "sitl_support.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+namespace rt = aerie::runtime;
+namespace t = aerie::testing;
+
+struct SitlRun {
+  rt::AutonomyRunReport report;
+  std::vector<std::string> events;  ///< event names, in order, without health warnings
+};
+
+SitlRun fly(const std::string& scenario_name, const std::string& storage_path = "") {
+  const auto scenario = aerie::sim::load_scenario(t::config_file("scenarios/" + scenario_name + ".yaml"));
+  EXPECT_TRUE(scenario) << scenario.error().message;
+  const auto vehicle = rt::load_vehicle_config(scenario->vehicle_path).value();
+  const auto mission = aerie::guidance::load_mission_file(scenario->mission_path).value();
+  rt::AutonomyRunOptions o;
+  o.duration_s = scenario->duration->seconds();
+  o.storage_path = storage_path;
+  auto r = rt::run_autonomy(vehicle, *scenario, mission, o);
+  EXPECT_TRUE(r) << r.error().message;
+  SitlRun run{std::move(r).value(), {}};
+  for (const auto& e : run.report.events) {
+    if (e.event.rfind("health:", 0) != 0) run.events.push_back(e.event);
+  }
+  return run;
+}
+
+int count(const std::vector<std::string>& v, const std::string& s) {
+  return static_cast<int>(std::count(v.begin(), v.end(), s));
+}
+
+TEST(AutonomySitl, MotorCheckFailingTenTimesMeansNoTakeoff) {
+  const SitlRun r = fly("motor-check-fails");
+  EXPECT_EQ(r.report.final_state, "grounded");
+  EXPECT_EQ(r.events, (std::vector<std::string>{"start", "motor_check_failed"}));
+  // The vehicle never left the pad, and the run says so.
+  ASSERT_EQ(r.report.flights.size(), 1u);
+  EXPECT_EQ(r.report.flights[0].outcome, "aborted");
+  EXPECT_EQ(r.report.time_in_state_s.count("mission"), 0u);
+  EXPECT_EQ(r.report.crashes, 0);
+  // Ten attempts of (spin 1.5 s + pause) before giving up.
+  EXPECT_GT(r.report.events.back().t_s, 10 * 1.5);
+}
+
+TEST(AutonomySitl, NoChargeCurrentMeansReLandThenReport) {
+  const SitlRun r = fly("dusty-pad");
+  EXPECT_EQ(r.report.final_state, "grounded");
+  EXPECT_EQ(count(r.events, "charging_failed"), 3);  // the configured retries
+  EXPECT_EQ(count(r.events, "charge_retries_exhausted"), 1);
+  EXPECT_EQ(r.report.charge_failures, 4);
+  // Each retry is a hop: relanding, then a touchdown on the pad again.
+  int relandings = 0;
+  for (const auto& e : r.report.events) {
+    if (e.event == "touchdown" && e.from == "relanding") ++relandings;
+  }
+  EXPECT_EQ(relandings, 3);
+  EXPECT_EQ(r.report.crashes, 0);
+  ASSERT_EQ(r.report.flights.size(), 1u);
+  EXPECT_EQ(r.report.flights[0].outcome, "pad");
+}
+
+TEST(AutonomySitl, PadNeverFoundMeansABoundedSearchThenALandingInPlace) {
+  const SitlRun r = fly("pad-never-found");
+  EXPECT_EQ(r.events, (std::vector<std::string>{"start", "takeoff_done", "mission_done",
+                                                "pad_not_found", "touchdown"}));
+  EXPECT_EQ(r.report.final_state, "landed_away");
+  EXPECT_EQ(r.report.crashes, 0);
+  EXPECT_EQ(r.report.searches, 1);
+  ASSERT_EQ(r.report.flights.size(), 1u);
+  const auto& f = r.report.flights[0];
+  EXPECT_EQ(f.outcome, "emergency");
+  // The spiral (12 m radius at 1 m/s) is bounded: it ended, with battery left.
+  EXPECT_GT(f.engine.search_s, 60.0);
+  EXPECT_LT(f.engine.search_s, 400.0);
+  EXPECT_GT(f.engine.min_soc, 0.5);
+}
+
+TEST(AutonomySitl, EstimatorLossHandsOverToTheEmergencyLandingController) {
+  const SitlRun r = fly("estimator-loss");
+  EXPECT_EQ(r.events, (std::vector<std::string>{"start", "takeoff_done", "state_estimate_lost",
+                                                "touchdown"}));
+  EXPECT_EQ(r.report.final_state, "landed_away");
+  EXPECT_EQ(r.report.crashes, 0) << r.report.crash_reason.value_or("");
+  // Lost some time after the GPS went at 30 s; down within seconds (-2 m/s from 10 m).
+  const auto& lost = *std::find_if(r.report.events.begin(), r.report.events.end(),
+                                   [](const auto& e) { return e.event == "state_estimate_lost"; });
+  EXPECT_EQ(lost.to, "emergency_control");
+  EXPECT_GT(lost.t_s, 30.0);
+  EXPECT_LT(r.report.events.back().t_s - lost.t_s, 15.0);
+}
+
+TEST(AutonomySitl, RestartMidChargeResumesFromStorage) {
+  const fs::path dir = fs::temp_directory_path() / ("aerie_reset_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string db = (dir / "engine.sqlite").string();
+  const SitlRun r = fly("computer-reset", db);
+  // The reset at 200 s found the engine charging after flight 1.
+  std::vector<std::string> around;
+  for (const auto& e : r.report.events) {
+    if (e.t_s >= 100.0 && e.t_s <= 400.0) around.push_back(e.event + ":" + e.to);
+  }
+  ASSERT_GE(around.size(), 3u);
+  EXPECT_EQ(around[0], "touchdown:charging");
+  EXPECT_EQ(around[1], "resume:charging");
+  EXPECT_EQ(around[2], "charging_complete:takeoff");
+  // It kept charging (its charge count came from storage): no early takeoff.
+  const auto& resume = *std::find_if(r.report.events.begin(), r.report.events.end(),
+                                     [](const auto& e) { return e.event == "resume"; });
+  const auto& next = *(&resume + 1);
+  EXPECT_GT(next.t_s - resume.t_s, 60.0);
+  // Same flight count and home: flights go on numbered 2, 3, ... and land on the pad.
+  ASSERT_GE(r.report.flights.size(), 3u);
+  for (size_t i = 0; i < r.report.flights.size(); ++i) {
+    EXPECT_EQ(r.report.flights[i].engine.number, static_cast<int>(i + 1));
+  }
+  EXPECT_EQ(r.report.engine_flight_count, static_cast<int>(r.report.flights.size()));
+  EXPECT_EQ(r.report.landed_on_pad, static_cast<int>(r.report.flights.size()));
+  EXPECT_EQ(r.report.crashes, 0);
+  auto opened = aerie::autonomy::Storage::open(db);
+  ASSERT_TRUE(opened);
+  std::unique_ptr<aerie::autonomy::Storage> storage = std::move(opened).value();
+  EXPECT_EQ(storage->flight_count().value(), r.report.engine_flight_count);
+  const auto home = storage->home().value().value();
+  const auto site = aerie::sim::load_scenario(t::config_file("scenarios/computer-reset.yaml")).value();
+  EXPECT_LT(std::hypot(home.x() - site.pad.x_m, home.y() - site.pad.y_m), 1e-9);
+  // Every event of both engines is in the log.
+  EXPECT_EQ(storage->event_count().value(), static_cast<int>(r.report.events.size()));
+  storage.reset();
+  fs::remove_all(dir);
+}
+
+TEST(AutonomySitl, SameScenarioAndSeedGiveTheSameRun) {
+  const SitlRun a = fly("estimator-loss");
+  const SitlRun b = fly("estimator-loss");
+  ASSERT_EQ(a.report.events.size(), b.report.events.size());
+  for (size_t i = 0; i < a.report.events.size(); ++i) {
+    EXPECT_EQ(a.report.events[i].t_s, b.report.events[i].t_s);
+    EXPECT_EQ(a.report.events[i].event, b.report.events[i].event);
+  }
+  ASSERT_EQ(a.report.flights.size(), b.report.flights.size());
+  EXPECT_EQ(a.report.flights[0].touchdown_P, b.report.flights[0].touchdown_P);
+}
+
+}  // namespace
