@@ -3,7 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <set>
+#include <string>
 #include <utility>
 
 #include "aerie/autonomy/master.hpp"
@@ -94,6 +96,38 @@ TEST(Master, AirborneStates) {
   for (S s : {S::kIdle, S::kCharging, S::kLandedAway, S::kGrounded, S::kDone}) {
     EXPECT_FALSE(MasterStateMachine::airborne(s)) << to_string(s);
   }
+}
+
+}  // namespace
+
+namespace {
+
+// docs/autonomy.md carries the same table between its transitions markers.
+TEST(Docs, TransitionTableMatchesTheCode) {
+  std::ifstream in(std::string(AERIE_SOURCE_DIR) + "/docs/autonomy.md");
+  ASSERT_TRUE(in) << "docs/autonomy.md not found";
+  std::set<std::string> documented;
+  bool inside = false;
+  for (std::string line; std::getline(in, line);) {
+    if (line.find("transitions:begin") != std::string::npos) inside = true;
+    if (line.find("transitions:end") != std::string::npos) inside = false;
+    if (!inside || line.rfind("| `", 0) != 0) continue;
+    std::string row;
+    for (char c : line) {
+      if (c != '`' && c != ' ') row += c;
+    }
+    documented.insert(row);
+  }
+  std::set<std::string> coded;
+  for (const auto& t : transitions()) {
+    std::string row = "|";
+    for (std::string_view part : {to_string(t.from), to_string(t.event), to_string(t.to)}) {
+      row.append(part);
+      row.push_back('|');
+    }
+    coded.insert(row);
+  }
+  EXPECT_EQ(documented, coded);
 }
 
 }  // namespace
