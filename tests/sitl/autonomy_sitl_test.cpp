@@ -144,6 +144,29 @@ TEST(AutonomySitl, RestartMidChargeResumesFromStorage) {
   fs::remove_all(dir);
 }
 
+TEST(AutonomySitl, RestartInTheAirGoesHomeAndLands) {
+  auto scenario = aerie::sim::load_scenario(t::config_file("scenarios/computer-reset.yaml")).value();
+  ASSERT_EQ(scenario.faults.size(), 1u);
+  scenario.faults[0].at_s = 40.0;  // in the mission of flight 1
+  const auto vehicle = rt::load_vehicle_config(scenario.vehicle_path).value();
+  const auto mission = aerie::guidance::load_mission_file(scenario.mission_path).value();
+  rt::AutonomyRunOptions o;
+  o.duration_s = 300.0;
+  const auto r = rt::run_autonomy(vehicle, scenario, mission, o).value();
+  std::vector<std::string> seq;
+  for (const auto& e : r.events) {
+    if (e.from != e.to) seq.push_back(e.event + ":" + e.to);
+  }
+  ASSERT_GE(seq.size(), 4u);
+  EXPECT_EQ(seq[2], "resumed_in_flight:landing");
+  EXPECT_EQ(seq[3], "touchdown:charging");
+  ASSERT_EQ(r.flights.size(), 1u);
+  EXPECT_EQ(r.flights[0].outcome, "pad");
+  EXPECT_EQ(r.flights[0].engine.takeoff_s, 0.0);  // from the engine before the reset
+  EXPECT_GT(r.flights[0].engine.mission_s, 0.0);
+  EXPECT_EQ(r.crashes, 0);
+}
+
 TEST(AutonomySitl, SameScenarioAndSeedGiveTheSameRun) {
   const SitlRun a = fly("estimator-loss");
   const SitlRun b = fly("estimator-loss");

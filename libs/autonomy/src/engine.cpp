@@ -158,15 +158,12 @@ void Engine::enter(MasterState s, const VehicleInputs& in, VehicleCommands& cmd)
                       c_.cyclic});
       break;
     case S::kLanding:
-      if (flight) flight->mission_s = mission_.mission_s();
       landing_.start(landing_goal(0.0), in.t);
       break;
     case S::kEmergencyLanding:
-      if (flight && mission_.mission_s() > flight->mission_s) flight->mission_s = mission_.mission_s();
       emergency_.start(in.t);
       break;
     case S::kEmergencyControl:
-      if (flight && mission_.mission_s() > flight->mission_s) flight->mission_s = mission_.mission_s();
       cmd.set_camera(false);
       cmd.engage_emergency_controller(in.t);
       break;
@@ -310,6 +307,7 @@ void Engine::step(const VehicleInputs& in, VehicleCommands& cmd) {
       return;
     case S::kMission:
       mission_.step(in, cmd);
+      if (!flights_.empty()) flights_.back().mission_s = mission_.mission_s();
       collect(mission_, in, cmd);
       if (state() == S::kMission) battery_check(true);
       return;

@@ -245,9 +245,14 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
   report.events.insert(report.events.end(), engine->events().begin(), engine->events().end());
   std::vector<autonomy::FlightRecord> flights = earlier_flights;
   for (const auto& f : engine->flights()) {
-    // A resumed engine continues the flight it was charging after.
+    // A resumed engine continues the flight it was charging after, or the
+    // one it was restarted in (whose takeoff and mission the first engine saw).
     if (!flights.empty() && flights.back().number == f.number) {
+      const autonomy::FlightRecord before = flights.back();
       flights.back() = f;
+      if (f.takeoff_s < 0.0) flights.back().takeoff_s = before.takeoff_s;
+      flights.back().mission_s = std::max(f.mission_s, before.mission_s);
+      flights.back().min_soc = std::min(f.min_soc, before.min_soc);
     } else {
       flights.push_back(f);
     }
