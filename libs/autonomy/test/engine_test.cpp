@@ -1,0 +1,208 @@
+// The engine's failsafe logic as scripted, time-stepped scenarios (the PX4
+// way): no simulator, a fake vehicle that plays trajectories for their
+// duration, and sensor reports written by the test.
+
+#include <gtest/gtest.h>
+
+#include <deque>
+#include <filesystem>
+
+#include "aerie/autonomy/engine.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace aerie::autonomy;
+using aerie::Timestamp;
+using Eigen::Vector3d;
+
+// Plays each trajectory for its duration; records what the engine asked.
+class FakeVehicle final : public VehicleCommands {
+ public:
+  uint64_t fly(std::shared_ptr<const aerie::guidance::Trajectory> t, aerie::guidance::ElementType,
+               std::string label) override {
+    queue.push_back({++last_id, t ? t->duration() : 0.0, -1.0, std::move(label)});
+    return last_id;
+  }
+  void stop_trajectories() override { queue.clear(); }
+  void arm_idle() override { armed = idle = true; }
+  void arm(Timestamp) override { armed = true, idle = false; }
+  void disarm() override { armed = idle = false; }
+  void engage_emergency_controller(Timestamp) override { emergency = true; }
+  void reinitialise_estimator(const Vector3d&) override { ++reinits; }
+  void set_navigation_sensors(bool on) override { nav = on; }
+  void set_camera(bool on) override { camera = on; }
+  void reset_pad_filter() override {}
+
+  // Advances the playing element; fills what the engine reads of it.
+  void tick(double t_s, VehicleInputs& in) {
+    if (!queue.empty() && queue.front().start_s < 0.0) queue.front().start_s = t_s;
+    while (!queue.empty() && t_s - queue.front().start_s >= queue.front().duration_s) {
+      queue.pop_front();
+      if (!queue.empty()) queue.front().start_s = t_s;
+    }
+    in.playing = queue.empty() ? std::nullopt : std::optional<uint64_t>(queue.front().id);
+    in.armed = armed;
+    in.motors_idle = idle;
+    in.emergency_controller = emergency;
+  }
+
+  struct Element {
+    uint64_t id;
+    double duration_s, start_s;
+    std::string label;
+  };
+  std::deque<Element> queue;
+  uint64_t last_id = 0;
+  bool armed = false, idle = false, emergency = false, nav = true, camera = false;
+  int reinits = 0;
+};
+
+EngineConfig config() {
+  EngineConfig c;
+  c.params.battery.ocv_per_cell = {0.0, 3.27, 0.05, 3.61, 0.10, 3.69, 0.20, 3.73, 0.30, 3.77,
+                                   0.40, 3.79, 0.50, 3.82, 0.60, 3.87, 0.70, 3.92, 0.80, 3.97,
+                                   0.90, 4.06, 1.0,  4.20};
+  c.params.battery.critical_v_per_cell = 3.7;
+  // The default limits and planner (those of a Pelican-class vehicle).
+  // A 60 s "mission": a line out and nothing else matters here.
+  c.mission = c.planner.line(Vector3d(0, 0, 3), Vector3d(60, 0, 3), 1.0, 0.0);
+  c.surveyed_home_p_WB = Vector3d(0, 0, 0.12);
+  c.rest_height_m = 0.12;
+  return c;
+}
+
+// A scripted run: the vehicle, the inputs the test shapes, 20 Hz steps.
+struct Script {
+  std::unique_ptr<Engine> engine;
+  FakeVehicle vehicle;
+  VehicleInputs in;
+  double t = 0.0;
+  explicit Script(EngineConfig c, Storage* storage = nullptr)
+      : engine(Engine::create(std::move(c), storage).value()) {
+    in.state.valid = true;
+    in.state.p_WB = Vector3d(0, 0, 0.12);
+    in.health.initialised = in.health.valid = true;
+    battery(12.6, 0.0);
+  }
+  void battery(double volts, double amps) {
+    in.battery = aerie::msgs::BatteryStatus{Timestamp::from_seconds(t), volts, amps};
+  }
+  // Runs until `until_s`, or until `stop` returns true.
+  template <class F = bool (*)(const Script&)>
+  void run(double until_s, F stop = [](const Script&) { return false; }) {
+    while (t < until_s && !stop(*this)) {
+      t += 0.05;
+      in.t = Timestamp::from_seconds(t);
+      if (in.battery) in.battery->t = in.t;  // fresh reports every tick
+      if (in.charger) in.charger->t = in.t;
+      if (in.rpm) in.rpm->t = in.t;
+      vehicle.tick(t, in);
+      engine->step(in, vehicle);
+    }
+  }
+  [[nodiscard]] std::vector<std::string> events() const {
+    std::vector<std::string> out;
+    for (const auto& e : engine->events()) {
+      if (e.event.rfind("health:", 0) != 0) out.push_back(e.event);
+    }
+    return out;
+  }
+};
+
+TEST(Engine, MotorCheckFailsTenTimesThenGrounded) {
+  Script s(config());
+  s.in.rpm = aerie::msgs::RpmSample{};
+  s.in.rpm->rpm = {1432.0, 1432.0, 900.0, 1432.0};  // motor 3 slow
+  s.run(120.0, [](const Script& x) { return x.engine->state() == MasterState::kGrounded; });
+  EXPECT_EQ(s.engine->state(), MasterState::kGrounded);
+  EXPECT_EQ(s.events(), (std::vector<std::string>{"start", "motor_check_failed"}));
+  EXPECT_FALSE(s.vehicle.armed);
+  EXPECT_EQ(s.vehicle.reinits, 0);  // never got as far as the estimator
+  // Ten tries of 1.5 s spin-up and 1 s pause each.
+  EXPECT_GT(s.t, 10 * 1.5 + 9 * 1.0 - 0.5);
+  EXPECT_LT(s.t, 10 * 2.5 + 2.0);
+}
+
+TEST(Engine, HealthyMotorsThenReinitialiseClimbAndFlyTheMission) {
+  Script s(config());
+  s.in.rpm = aerie::msgs::RpmSample{};
+  s.in.rpm->rpm = {1432.0, 1500.0, 1400.0, 1432.0};
+  s.run(30.0, [](const Script& x) { return x.engine->state() == MasterState::kMission; });
+  EXPECT_EQ(s.engine->state(), MasterState::kMission);
+  EXPECT_EQ(s.vehicle.reinits, 1);
+  EXPECT_TRUE(s.vehicle.armed);
+  EXPECT_FALSE(s.vehicle.idle);
+  EXPECT_EQ(s.engine->flight_count(), 1);
+}
+
+// Into the mission, then the battery report the test writes decides.
+Script in_mission(EngineConfig c = config()) {
+  Script s(std::move(c));
+  s.in.rpm = aerie::msgs::RpmSample{};
+  s.in.rpm->rpm = {1432.0, 1432.0, 1432.0, 1432.0};
+  s.run(30.0, [](const Script& x) { return x.engine->state() == MasterState::kMission; });
+  EXPECT_EQ(s.engine->state(), MasterState::kMission);
+  return s;
+}
+
+TEST(Engine, ASaggingPackIsCriticalOnlyAfterTwoSeconds) {
+  Script s = in_mission();
+  // A pack at rest 12.6 V sagging to 3.5 V per cell compensated: 25 A with
+  // 0.3 V per cell more drop than the model explains.
+  s.battery(3.0 * 3.5 - 25.0 * 0.045, 25.0);
+  const double from = s.t;
+  s.run(s.t + 10.0, [](const Script& x) { return x.engine->state() != MasterState::kMission; });
+  EXPECT_EQ(s.engine->state(), MasterState::kEmergencyLanding);
+  EXPECT_GE(s.t - from, 2.0);
+  EXPECT_LT(s.t - from, 3.0);
+  EXPECT_EQ(s.events().back(), "battery_critical");
+}
+
+TEST(Engine, AnInvalidEstimateInTheAirHandsOverToTheEmergencyController) {
+  Script s = in_mission();
+  s.in.state.valid = false;
+  const double from = s.t;
+  s.run(s.t + 5.0, [](const Script& x) { return x.engine->state() != MasterState::kMission; });
+  EXPECT_EQ(s.engine->state(), MasterState::kEmergencyControl);
+  EXPECT_TRUE(s.vehicle.emergency);
+  EXPECT_NEAR(s.t - from, 0.25, 0.051);  // state_lost_s
+  // Touchdown is the controller's motors-off.
+  s.vehicle.disarm();
+  s.run(s.t + 1.0);
+  EXPECT_EQ(s.engine->state(), MasterState::kLandedAway);
+}
+
+TEST(Engine, NoChargeCurrentAfterTouchdownMeansAHopAndARelanding) {
+  // Resume on the charger from storage, then give no current.
+  const fs::path dir = fs::temp_directory_path() / ("aerie_engine_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  auto storage = Storage::open((dir / "e.sqlite").string()).value();
+  ASSERT_TRUE(storage->save_state("charging", 0.0));
+  ASSERT_TRUE(storage->save_flight_count(5));
+  Script s(config(), storage.get());
+  s.in.charger = aerie::msgs::ChargerStatus{};  // disconnected, 0 A
+  s.run(30.0, [](const Script& x) { return x.engine->state() != MasterState::kCharging; });
+  EXPECT_EQ(s.engine->state(), MasterState::kRelanding);
+  // Resumed at the first step (0.05 s), failed once more than contact_timeout_s passed.
+  EXPECT_NEAR(s.t, 10.1, 0.03);
+  EXPECT_EQ(s.events(), (std::vector<std::string>{"resume", "charging_failed"}));
+  EXPECT_EQ(s.engine->flight_count(), 5);  // a hop is not a flight
+  // With current, the count (kept in storage) goes up to the take-off level.
+  ASSERT_TRUE(storage->save_state("charging", 0.0));
+  ASSERT_TRUE(storage->save_state_of_charge(0.90));
+  Script d(config(), storage.get());
+  d.in.charger = aerie::msgs::ChargerStatus{};
+  d.in.charger->state = aerie::msgs::ChargerState::kConstantCurrent;
+  d.in.charger->current_a = 4.0;
+  d.run(3600.0, [](const Script& x) { return x.engine->state() != MasterState::kCharging; });
+  EXPECT_EQ(d.engine->state(), MasterState::kTakeoff);
+  // 0.05 of 6.2 Ah at 4 A is 279 s.
+  EXPECT_NEAR(d.t, 279.0, 2.0);
+  EXPECT_EQ(d.engine->flight_count(), 6);
+  storage.reset();
+  fs::remove_all(dir);
+}
+
+}  // namespace
