@@ -26,6 +26,7 @@ struct SimOptions {
   std::optional<uint64_t> seed;
   std::vector<std::string> overrides;
   std::string out;
+  int flights = 0;
   bool json = false;
 };
 
@@ -113,6 +114,8 @@ void run_sim(const SimOptions& o) {
   } else {
     throw CommandError(scenario_path + ": the scenario has no duration; give --duration");
   }
+  if (o.flights < 0) throw CommandError("--flights: expected a number of flights >= 1");
+  ro.max_flights = o.flights;
   fs::path out;
   if (!o.out.empty()) {
     out = o.out;
@@ -173,6 +176,9 @@ void add_sim_command(CLI::App& app) {
   s->add_option("--duration", o->duration, "How long to run, e.g. 4h, 90m (default: the scenario's)");
   s->add_option("--seed", o->seed, "Random seed (overrides the scenario's)");
   s->add_option("--set", o->overrides, "Override a scenario key: KEY=VALUE (repeatable)");
+  s->add_option("--flights", o->flights,
+                 "Stop after this many flights (on the pad, after the last charge), "
+                 "even before the duration");
   s->add_option("--out", o->out, "Directory for summary.json, flights.csv, events.csv, scenario.yaml");
   s->add_flag("--json", o->json, "Print the summary as one JSON object");
   s->callback([o] { run_sim(*o); });

@@ -71,6 +71,71 @@ Vector2d in_pad_frame(const sim::PadParams& pad, const Vector3d& p_W) {
   return R * Vector2d(p_W.x() - pad.x_m, p_W.y() - pad.y_m);
 }
 
+
+// The flights of every engine of the run (a computer reset starts a new
+// one): a resumed engine continues the flight it was charging after, or the
+// one it was restarted in (whose takeoff and mission the first engine saw).
+std::vector<autonomy::FlightRecord> merge_flights(std::vector<autonomy::FlightRecord> flights,
+                                                  const std::vector<autonomy::FlightRecord>& later) {
+  for (const auto& f : later) {
+    if (!flights.empty() && flights.back().number == f.number) {
+      const autonomy::FlightRecord before = flights.back();
+      flights.back() = f;
+      if (f.takeoff_s < 0.0) flights.back().takeoff_s = before.takeoff_s;
+      flights.back().mission_s = std::max(f.mission_s, before.mission_s);
+      flights.back().min_soc = std::min(f.min_soc, before.min_soc);
+    } else {
+      flights.push_back(f);
+    }
+  }
+  return flights;
+}
+
+// Each flight's outcome from the truth at its touchdown, and the run's
+// counts, landing-error ellipse and data fraction.
+void score(const std::vector<autonomy::FlightRecord>& flights,
+           const std::map<int, ScoredFlight>& truth, const sim::PadParams& pad, bool crashed,
+           AutonomyRunReport& report) {
+  std::vector<Vector2d> touchdowns;
+  for (const auto& f : flights) {
+    ScoredFlight sf;
+    sf.engine = f;
+    if (auto it = truth.find(f.number); it != truth.end()) {
+      sf.has_touchdown = it->second.has_touchdown;
+      sf.touchdown_P = it->second.touchdown_P;
+      sf.error_m = it->second.error_m;
+    }
+    const bool last = &f == &flights.back();
+    if (last && crashed) {
+      sf.outcome = "crash";
+    } else if (f.outcome == "pad") {
+      const double half = pad.size_m / 2.0;
+      const bool on = std::abs(sf.touchdown_P.x()) <= half && std::abs(sf.touchdown_P.y()) <= half;
+      sf.outcome = on ? "pad" : "off_pad";
+      touchdowns.push_back(sf.touchdown_P);
+      ++(on ? report.landed_on_pad : report.landed_off_pad);
+    } else if (f.outcome == "emergency") {
+      sf.outcome = "emergency";
+      ++report.emergency_landings;
+    } else {
+      sf.outcome = "aborted";  // grounded, or still flying when the run ended
+    }
+    if (f.searched) ++report.searches;
+    report.flights.push_back(sf);
+  }
+  for (const auto& e : report.events) {
+    if (e.event == "charging_failed" || e.event == "charge_retries_exhausted") ++report.charge_failures;
+    if (e.event == "approach_aborted") ++report.aborted_approaches;
+  }
+  const auto [major, minor] = landing_error_2sigma(touchdowns);
+  report.landing_error_2sigma_major_m = major;
+  report.landing_error_2sigma_minor_m = minor;
+  const auto mission_time = report.time_in_state_s.find("mission");
+  if (mission_time != report.time_in_state_s.end() && report.sim_s > 0.0) {
+    report.data_flight_fraction = mission_time->second / report.sim_s;
+  }
+}
+
 }  // namespace
 
 std::pair<double, double> landing_error_2sigma(const std::vector<Vector2d>& touchdowns_P) {
@@ -243,62 +308,12 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   report.events = earlier_events;
   report.events.insert(report.events.end(), engine->events().begin(), engine->events().end());
-  std::vector<autonomy::FlightRecord> flights = earlier_flights;
-  for (const auto& f : engine->flights()) {
-    // A resumed engine continues the flight it was charging after, or the
-    // one it was restarted in (whose takeoff and mission the first engine saw).
-    if (!flights.empty() && flights.back().number == f.number) {
-      const autonomy::FlightRecord before = flights.back();
-      flights.back() = f;
-      if (f.takeoff_s < 0.0) flights.back().takeoff_s = before.takeoff_s;
-      flights.back().mission_s = std::max(f.mission_s, before.mission_s);
-      flights.back().min_soc = std::min(f.min_soc, before.min_soc);
-    } else {
-      flights.push_back(f);
-    }
-  }
   if (sim.crash()) {
     report.crash_reason = sim.crash()->reason;
     ++report.crashes;
   }
-  std::vector<Vector2d> touchdowns;
-  for (const auto& f : flights) {
-    ScoredFlight sf;
-    sf.engine = f;
-    if (auto it = truth.find(f.number); it != truth.end()) {
-      sf.has_touchdown = it->second.has_touchdown;
-      sf.touchdown_P = it->second.touchdown_P;
-      sf.error_m = it->second.error_m;
-    }
-    const bool last = &f == &flights.back();
-    if (last && sim.crash()) {
-      sf.outcome = "crash";
-    } else if (f.outcome == "pad") {
-      const double half = scenario.pad.size_m / 2.0;
-      const bool on = std::abs(sf.touchdown_P.x()) <= half && std::abs(sf.touchdown_P.y()) <= half;
-      sf.outcome = on ? "pad" : "off_pad";
-      touchdowns.push_back(sf.touchdown_P);
-      ++(on ? report.landed_on_pad : report.landed_off_pad);
-    } else if (f.outcome == "emergency") {
-      sf.outcome = "emergency";
-      ++report.emergency_landings;
-    } else {
-      sf.outcome = "aborted";  // grounded, or still flying when the run ended
-    }
-    if (f.searched) ++report.searches;
-    report.flights.push_back(sf);
-  }
-  for (const auto& e : report.events) {
-    if (e.event == "charging_failed" || e.event == "charge_retries_exhausted") ++report.charge_failures;
-    if (e.event == "approach_aborted") ++report.aborted_approaches;
-  }
-  const auto [major, minor] = landing_error_2sigma(touchdowns);
-  report.landing_error_2sigma_major_m = major;
-  report.landing_error_2sigma_minor_m = minor;
-  const auto mission_time = report.time_in_state_s.find("mission");
-  if (mission_time != report.time_in_state_s.end() && report.sim_s > 0.0) {
-    report.data_flight_fraction = mission_time->second / report.sim_s;
-  }
+  score(merge_flights(earlier_flights, engine->flights()), truth, scenario.pad, sim.crash().has_value(),
+        report);
   report.final_state = std::string(autonomy::to_string(engine->state()));
   report.engine_flight_count = engine->flight_count();
   if (!report.storage_error) report.storage_error = engine->storage_error();
