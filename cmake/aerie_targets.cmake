@@ -39,8 +39,15 @@ function(aerie_add_test name)
                              AERIE_BINARY_DIR="${PROJECT_BINARY_DIR}")
   aerie_compile_options(${name})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
-  gtest_discover_tests(${name} TEST_PREFIX "${name}." PROPERTIES LABELS "${ARG_LABELS}"
-                       DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} TEST_PREFIX "${name}." DISCOVERY_TIMEOUT 60)
+  # The labels are set once the tests are known, from the list the discovery
+  # leaves in ${name}_TESTS: passed through gtest_discover_tests' PROPERTIES,
+  # a list of labels is split into separate key/value pairs, and every label
+  # after the first is lost.
+  set(label_file "${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake")
+  file(WRITE "${label_file}"
+       "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${ARG_LABELS}\")\nendif()\n")
+  set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${label_file}")
 endfunction()
 
 # aerie_add_benchmark(<library>): bench/<library>_bench.cpp -> build/bin/<library>_bench
