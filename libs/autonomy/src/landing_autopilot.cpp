@@ -20,6 +20,7 @@ const char* name(int phase) {
 LandingAutopilot::LandingAutopilot(const LandingParams& p, Planner planner)
     : p_(p),
       planner_(std::move(planner)),
+      // The paper's touchdown thresholds; thrust below 0.8 of hover, held 0.5 s.
       land_detector_(control::LandDetectorParams{p.touchdown_height_m, p.touchdown_speed_mps, 0.8,
                                                  0.5}) {}
 
