@@ -230,6 +230,8 @@ autonomy:
     motor_check_tolerance_rpm: 400   # paper §7.3
     motor_check_attempts: 10         # paper §7.3
     estimator_timeout_s: 10
+    estimator_attempts: 6       # a gust rocking the vehicle on the pad can spoil the still period
+    estimator_pause_s: 10
     altitude_m: 3.0
     climb_speed_mps: 1.0
   landing:

@@ -24,6 +24,9 @@ AutonomyParams AutonomyParams::read(const params::Reader& root) {
     p.takeoff.tolerance_rpm = t.number("motor_check_tolerance_rpm", Bounds::positive());
     p.takeoff.attempts = static_cast<int>(t.integer("motor_check_attempts", Bounds::closed(1, 100)));
     p.takeoff.estimator_timeout_s = t.number("estimator_timeout_s", Bounds::positive());
+    p.takeoff.estimator_attempts =
+        static_cast<int>(t.integer("estimator_attempts", Bounds::closed(1, 100)));
+    p.takeoff.estimator_pause_s = t.number("estimator_pause_s", Bounds::non_negative());
     p.takeoff.altitude_m = t.number("altitude_m", Bounds::positive());
     p.takeoff.climb_speed_mps = t.number("climb_speed_mps", Bounds::positive());
     t.finish();

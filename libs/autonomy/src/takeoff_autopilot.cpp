@@ -10,7 +10,8 @@ namespace aerie::autonomy {
 namespace {
 const char* name(int phase) {
   static const char* kNames[] = {"motor_spin_up", "motor_check", "motor_pause",
-                                 "estimator_reinit", "estimator_wait", "arm", "climb"};
+                                 "estimator_reinit", "estimator_wait", "estimator_pause",
+                                 "arm", "climb"};
   return kNames[phase];
 }
 }  // namespace
@@ -25,6 +26,7 @@ void TakeoffAutopilot::start(const TakeoffGoal& goal, Timestamp t) {
   goal_ = goal;
   if (goal_.altitude_m <= 0.0) goal_.altitude_m = p_.altitude_m;
   attempts_ = 0;
+  estimator_attempts_ = 0;
   begin("");
   to(goal.hop ? Phase::kArm : Phase::kSpinUp, t);
 }
@@ -74,9 +76,16 @@ void TakeoffAutopilot::step(const VehicleInputs& in, VehicleCommands& cmd) {
       if (in.state.valid && in.health.initialised) {
         to(Phase::kArm, in.t);
       } else if (dwell > p_.estimator_timeout_s) {
-        fail("the estimator did not initialise within " +
-             std::to_string(p_.estimator_timeout_s) + " s");
+        if (++estimator_attempts_ < p_.estimator_attempts) {
+          to(Phase::kEstimatorPause, in.t);
+        } else {
+          fail("the estimator did not initialise in " + std::to_string(estimator_attempts_) +
+               " attempts of " + std::to_string(p_.estimator_timeout_s) + " s");
+        }
       }
+      return;
+    case Phase::kEstimatorPause:
+      if (dwell >= p_.estimator_pause_s) to(Phase::kReinit, in.t);
       return;
     case Phase::kArm: {
       if (!in.state.valid) return;

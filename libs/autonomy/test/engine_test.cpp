@@ -136,6 +136,31 @@ TEST(Engine, HealthyMotorsThenReinitialiseClimbAndFlyTheMission) {
   EXPECT_EQ(s.engine->flight_count(), 1);
 }
 
+TEST(Engine, AnEstimatorThatWillNotInitialiseIsRetriedThenTheTakeoffFails) {
+  Script s(config());
+  s.in.rpm = aerie::msgs::RpmSample{};
+  s.in.rpm->rpm = {1432.0, 1432.0, 1432.0, 1432.0};
+  s.in.state.valid = false;
+  s.in.health.initialised = s.in.health.valid = false;
+  s.run(600.0, [](const Script& x) { return x.engine->state() != MasterState::kTakeoff && x.t > 1.0; });
+  EXPECT_EQ(s.engine->state(), MasterState::kGrounded);
+  EXPECT_EQ(s.vehicle.reinits, 6);
+  EXPECT_EQ(s.events().back(), "takeoff_failed");
+  // Six waits of 10 s, five pauses of 10 s between them, after the motor check.
+  EXPECT_NEAR(s.t, 2.5 + 6 * 10.0 + 5 * 10.0, 1.0);
+  // The second attempt succeeds: the flight goes on.
+  Script ok(config());
+  ok.in.rpm = s.in.rpm;
+  ok.in.state.valid = false;
+  ok.in.health.initialised = ok.in.health.valid = false;
+  ok.run(25.0);
+  EXPECT_EQ(ok.vehicle.reinits, 2);
+  ok.in.state.valid = true;
+  ok.in.health.initialised = ok.in.health.valid = true;
+  ok.run(60.0, [](const Script& x) { return x.engine->state() == MasterState::kMission; });
+  EXPECT_EQ(ok.engine->state(), MasterState::kMission);
+}
+
 // Into the mission, then the battery report the test writes decides.
 Script in_mission(EngineConfig c = config()) {
   Script s(std::move(c));

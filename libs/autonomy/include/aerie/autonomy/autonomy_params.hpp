@@ -14,7 +14,9 @@ struct TakeoffParams {
   double nominal_rpm = 1432.0;      ///< idle speed the check expects (the controller's idle)
   double tolerance_rpm = 400.0;     ///< paper §7.3
   int attempts = 10;                ///< paper §7.3
-  double estimator_timeout_s = 10.0;
+  double estimator_timeout_s = 10.0;  ///< for the re-initialised estimate to become valid
+  int estimator_attempts = 6;          ///< re-initialisations before the takeoff fails
+  double estimator_pause_s = 10.0;     ///< between them (a gust passes)
   double altitude_m = 3.0;          ///< above home
   double climb_speed_mps = 1.0;
 };

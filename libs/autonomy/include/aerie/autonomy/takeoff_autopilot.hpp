@@ -5,7 +5,10 @@
 ///     tolerance of nominal; up to `attempts` tries, else the takeoff fails
 ///     with `Event::kMotorCheckFailed`;
 ///   estimator re-initialisation at the stored home (after charging, the
-///     estimate has been off with the navigation sensors);
+///     estimate has been off with the navigation sensors); it needs the
+///     vehicle still for a moment, which a gust rocking it on its feet can
+///     prevent, so a timeout is retried after a pause (`estimator_attempts`
+///     in all) before the takeoff fails;
 ///   velocity-controlled vertical climb to the takeoff altitude.
 /// The home position is the goal: the engine read it from permanent storage
 /// (or saved it there on the very first takeoff) before starting this.
@@ -33,7 +36,7 @@ class TakeoffAutopilot final : public Autopilot {
   [[nodiscard]] int motor_check_attempts() const { return attempts_; }
 
  private:
-  enum class Phase { kSpinUp, kCheck, kPause, kReinit, kWaitEstimator, kArm, kClimb };
+  enum class Phase { kSpinUp, kCheck, kPause, kReinit, kWaitEstimator, kEstimatorPause, kArm, kClimb };
   void to(Phase p, Timestamp t);
 
   TakeoffParams p_;
@@ -42,6 +45,7 @@ class TakeoffAutopilot final : public Autopilot {
   Phase phase_ = Phase::kSpinUp;
   Timestamp since_;
   int attempts_ = 0;
+  int estimator_attempts_ = 0;
   uint64_t climb_ = 0;
 };
 
