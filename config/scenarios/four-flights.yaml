@@ -9,8 +9,8 @@
 #      search until the bundle is seen;
 #   4. a damaged cell (battery_resistance) sags the voltage to critical during
 #      the mission: emergency landing in place, away from the pad.
-# The fault times follow the deterministic timeline of this scenario and
-# seed; tests/sitl/autonomy_sitl_test.cpp asserts the master-state sequence.
+# Each fault counts its time from its flight's liftoff (`after_liftoff`);
+# tests/cli/sim_cli_test.cpp asserts the master-state sequence flight by flight.
 name: four-flights
 seed: 4
 duration: 130m
@@ -27,7 +27,7 @@ gps: {noise_scale: 1.0}
 baro: {noise_scale: 1.0}
 mag: {noise_scale: 1.0}
 camera: {illumination: 1.0, illumination_walk: 0.0}
-faults:
-  - {type: power_drain, at_s: 1680, duration_s: 210, power_w: 280}
-  - {type: sensor_dropout, sensor: camera, at_s: 5300, duration_s: 122}
-  - {type: battery_resistance, at_s: 7300, resistance_ohm: 0.04}
+faults:   # each aimed at its flight: times count from that flight's liftoff
+  - {type: power_drain, after_liftoff: 2, at_s: 5, duration_s: 210, power_w: 280}
+  - {type: sensor_dropout, sensor: camera, after_liftoff: 3, at_s: 150, duration_s: 133}
+  - {type: battery_resistance, after_liftoff: 4, at_s: 90, resistance_ohm: 0.04}

@@ -24,3 +24,21 @@ TEST(SimLong, FourHoursOutdoorsEveryFlightOnThePad) {
 }
 
 }  // namespace
+
+namespace {
+
+// The paper's SITL landing study (§8.1): 200 landings in a 30 km/h wind whose
+// direction is a random walk; here on the EKF and the vision pipeline.
+TEST(SimLong, TwoHundredLandingsInA30kmhWind) {
+  const auto r = aerie::testing::run_aerie(
+      "sim " + aerie::testing::source_path("config/scenarios/landings-30kmh.yaml") +
+      " --flights 200 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["flights"], 200);
+  EXPECT_EQ(j["landed_on_pad"], 200);
+  EXPECT_EQ(j["crashes"], 0);
+  EXPECT_EQ(j["final_state"], "done");
+}
+
+}  // namespace

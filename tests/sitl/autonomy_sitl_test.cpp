@@ -110,19 +110,24 @@ TEST(AutonomySitl, RestartMidChargeResumesFromStorage) {
   const std::string db = (dir / "engine.sqlite").string();
   const SitlRun r = fly("computer-reset", db);
   // The reset at 200 s found the engine charging after flight 1.
-  std::vector<std::string> around;
+  std::vector<std::string> seq;
   for (const auto& e : r.report.events) {
-    if (e.t_s >= 100.0 && e.t_s <= 400.0) around.push_back(e.event + ":" + e.to);
+    if (e.event.rfind("health:", 0) != 0) seq.push_back(e.event + ":" + e.to);
   }
-  ASSERT_GE(around.size(), 3u);
-  EXPECT_EQ(around[0], "touchdown:charging");
-  EXPECT_EQ(around[1], "resume:charging");
-  EXPECT_EQ(around[2], "charging_complete:takeoff");
+  const auto at = std::find(seq.begin(), seq.end(), "resume:charging");
+  ASSERT_NE(at, seq.end());
+  ASSERT_GT(at - seq.begin(), 0);
+  ASSERT_LT(at + 1, seq.end());
+  EXPECT_EQ(*(at - 1), "touchdown:charging");
+  EXPECT_EQ(*(at + 1), "charging_complete:takeoff");
+  EXPECT_EQ(std::count(seq.begin(), seq.end(), "resume:charging"), 1);
   // It kept charging (its charge count came from storage): no early takeoff.
   const auto& resume = *std::find_if(r.report.events.begin(), r.report.events.end(),
                                      [](const auto& e) { return e.event == "resume"; });
-  const auto& next = *(&resume + 1);
-  EXPECT_GT(next.t_s - resume.t_s, 60.0);
+  const auto next = std::find_if(r.report.events.begin(), r.report.events.end(),
+                                 [&](const auto& e) { return e.t_s > resume.t_s && e.event.rfind("health:", 0) != 0; });
+  ASSERT_NE(next, r.report.events.end());
+  EXPECT_GT(next->t_s - resume.t_s, 60.0);
   // Same flight count and home: flights go on numbered 2, 3, ... and land on the pad.
   ASSERT_GE(r.report.flights.size(), 3u);
   for (size_t i = 0; i < r.report.flights.size(); ++i) {

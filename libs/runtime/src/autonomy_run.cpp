@@ -212,12 +212,9 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
   std::vector<autonomy::EventRecord> earlier_events;  // of engines stopped by a restart
   std::vector<autonomy::FlightRecord> earlier_flights;
   std::map<int, ScoredFlight> truth;  // by flight number
-  // The scenario's on-board computer resets, in time order.
-  std::deque<double> resets_s;
-  for (const auto& f : scenario.faults) {
-    if (f.type == sim::FaultType::kComputerReset) resets_s.push_back(f.at_s);
-  }
-  std::sort(resets_s.begin(), resets_s.end());
+  // The scenario's on-board computer resets (by index in the simulator's
+  // timeline, which knows the liftoffs they may count from).
+  std::vector<bool> reset_done(sim.faults().faults().size(), false);
   double last_progress = 0.0;
   std::optional<double> terminal_since;
   const double end_s = options.duration_s;
@@ -260,9 +257,16 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
     in.charger = charger;
     in.rpm = rpm;
 
-    if (!resets_s.empty() && t.seconds() >= resets_s.front()) {
+    bool reset = false;
+    for (size_t i = 0; i < reset_done.size(); ++i) {
+      const sim::Fault& f = sim.faults().faults()[i];
+      if (f.type == sim::FaultType::kComputerReset && !reset_done[i] && t.seconds() >= f.start_s()) {
+        reset_done[i] = true;
+        reset = true;
+      }
+    }
+    if (reset) {
       // A software reset: the engine's memory is gone, the storage is not.
-      resets_s.pop_front();
       earlier_events.insert(earlier_events.end(), engine->events().begin(), engine->events().end());
       earlier_flights.insert(earlier_flights.end(), engine->flights().begin(),
                              engine->flights().end());

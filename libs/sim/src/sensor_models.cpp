@@ -52,9 +52,19 @@ ImuModel::ImuModel(const ImuParams& p, Rng rng) : p_(p), rng_(std::move(rng)) {
 msgs::ImuSample ImuModel::sample(Timestamp t, const Vector3d& w_B, const Vector3d& f_B) {
   const double dt = 1.0 / p_.rate_hz;
   const double k = p_.noise_scale;
-  // Discrete white noise: density / sqrt(dt); bias random walk: density * sqrt(dt).
-  b_g_ += k * p_.gyro_bias_random_walk * std::sqrt(dt) * normal3(rng_);
-  b_a_ += k * p_.accel_bias_random_walk * std::sqrt(dt) * normal3(rng_);
+  // Discrete white noise: density / sqrt(dt). Bias: Gauss-Markov, exact
+  // discretisation; its increments are q sqrt(dt) for dt << tau.
+  const auto wander = [&](Vector3d& b, double q, double sigma) {
+    if (sigma <= 0.0 || q <= 0.0) {
+      b += k * q * std::sqrt(dt) * normal3(rng_);  // no bound given: a random walk
+      return;
+    }
+    const double tau = 2.0 * sigma * sigma / (q * q);
+    const double phi = std::exp(-dt / tau);
+    b = phi * b + k * sigma * std::sqrt(1.0 - phi * phi) * normal3(rng_);
+  };
+  wander(b_g_, p_.gyro_bias_random_walk, p_.gyro_turn_on_bias);
+  wander(b_a_, p_.accel_bias_random_walk, p_.accel_turn_on_bias);
   msgs::ImuSample s;
   s.t = t;
   s.w_B = w_B + b_g_ + k * p_.gyro_noise_density / std::sqrt(dt) * normal3(rng_);

@@ -18,6 +18,9 @@ namespace {
 constexpr double kRestSpeed = 0.01;      // [m/s]
 constexpr double kRestRate = 0.01;       // [rad/s]
 constexpr double kRestRotorSpeed = 1.0;  // [rad/s]
+// A liftoff (what `after_liftoff` faults count from): B this high above the
+// ground plane after a rest.
+constexpr double kLiftoffHeight = 1.0;  // [m]
 
 ImuParams scaled(ImuParams p, double k) {
   p.noise_scale = k;
@@ -202,7 +205,7 @@ BodyRates Simulator::rates() const {
 void Simulator::apply_faults(Timestamp t) {
   for (size_t i = 0; i < faults_.faults().size(); ++i) {
     const Fault& f = faults_.faults()[i];
-    if (f.type == FaultType::kBatteryCapacityLoss && !one_shot_done_[i] && t.seconds() >= f.at_s) {
+    if (f.type == FaultType::kBatteryCapacityLoss && !one_shot_done_[i] && t.seconds() >= f.start_s()) {
       battery_.lose_capacity(f.value);
       one_shot_done_[i] = true;
     }
@@ -249,6 +252,10 @@ void Simulator::flight_update(Timestamp t, double dt) {
   const double power = dynamics_.rotor_power_w(state_, r) / vehicle_.model.motor_efficiency +
                        vehicle_.avionics_power_w + drain_w_;
   battery_.discharge(power, dt);
+  if (!lifted_off_ && state_.p_WB.z() > kLiftoffHeight) {
+    lifted_off_ = true;
+    faults_.on_liftoff(++liftoffs_, t);
+  }
   check_contact(t);
   if (crash_) return;
   bool still = command_.motors_off() && state_.v_WB.norm() < kRestSpeed &&
@@ -293,6 +300,7 @@ void Simulator::check_contact(Timestamp t) {
 
 void Simulator::enter_rest(Timestamp t) {
   resting_ = true;
+  lifted_off_ = false;
   rest_count_ += t > Timestamp{} ? 1 : 0;
   state_.v_WB.setZero();
   state_.w_WB_B.setZero();

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -9,6 +10,8 @@
 
 namespace {
 
+using aerie::sim::FaultTimeline;
+using aerie::sim::FaultType;
 using aerie::sim::load_scenario;
 using aerie::sim::testing::config;
 
@@ -83,6 +86,37 @@ TEST(Scenario, BadFilesNameFileLineAndKey) {
       write_temp("aerie_s6.yaml", head + "faults:\n  - {type: meteor, at_s: 1}\n");
   EXPECT_NE(error_of(g).find(g + ":9: faults[0].type: expected one of gps_outage"),
             std::string::npos);
+}
+
+TEST(Scenario, FaultsCanCountFromALiftoff) {
+  const std::string head =
+      "name: t\nseed: 1\nvehicle: v.yaml\nmission: m.yaml\nbundle: b.yaml\npad: {x: 0, y: 0, "
+      "yaw_deg: 0}\nwind: {mean_kmh: 0, turbulence: 0}\n";
+  const std::string a = write_temp(
+      "aerie_s7.yaml", head + "faults:\n  - {type: power_drain, after_liftoff: 2, at_s: 5, "
+                              "duration_s: 10, power_w: 100}\n  - {type: computer_reset, at_s: 50}\n");
+  auto s = load_scenario(a);
+  ASSERT_TRUE(s) << s.error().message;
+  FaultTimeline timeline(s->faults);
+  using aerie::Timestamp;
+  const auto active = [&](double t) {
+    return timeline.active(FaultType::kPowerDrain, Timestamp::from_seconds(t)) != nullptr;
+  };
+  EXPECT_TRUE(std::isinf(timeline.faults()[0].start_s()));  // not before its liftoff
+  EXPECT_EQ(timeline.faults()[1].start_s(), 50.0);
+  timeline.on_liftoff(1, Timestamp::from_seconds(100.0));
+  EXPECT_FALSE(active(106.0));
+  timeline.on_liftoff(2, Timestamp::from_seconds(700.0));
+  EXPECT_FALSE(active(704.9));
+  EXPECT_TRUE(active(705.0));
+  EXPECT_TRUE(active(714.9));
+  EXPECT_FALSE(active(715.0));
+  const std::string b = write_temp(
+      "aerie_s8.yaml", head + "faults:\n  - {type: wind_gust, after_liftoff: -1, at_s: 5, "
+                              "velocity_mps: [1, 0, 0]}\n");
+  EXPECT_NE(error_of(b).find(b + ":9: faults[0].after_liftoff: expected an integer in [0, "),
+            std::string::npos)
+      << error_of(b);
 }
 
 }  // namespace

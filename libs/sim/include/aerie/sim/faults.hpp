@@ -15,7 +15,10 @@
 ///     - {type: computer_reset, at_s: 900}
 ///
 /// `duration_s` is optional (default: until the end of the run); a capacity
-/// loss and a computer reset happen once at `at_s`.
+/// loss and a computer reset happen once at `at_s`. With `after_liftoff: N`
+/// the times count from the vehicle's N-th liftoff (B 1 m above the ground
+/// after a rest; hops count), so a fault can be aimed at one flight of a long
+/// run whatever the timeline before it.
 ///
 /// - power_drain: an extra electrical load on the battery (a payload heater
 ///   stuck on, a shorted servo), in the air and on the ground.
@@ -57,11 +60,19 @@ struct Fault {
   SensorId sensor = SensorId::kImu;
   int motor = 0;
   double value = 0.0;  ///< efficiency, capacity fraction, drain [W] or resistance [ohm]
+  int after_liftoff = 0;  ///< 0: at_s from the start; N: from the N-th liftoff
+  /// Where at_s counts from [s]: 0, or the N-th liftoff once it happened.
+  double base_s = 0.0;
   Eigen::Vector3d vector = Eigen::Vector3d::Zero();  ///< offset [m], gust [m/s], field [uT]
 
+  /// When it starts (infinite while its liftoff has not happened).
+  [[nodiscard]] double start_s() const {
+    return after_liftoff > 0 && base_s < 0.0 ? std::numeric_limits<double>::infinity()
+                                              : base_s + at_s;
+  }
   [[nodiscard]] bool active(Timestamp t) const {
     const double s = t.seconds();
-    return s >= at_s && s < at_s + duration_s;
+    return s >= start_s() && s < start_s() + duration_s;
   }
 };
 
@@ -74,6 +85,12 @@ class FaultTimeline {
   [[nodiscard]] const Fault* active(FaultType type, Timestamp t) const;
   [[nodiscard]] const Fault* active(FaultType type, SensorId sensor, Timestamp t) const;
   [[nodiscard]] const std::vector<Fault>& faults() const { return faults_; }
+  /// The vehicle's n-th liftoff happened at t: faults counted from it start.
+  void on_liftoff(int n, Timestamp t) {
+    for (Fault& f : faults_) {
+      if (f.after_liftoff == n) f.base_s = t.seconds();
+    }
+  }
 
  private:
   std::vector<Fault> faults_;

@@ -27,8 +27,14 @@ struct ImuParams {
   [[nodiscard]] static ImuParams read(const params::Reader& r);
 };
 
-/// White noise plus random-walk biases (the standard continuous IMU model,
-/// discretised at the sample period).
+/// White noise plus wandering biases, discretised at the sample period. Each
+/// bias is a first-order Gauss-Markov process whose steady spread is the
+/// turn-on bias and whose short-term increments are the datasheet's bias
+/// random walk q (tau = 2 sigma^2 / q^2: 36 min for the accelerometer, 28 h
+/// for the gyro of the default IMU). A pure random walk would be unbounded:
+/// over a day of flights the accelerometer bias would wander by metres per
+/// second squared, which no real sensor does (its in-run bias stays within
+/// its specification).
 class ImuModel {
  public:
   ImuModel(const ImuParams& p, Rng rng);

@@ -107,6 +107,8 @@ class Simulator {
   /// True while the feet rest on the charging surface with electrical contact.
   [[nodiscard]] bool charging_contact() const { return charging_contact_; }
   [[nodiscard]] const std::optional<CrashReport>& crash() const { return crash_; }
+  /// The fault timeline (with the liftoff times it counts from).
+  [[nodiscard]] const FaultTimeline& faults() const { return faults_; }
   /// How many times the vehicle has come to rest (landings) since the start.
   [[nodiscard]] int rest_count() const { return rest_count_; }
   [[nodiscard]] const ImuModel& imu() const { return imu_; }
@@ -173,6 +175,8 @@ class Simulator {
   std::array<double, 4> revolutions_at_rpm_{};
   std::vector<bool> one_shot_done_;
   double drain_w_ = 0.0;  ///< load of an active power_drain fault [W]
+  int liftoffs_ = 0;         ///< times B rose 1 m above the ground after a rest
+  bool lifted_off_ = false;
   std::optional<CrashReport> crash_;
   bool nav_sensors_on_ = true;
   Scheduler::TaskId physics_task_ = 0;
