@@ -115,6 +115,22 @@ TEST(VisionSitl, RecoversTheCameraPoseOverAGridFrom05To14m) {
   }
 }
 
+// A pad outside the view, on any side and far off (a spiral search's outer
+// rings): the frame renders, with nothing to detect. The renderer once built
+// its pad region of interest from pixels past the image edge and failed.
+TEST(VisionSitl, PadOutsideTheViewRendersAnEmptyFrame) {
+  Rig rig(flight_bundle());
+  for (const Vector3d& p : {Vector3d(9, 0, 6), Vector3d(-9, 0, 6), Vector3d(0, 9, 6),
+                            Vector3d(0, -9, 6), Vector3d(40, 25, 6), Vector3d(12, 12, 3)}) {
+    for (double tilt : {0.0, 15.0}) {
+      const geo::Pose T_PC = looking_down(p, tilt, 0, 30);
+      const cv::Mat raw = rig.renderer.render(T_PC, T_PC, 1.0);
+      EXPECT_EQ(raw.cols, 752);
+      EXPECT_EQ(raw.rows, 480);
+    }
+  }
+}
+
 TEST(VisionSitl, FortyEightCentimetreTagAt4mHeightErrorWithinThePapers2Sigma) {
   Rig rig(single_tag(0.48), 3);
   const geo::Pose T_PC = looking_down(Vector3d(0, 0, 4.0), 0, 0, 0);
