@@ -34,7 +34,6 @@ Status Engine::resume() {
   if (!home) return home.error();
   if (*home) {
     home_ = **home;
-    home_saved_ = true;
   } else if (Status s = storage_->save_home(home_); !s) {
     return s;
   }
@@ -53,23 +52,15 @@ Status Engine::resume() {
   if (*soc) battery_.restore(**soc);
   auto st = storage_->master_state();
   if (!st) return st.error();
-  // Resume only the states that are on the pad: after a restart the vehicle
-  // is where a motors-off state left it.
-  if (*st == std::string(to_string(S::kCharging))) {
-    master_ = MasterStateMachine(S::kCharging);
-  } else if (*st == std::string(to_string(S::kGrounded))) {
-    master_ = MasterStateMachine(S::kGrounded);
-  } else if (*st == std::string(to_string(S::kLandedAway))) {
-    master_ = MasterStateMachine(S::kLandedAway);
-  } else if (*st == std::string(to_string(S::kDone))) {
-    master_ = MasterStateMachine(S::kDone);
-  } else if (*st) {
-    // A state in the air: if the vehicle still flies at the first step, the
-    // safe continuation is to go home and land (the mission is abandoned).
-    for (MasterState s : {S::kTakeoff, S::kMission, S::kLanding, S::kRelanding,
-                          S::kEmergencyLanding, S::kEmergencyControl}) {
-      if (*st == std::string(to_string(s))) resumed_airborne_ = true;
-    }
+  // A state on the pad resumes as it was: after a restart the vehicle is
+  // where a motors-off state left it. A state in the air: if the vehicle
+  // still flies at the first step, the safe continuation is to go home and
+  // land (the mission is abandoned).
+  const std::optional<MasterState> s = *st ? master_state_named(**st) : std::nullopt;
+  if (s && MasterStateMachine::airborne(*s)) {
+    resumed_airborne_ = true;
+  } else if (s) {
+    master_ = MasterStateMachine(*s);
   }
   return {};
 }
@@ -78,15 +69,19 @@ void Engine::check(Status s) {
   if (!s && !storage_error_) storage_error_ = s.error().message;
 }
 
-std::string Engine::phase() const {
-  switch (state()) {
-    case S::kTakeoff: return takeoff_.phase();
-    case S::kMission: return mission_.phase();
-    case S::kLanding: return landing_.phase();
-    case S::kRelanding: return takeoff_.active() ? takeoff_.phase() : landing_.phase();
-    case S::kEmergencyLanding: return emergency_.phase();
-    default: return "";
-  }
+void Engine::begin_flight(int number, double takeoff_s) {
+  flights_.push_back({});
+  flights_.back().number = number;
+  flights_.back().takeoff_s = takeoff_s;
+  battery_.reset_min_soc();
+}
+
+void Engine::end_flight(const VehicleInputs& in, const char* outcome) {
+  if (flights_.empty() || flights_.back().touchdown_s >= 0.0) return;
+  FlightRecord& f = flights_.back();
+  f.touchdown_s = in.t.seconds();
+  f.outcome = outcome;
+  f.min_soc = battery_.min_soc();
 }
 
 void Engine::log(const VehicleInputs& in, const std::string& event, MasterState from,
@@ -142,15 +137,11 @@ void Engine::leave(MasterState s, VehicleCommands& cmd) {
 }
 
 void Engine::enter(MasterState s, const VehicleInputs& in, VehicleCommands& cmd) {
-  FlightRecord* flight = flights_.empty() ? nullptr : &flights_.back();
   switch (s) {
     case S::kTakeoff:
       ++flight_count_;
       if (storage_) check(storage_->save_flight_count(flight_count_));
-      flights_.push_back({});
-      flights_.back().number = flight_count_;
-      flights_.back().takeoff_s = in.t.seconds();
-      battery_.reset_min_soc();
+      begin_flight(flight_count_, in.t.seconds());
       takeoff_.start({home_, 0.0, false, 0.0}, in.t);
       break;
     case S::kMission:
@@ -170,29 +161,20 @@ void Engine::enter(MasterState s, const VehicleInputs& in, VehicleCommands& cmd)
     case S::kCharging:
       touchdown_t_ = in.t.seconds();
       contact_ = false;
-      if (flight && flight->touchdown_s < 0.0) {
-        flight->touchdown_s = in.t.seconds();
-        flight->outcome = "pad";
-        flight->min_soc = battery_.min_soc();
-      }
+      end_flight(in, "pad");
       cmd.set_camera(false);
       break;
     case S::kRelanding:
-      relanding_landing_ = false;
       takeoff_.start({home_, 0.0, true, c_.params.charging.hop_height_m}, in.t);
       break;
     case S::kLandedAway:
-      if (flight && flight->touchdown_s < 0.0) {
-        flight->touchdown_s = in.t.seconds();
-        flight->outcome = "emergency";
-        flight->min_soc = battery_.min_soc();
-      }
+      end_flight(in, "emergency");
       cmd.disarm();
       cmd.set_camera(false);
       break;
     case S::kGrounded:
-      if (flight && flight->touchdown_s < 0.0 && flight->outcome.empty()) {
-        flight->outcome = "grounded";
+      if (!flights_.empty() && flights_.back().touchdown_s < 0.0 && flights_.back().outcome.empty()) {
+        flights_.back().outcome = "grounded";
       }
       cmd.disarm();
       cmd.set_navigation_sensors(false);
@@ -245,7 +227,6 @@ void Engine::charging_step(const VehicleInputs& in, VehicleCommands& cmd) {
     return;
   }
   if (!contact_ && in.t.seconds() - touchdown_t_ > p.contact_timeout_s) {
-    ++charge_failures_;
     if (charge_retries_ < p.max_retries) {
       ++charge_retries_;
       raise(E::kChargingFailed, in, cmd);
@@ -271,10 +252,7 @@ void Engine::step(const VehicleInputs& in, VehicleCommands& cmd) {
     started_ = true;
     if (state() == S::kIdle && resumed_airborne_ && in.armed && !in.motors_idle) {
       // The flight in progress continues under the new engine.
-      flights_.push_back({});
-      flights_.back().number = flight_count_;
-      flights_.back().takeoff_s = -1.0;  // before the restart
-      battery_.reset_min_soc();
+      begin_flight(flight_count_, -1.0);
       raise(E::kResumedInFlight, in, cmd);
     } else if (state() == S::kIdle) {
       raise(end_requested_ ? E::kMissionEndCommand : E::kStart, in, cmd);

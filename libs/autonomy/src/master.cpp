@@ -92,6 +92,15 @@ std::string_view to_string(MasterState s) {
   return "?";
 }
 
+std::optional<MasterState> master_state_named(std::string_view name) {
+  for (S s : {S::kIdle, S::kTakeoff, S::kMission, S::kLanding, S::kEmergencyLanding,
+              S::kEmergencyControl, S::kCharging, S::kRelanding, S::kLandedAway, S::kGrounded,
+              S::kDone}) {
+    if (to_string(s) == name) return s;
+  }
+  return std::nullopt;
+}
+
 std::string_view to_string(Event e) {
   switch (e) {
     case E::kStart: return "start";

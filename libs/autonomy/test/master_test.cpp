@@ -98,6 +98,13 @@ TEST(Master, AirborneStates) {
   }
 }
 
+TEST(Master, StatesAreFoundByName) {
+  for (const auto& t : transitions()) {
+    EXPECT_EQ(aerie::autonomy::master_state_named(to_string(t.to)), t.to);
+  }
+  EXPECT_FALSE(aerie::autonomy::master_state_named("hovering").has_value());
+}
+
 }  // namespace
 
 namespace {

@@ -72,14 +72,9 @@ class Engine {
   [[nodiscard]] const std::vector<FlightRecord>& flights() const { return flights_; }
   [[nodiscard]] int flight_count() const { return flight_count_; }
   [[nodiscard]] const Eigen::Vector3d& home() const { return home_; }
-  [[nodiscard]] const BatteryMonitor& battery() const { return battery_; }
-  [[nodiscard]] const LandingAutopilot& landing() const { return landing_; }
-  [[nodiscard]] int charge_failures() const { return charge_failures_; }
   /// The first storage error met (storage errors are reported, never ignored;
   /// the engine goes on flying on what it has in memory).
   [[nodiscard]] const std::optional<std::string>& storage_error() const { return storage_error_; }
-  /// The active autopilot's phase, for logs.
-  [[nodiscard]] std::string phase() const;
 
  private:
   Engine(EngineConfig config, Storage* storage);
@@ -90,7 +85,10 @@ class Engine {
   void leave(MasterState s, VehicleCommands& cmd);
   void charging_step(const VehicleInputs& in, VehicleCommands& cmd);
   void check(Status s);
-  [[nodiscard]] Autopilot* active_autopilot();
+  /// Opens the record of flight `number` (takeoff_s < 0: before a restart).
+  void begin_flight(int number, double takeoff_s);
+  /// Closes the current flight's record at a touchdown, once.
+  void end_flight(const VehicleInputs& in, const char* outcome);
   void collect(Autopilot& a, const VehicleInputs& in, VehicleCommands& cmd);
   /// Steps an autopilot and raises `succeeded`/`failed` on its result; true
   /// when the master has moved on (or is about to).
@@ -113,13 +111,12 @@ class Engine {
   Eigen::Vector3d home_;
   PadPrior pad_;
   int flight_count_ = 0;
-  bool started_ = false, end_requested_ = false, relanding_landing_ = false;
+  bool started_ = false, end_requested_ = false;
   bool resumed_airborne_ = false;  ///< the storage says the vehicle was flying
   double soc_saved_s_ = -1e9;      ///< when the charge count was last stored
-  bool home_saved_ = false;
   double touchdown_t_ = 0.0;
   bool contact_ = false;
-  int charge_retries_ = 0, charge_failures_ = 0;
+  int charge_retries_ = 0;
   std::optional<std::string> storage_error_;
 };
 

@@ -47,6 +47,8 @@ enum class Event {
 };
 
 [[nodiscard]] std::string_view to_string(MasterState s);
+/// The state of that name (as to_string spells it), if there is one.
+[[nodiscard]] std::optional<MasterState> master_state_named(std::string_view name);
 [[nodiscard]] std::string_view to_string(Event e);
 
 struct Transition {
