@@ -5,6 +5,7 @@
 #include "aerie/geometry/rotation.hpp"
 #include "aerie/runtime/vehicle_config.hpp"
 #include "aerie/sim/camera_renderer.hpp"
+#include "aerie/vision/corner_refiner.hpp"
 #include "aerie/vision/landing_vision.hpp"
 
 extern "C" {
@@ -81,6 +82,30 @@ void BM_LandingPipeline(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_LandingPipeline)->Unit(benchmark::kMillisecond);
+
+// The bitmap fit of every tag detected in the undistorted frame (part of
+// the pipeline above): one 48 cm tag of ~48 px and three 15 cm tags of ~15 px.
+void BM_RefineCorners(benchmark::State& state) {
+  Fixture& f = fixture();
+  const aerie::vision::Undistorter undistorter(f.vehicle.camera.model,
+                                               f.vehicle.camera.model.rectified());
+  cv::Mat pinhole;
+  undistorter.undistort(f.frame, pinhole);
+  aerie::vision::DetectorParams p;
+  p.refine_corners = false;
+  const aerie::vision::TagDetector detector(f.family, p);
+  const auto detections = detector.detect(pinhole);
+  std::vector<cv::Mat> bitmaps;
+  for (const auto& d : detections) bitmaps.push_back(f.family->bitmap(d.id));
+  for (auto _ : state) {
+    for (size_t i = 0; i < detections.size(); ++i) {
+      benchmark::DoNotOptimize(aerie::vision::refine_tag_corners(
+          pinhole, bitmaps[i], f.family->width_at_border(), detections[i].corners));
+    }
+  }
+  state.counters["tags"] = static_cast<double>(detections.size());
+}
+BENCHMARK(BM_RefineCorners)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -6,6 +6,7 @@ aerie_add_library(vision
     src/tag_family.cpp
     src/tag_bundle.cpp
     src/tag_detector.cpp
+    src/corner_refiner.cpp
     src/bundle_pose.cpp
     src/pose_buffer.cpp
     src/pad_filter.cpp
@@ -20,5 +21,6 @@ if(AERIE_BUILD_TESTS)
   aerie_add_test(vision_test LABELS vision
     SOURCES test/camera_model_test.cpp test/vision_files_test.cpp test/pad_filter_test.cpp
             test/calibration_math_test.cpp test/real_photos_test.cpp
+            test/corner_refiner_test.cpp
     DEPS aerie::vision opencv_imgcodecs)
 endif()

@@ -1,6 +1,9 @@
 #include "aerie/vision/tag_detector.hpp"
 
+#include <algorithm>
 #include <cassert>
+
+#include "aerie/vision/corner_refiner.hpp"
 
 extern "C" {
 #include <apriltag/apriltag.h>
@@ -19,6 +22,8 @@ DetectorParams DetectorParams::read(const params::Reader& r) {
   p.threads = static_cast<int>(r.integer("threads", Bounds::closed(1, 64)));
   p.max_hamming = static_cast<int>(r.integer("max_hamming", Bounds::closed(0, 3)));
   p.min_decision_margin = r.number("min_decision_margin", Bounds::non_negative());
+  p.refine_corners = r.boolean("refine_corners");
+  p.refine_max_side_px = r.number("refine_max_side_px", Bounds::positive());
   r.finish();
   return p;
 }
@@ -32,6 +37,10 @@ TagDetector::TagDetector(std::shared_ptr<TagFamily> family, const DetectorParams
   detector_->decode_sharpening = params.decode_sharpening;
   detector_->nthreads = params.threads;
   detector_->debug = false;
+  if (params.refine_corners) {
+    bitmaps_.reserve(static_cast<size_t>(family_->count()));
+    for (int id = 0; id < family_->count(); ++id) bitmaps_.push_back(family_->bitmap(id));
+  }
 }
 
 TagDetector::~TagDetector() {
@@ -63,6 +72,17 @@ std::vector<TagDetection> TagDetector::detect(const cv::Mat& gray) const {
     const Eigen::Vector2d shift(kLibraryPixelOffset, kLibraryPixelOffset);
     d.center = Eigen::Vector2d(det->c[0], det->c[1]) - shift;
     for (int k = 0; k < 4; ++k) d.corners[k] = Eigen::Vector2d(det->p[k][0], det->p[k][1]) - shift;
+    double side = 0.0;
+    for (int k = 0; k < 4; ++k) side = std::max(side, (d.corners[(k + 1) % 4] - d.corners[k]).norm());
+    if (params_.refine_corners && side < params_.refine_max_side_px && d.id >= 0 &&
+        d.id < static_cast<int>(bitmaps_.size())) {
+      const auto fit = refine_tag_corners(gray, bitmaps_[d.id], family_->width_at_border(),
+                                          d.corners);
+      if (fit) {
+        d.corners = fit->corners;
+        d.refined = true;
+      }
+    }
     out.push_back(d);
   }
   apriltag_detections_destroy(found);

@@ -40,7 +40,9 @@ struct BundlePoseParams {
   /// noise), and an unconstrained tilt error becomes a lateral error of
   /// distance x angle; the prior removes it. Zero disables the prior.
   double level_prior_sigma_rad = 0.02;
-  double pixel_sigma_px = 0.5;  ///< corner noise assumed when weighting the prior
+  /// Corner noise assumed when weighting the prior: the bitmap fit gives 0.02-0.05
+  /// px on rendered frames, libapriltag 0.05-0.12 px on tags above 32 px.
+  double pixel_sigma_px = 0.1;
 };
 
 struct BundlePose {

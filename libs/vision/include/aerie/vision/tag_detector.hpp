@@ -24,6 +24,15 @@ struct DetectorParams {
   int threads = 1;
   int max_hamming = 1;                ///< reject decodes with more corrected bits
   double min_decision_margin = 20.0;  ///< reject weak decodes
+  /// Fit each detected tag's bitmap to the image to refine its corners
+  /// (corner_refiner.hpp); where the fit fails, libapriltag's corners stay.
+  bool refine_corners = true;
+  /// Only tags whose longest side is below this are refined [px]. Above it
+  /// libapriltag's own edge refinement is already good to 0.05-0.1 px, and
+  /// the fit's isotropic, separable blur model leaves an error of the same
+  /// order that repeats from frame to frame under strong perspective (at 1 m,
+  /// near the image edge), where libapriltag's errors average out.
+  double refine_max_side_px = 32.0;
 
   [[nodiscard]] static DetectorParams read(const params::Reader& r);
 };
@@ -41,6 +50,7 @@ struct TagDetection {
   Eigen::Vector2d center = Eigen::Vector2d::Zero();
   int hamming = 0;
   double decision_margin = 0.0;
+  bool refined = false;  ///< corners from the bitmap fit, not libapriltag's
 };
 
 class TagDetector {
@@ -59,6 +69,7 @@ class TagDetector {
  private:
   std::shared_ptr<TagFamily> family_;
   DetectorParams params_;
+  std::vector<cv::Mat> bitmaps_;  // by id, for the corner refinement
   apriltag_detector* detector_;
 };
 

@@ -1,0 +1,362 @@
+#include "aerie/vision/corner_refiner.hpp"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace aerie::vision {
+
+using Eigen::Matrix3d;
+using Eigen::Vector2d;
+using Eigen::Vector3d;
+
+namespace {
+
+// The standard normal CDF and density, tabulated on [-kZMax, kZMax] and
+// interpolated linearly (error below 1e-5): the fit evaluates them a few
+// hundred thousand times per tag, and std::erfc would dominate its cost.
+class NormalTable {
+ public:
+  static constexpr double kZMax = 6.0;
+  static constexpr int kPerUnit = 64;
+  NormalTable() {
+    const int n = static_cast<int>(2 * kZMax * kPerUnit) + 2;
+    cdf_.resize(n);
+    pdf_.resize(n);
+    for (int i = 0; i < n; ++i) {
+      const double z = -kZMax + static_cast<double>(i) / kPerUnit;
+      cdf_[i] = 0.5 * std::erfc(-z / std::sqrt(2.0));
+      pdf_[i] = std::exp(-0.5 * z * z) / std::sqrt(2.0 * M_PI);
+    }
+  }
+  // CDF and density at z.
+  void at(double z, double& cdf, double& pdf) const {
+    if (z <= -kZMax) {
+      cdf = 0.0, pdf = 0.0;
+      return;
+    }
+    if (z >= kZMax) {
+      cdf = 1.0, pdf = 0.0;
+      return;
+    }
+    const double x = (z + kZMax) * kPerUnit;
+    const int i = static_cast<int>(x);
+    const double f = x - i;
+    cdf = cdf_[i] + f * (cdf_[i + 1] - cdf_[i]);
+    pdf = pdf_[i] + f * (pdf_[i + 1] - pdf_[i]);
+  }
+
+ private:
+  std::vector<double> cdf_, pdf_;
+};
+
+const NormalTable& normal_table() {
+  static const NormalTable table;
+  return table;
+}
+
+// Homography from tag cells (origin at the tag centre, +b towards bitmap row
+// 0, the black border square spanning +-w/2) to pixels, fixed by the four
+// corners. The unit square to quadrilateral map is Heckbert's closed form
+// (Heckbert 1989, "Fundamentals of Texture Mapping and Image Warping", §2.2.3).
+std::optional<Matrix3d> cells_to_pixels(const std::array<Vector2d, 4>& c, double w) {
+  const double sx = c[0].x() - c[1].x() + c[2].x() - c[3].x();
+  const double sy = c[0].y() - c[1].y() + c[2].y() - c[3].y();
+  const double dx1 = c[1].x() - c[2].x(), dx2 = c[3].x() - c[2].x();
+  const double dy1 = c[1].y() - c[2].y(), dy2 = c[3].y() - c[2].y();
+  const double den = dx1 * dy2 - dx2 * dy1;
+  if (std::abs(den) < 1e-9) return std::nullopt;
+  const double g = (sx * dy2 - dx2 * sy) / den;
+  const double h = (dx1 * sy - sx * dy1) / den;
+  Matrix3d square;
+  square << c[1].x() - c[0].x() + g * c[1].x(), c[3].x() - c[0].x() + h * c[3].x(), c[0].x(),
+      c[1].y() - c[0].y() + g * c[1].y(), c[3].y() - c[0].y() + h * c[3].y(), c[0].y(), g, h, 1.0;
+  Matrix3d cells_to_square;
+  cells_to_square << 1.0 / w, 0.0, 0.5, 0.0, 1.0 / w, 0.5, 0.0, 0.0, 1.0;
+  return square * cells_to_square;
+}
+
+Vector2d apply(const Matrix3d& H, const Vector2d& x) {
+  const Vector3d y = H * x.homogeneous();
+  return y.head<2>() / y.z();
+}
+
+constexpr int kParams = 11;  // 8 corner coordinates, sigma, alpha, beta
+using Params = Eigen::Matrix<double, kParams, 1>;
+using Normal = Eigen::Matrix<double, kParams, kParams>;
+
+std::array<Vector2d, 4> corners_of(const Params& p) {
+  return {Vector2d(p[0], p[1]), Vector2d(p[2], p[3]), Vector2d(p[4], p[5]), Vector2d(p[6], p[7])};
+}
+
+class BitmapFit {
+ public:
+  BitmapFit(const cv::Mat& gray, const cv::Mat& bitmap, int width_at_border)
+      : gray_(gray), total_(bitmap.cols), w_(width_at_border) {
+    black_.resize(static_cast<size_t>(total_ * total_));
+    for (int r = 0; r < total_; ++r) {
+      for (int c = 0; c < total_; ++c) black_[r * total_ + c] = bitmap.at<uint8_t>(r, c) < 128;
+    }
+  }
+
+  // Chooses the pixels that carry the corners' information: inside the
+  // tag's white border (half a cell in from its edge, so that what lies
+  // beyond the printed tag barely enters) and where the blurred pattern
+  // changes. False if too few.
+  bool select_samples(const Params& p, int max_samples) {
+    const auto H = cells_to_pixels(corners_of(p), w_);
+    if (!H) return false;
+    const Matrix3d Hi = H->inverse();
+    const double m = 0.5 * total_ - 0.5;
+    double x0 = 1e9, x1 = -1e9, y0 = 1e9, y1 = -1e9;
+    for (const Vector2d& u : {Vector2d(-m, -m), Vector2d(m, -m), Vector2d(m, m), Vector2d(-m, m)}) {
+      const Vector2d x = apply(*H, u);
+      x0 = std::min(x0, x.x()), x1 = std::max(x1, x.x());
+      y0 = std::min(y0, x.y()), y1 = std::max(y1, x.y());
+    }
+    const int c0 = std::max(0, static_cast<int>(std::floor(x0)));
+    const int c1 = std::min(gray_.cols - 1, static_cast<int>(std::ceil(x1)));
+    const int r0 = std::max(0, static_cast<int>(std::floor(y0)));
+    const int r1 = std::min(gray_.rows - 1, static_cast<int>(std::ceil(y1)));
+    set_scale(Hi, p[8]);
+    std::vector<Vector2d> all;
+    for (int r = r0; r <= r1; ++r) {
+      for (int c = c0; c <= c1; ++c) {
+        const Vector2d u = apply(Hi, Vector2d(c, r));
+        if (std::abs(u.x()) > m || std::abs(u.y()) > m) continue;
+        if (near_edge(u)) all.emplace_back(c, r);
+      }
+    }
+    if (all.size() < 24) return false;
+    const size_t stride = (all.size() + max_samples - 1) / static_cast<size_t>(max_samples);
+    samples_.clear();
+    intensity_.clear();
+    for (size_t i = 0; i < all.size(); i += stride) {
+      samples_.push_back(all[i]);
+      intensity_.push_back(gray_.at<uint8_t>(static_cast<int>(all[i].y()),
+                                              static_cast<int>(all[i].x())));
+    }
+    return true;
+  }
+
+  // Sum of squared residuals at p, and the normal equations (J^T J, J^T r).
+  std::optional<double> evaluate(const Params& p, Normal& jtj, Params& jtr) {
+    const auto H = cells_to_pixels(corners_of(p), w_);
+    if (!H || !(p[8] > 0.0)) return std::nullopt;
+    const Matrix3d Hi = H->inverse();
+    set_scale(Hi, p[8]);
+    // d u / d corner coordinate, by differencing the inverse homography.
+    std::array<Matrix3d, 8> Hi_k;
+    constexpr double kEps = 1e-4;
+    for (int k = 0; k < 8; ++k) {
+      Params q = p;
+      q[k] += kEps;
+      const auto Hk = cells_to_pixels(corners_of(q), w_);
+      if (!Hk) return std::nullopt;
+      Hi_k[k] = Hk->inverse();
+    }
+    jtj.setZero();
+    jtr.setZero();
+    const double dsigma_eff = p[8] / sigma_eff_;
+    double cost = 0.0;
+    Params J;
+    for (size_t i = 0; i < samples_.size(); ++i) {
+      const Vector2d& x = samples_[i];
+      const Vector2d u = apply(Hi, x);
+      double b, db_da, db_db, db_dsa, db_dsb;
+      pattern(u, b, db_da, db_db, db_dsa, db_dsb);
+      const double r = p[9] + p[10] * b - intensity_[i];
+      cost += r * r;
+      for (int k = 0; k < 8; ++k) {
+        const Vector2d du = (apply(Hi_k[k], x) - u) / kEps;
+        J[k] = p[10] * (db_da * du.x() + db_db * du.y());
+      }
+      J[8] = p[10] * (db_dsa * ka_ + db_dsb * kb_) * dsigma_eff;
+      J[9] = 1.0;
+      J[10] = b;
+      jtj.selfadjointView<Eigen::Upper>().rankUpdate(J);
+      jtr += J * r;
+    }
+    jtj = jtj.selfadjointView<Eigen::Upper>();
+    return cost;
+  }
+
+  // alpha, beta by linear least squares for the corners and sigma of p.
+  void fit_levels(Params& p) {
+    const auto H = cells_to_pixels(corners_of(p), w_);
+    if (!H) return;
+    const Matrix3d Hi = H->inverse();
+    set_scale(Hi, p[8]);
+    Eigen::Matrix2d A = Eigen::Matrix2d::Zero();
+    Eigen::Vector2d y = Eigen::Vector2d::Zero();
+    for (size_t i = 0; i < samples_.size(); ++i) {
+      double b, d0, d1, d2, d3;
+      pattern(apply(Hi, samples_[i]), b, d0, d1, d2, d3);
+      const Eigen::Vector2d row(1.0, b);
+      A += row * row.transpose();
+      y += row * intensity_[i];
+    }
+    const Eigen::Vector2d ab = A.ldlt().solve(y);
+    p[9] = ab[0], p[10] = ab[1];
+  }
+
+  [[nodiscard]] size_t sample_count() const { return samples_.size(); }
+
+ private:
+  // The PSF's spread in cells along a and b: the Jacobian of pixels -> cells
+  // at the tag centre (the tag is small enough for one scale), applied to an
+  // isotropic Gaussian of sigma plus the pixel aperture (variance 1/12).
+  void set_scale(const Matrix3d& Hi, double sigma) {
+    const Matrix3d H = Hi.inverse();
+    const Vector2d centre = apply(H, Vector2d::Zero());
+    constexpr double h = 1e-3;
+    const Vector2d du_dx = (apply(Hi, centre + Vector2d(h, 0)) - apply(Hi, centre)) / h;
+    const Vector2d du_dy = (apply(Hi, centre + Vector2d(0, h)) - apply(Hi, centre)) / h;
+    ka_ = std::hypot(du_dx.x(), du_dy.x());
+    kb_ = std::hypot(du_dx.y(), du_dy.y());
+    sigma_eff_ = std::sqrt(sigma * sigma + 1.0 / 12.0);
+    sa_ = ka_ * sigma_eff_;
+    sb_ = kb_ * sigma_eff_;
+  }
+
+  // True when black and white cells (white beyond the bitmap) both lie
+  // within three spreads of u: the pattern changes there.
+  [[nodiscard]] bool near_edge(const Vector2d& u) const {
+    const double half = 0.5 * total_;
+    const int a0 = static_cast<int>(std::floor(u.x() + half - 3.0 * sa_));
+    const int a1 = static_cast<int>(std::floor(u.x() + half + 3.0 * sa_));
+    const int r0 = static_cast<int>(std::floor(-u.y() + half - 3.0 * sb_));
+    const int r1 = static_cast<int>(std::floor(-u.y() + half + 3.0 * sb_));
+    bool any_black = false, any_white = false;
+    for (int r = r0; r <= r1; ++r) {
+      for (int c = a0; c <= a1; ++c) {
+        const bool inside = r >= 0 && r < total_ && c >= 0 && c < total_;
+        const bool black = inside && black_[r * total_ + c];
+        any_black |= black;
+        any_white |= !black;
+      }
+    }
+    return any_black && any_white;
+  }
+
+  // The blurred pattern at tag point u: 1 minus the PSF mass on black cells,
+  // and its derivatives by u and by the spreads.
+  void pattern(const Vector2d& u, double& b, double& db_da, double& db_db, double& db_dsa,
+               double& db_dsb) const {
+    constexpr int kMaxCells = 16;
+    const NormalTable& n = normal_table();
+    const double half = 0.5 * total_;
+    // Per axis: mass, d mass / d centre and d mass / d spread of each cell
+    // of the window within 4 spreads of u.
+    struct Axis {
+      int first = 0, count = 0;
+      double p[kMaxCells], dp_du[kMaxCells], dp_ds[kMaxCells];
+    };
+    auto axis = [&](double centre, double s, Axis& out) {
+      const double lo = centre + half - 4.0 * s, hi = centre + half + 4.0 * s;
+      out.first = std::max(0, static_cast<int>(std::floor(lo)));
+      const int last = std::min(total_ - 1, static_cast<int>(std::floor(hi)));
+      out.count = std::clamp(last - out.first + 1, 0, kMaxCells);
+      double z_prev = (out.first - half - centre) / s, cdf_prev, pdf_prev;
+      n.at(z_prev, cdf_prev, pdf_prev);
+      for (int k = 0; k < out.count; ++k) {
+        const double z = (out.first + k + 1 - half - centre) / s;
+        double cdf, pdf;
+        n.at(z, cdf, pdf);
+        out.p[k] = cdf - cdf_prev;
+        out.dp_du[k] = (pdf_prev - pdf) / s;
+        out.dp_ds[k] = (z_prev * pdf_prev - z * pdf) / s;
+        z_prev = z, cdf_prev = cdf, pdf_prev = pdf;
+      }
+    };
+    Axis a, v;
+    axis(u.x(), sa_, a);
+    axis(-u.y(), sb_, v);  // rows count downwards from +b
+    double mass = 0.0, dm_da = 0.0, dm_dv = 0.0, dm_dsa = 0.0, dm_dsv = 0.0;
+    for (int j = 0; j < v.count; ++j) {
+      const uint8_t* row = &black_[(v.first + j) * total_];
+      double s = 0.0, s_du = 0.0, s_ds = 0.0;
+      for (int i = 0; i < a.count; ++i) {
+        if (!row[a.first + i]) continue;
+        s += a.p[i], s_du += a.dp_du[i], s_ds += a.dp_ds[i];
+      }
+      mass += s * v.p[j];
+      dm_da += s_du * v.p[j];
+      dm_dsa += s_ds * v.p[j];
+      dm_dv += s * v.dp_du[j];
+      dm_dsv += s * v.dp_ds[j];
+    }
+    b = 1.0 - mass;
+    db_da = -dm_da;
+    db_db = dm_dv;  // v = -b
+    db_dsa = -dm_dsa;
+    db_dsb = -dm_dsv;
+  }
+
+  const cv::Mat& gray_;
+  int total_;
+  double w_;
+  std::vector<uint8_t> black_;
+  std::vector<Vector2d> samples_;
+  std::vector<double> intensity_;
+  double ka_ = 1.0, kb_ = 1.0, sa_ = 1.0, sb_ = 1.0, sigma_eff_ = 1.0;
+};
+
+}  // namespace
+
+std::optional<RefinedCorners> refine_tag_corners(const cv::Mat& gray, const cv::Mat& bitmap,
+                                                 int width_at_border,
+                                                 const std::array<Vector2d, 4>& corners,
+                                                 const CornerRefinerParams& params) {
+  if (gray.type() != CV_8UC1 || bitmap.rows != bitmap.cols || bitmap.cols < width_at_border ||
+      bitmap.cols > 14) {
+    return std::nullopt;
+  }
+  Params p;
+  for (int k = 0; k < 4; ++k) p.segment<2>(2 * k) = corners[k];
+  p[8] = params.initial_sigma_px;
+  BitmapFit fit(gray, bitmap, width_at_border);
+  if (!fit.select_samples(p, params.max_samples)) return std::nullopt;
+  fit.fit_levels(p);
+  // Levenberg-Marquardt with Marquardt's diagonal scaling. Each evaluation
+  // gives the cost and the normal equations at once, so an accepted step
+  // costs one pass over the samples.
+  double lambda = 1e-3;
+  Normal jtj, jtj_q;
+  Params jtr, jtr_q;
+  const auto first = fit.evaluate(p, jtj, jtr);
+  if (!first) return std::nullopt;
+  const double cost0 = *first;
+  double cost = cost0;
+  int evaluations = 1;
+  while (evaluations < 2 * params.max_iterations) {
+    Normal A = jtj;
+    A.diagonal() += lambda * jtj.diagonal().cwiseMax(1e-9);
+    const Params step = -A.ldlt().solve(jtr);
+    const Params q = p + step;
+    const auto c = fit.evaluate(q, jtj_q, jtr_q);
+    ++evaluations;
+    if (c && *c < cost) {
+      p = q, cost = *c, jtj = jtj_q, jtr = jtr_q;
+      lambda = std::max(1e-7, lambda / 3.0);
+      if (step.head<8>().cwiseAbs().maxCoeff() < 2e-3) break;
+    } else {
+      lambda *= 8.0;
+      if (lambda > 1e6) break;
+    }
+  }
+  RefinedCorners out;
+  out.corners = corners_of(p);
+  out.sigma_px = p[8];
+  const double n = static_cast<double>(fit.sample_count());
+  out.rms_before = std::sqrt(cost0 / n);
+  out.rms_after = std::sqrt(cost / n);
+  for (int k = 0; k < 4; ++k) {
+    if ((out.corners[k] - corners[k]).norm() > params.max_shift_px) return std::nullopt;
+  }
+  if (!(p[10] >= params.min_contrast) || p[8] < 0.1 || p[8] > 5.0) return std::nullopt;
+  return out;
+}
+
+}  // namespace aerie::vision
