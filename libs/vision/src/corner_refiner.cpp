@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 namespace aerie::vision {
@@ -27,7 +28,7 @@ class NormalTable {
     for (int i = 0; i < n; ++i) {
       const double z = -kZMax + static_cast<double>(i) / kPerUnit;
       cdf_[i] = 0.5 * std::erfc(-z / std::sqrt(2.0));
-      pdf_[i] = std::exp(-0.5 * z * z) / std::sqrt(2.0 * M_PI);
+      pdf_[i] = std::exp(-0.5 * z * z) / std::sqrt(2.0 * std::numbers::pi);
     }
   }
   // CDF and density at z.
@@ -330,7 +331,7 @@ std::optional<RefinedCorners> refine_tag_corners(const cv::Mat& gray, const cv::
   const double cost0 = *first;
   double cost = cost0;
   int evaluations = 1;
-  while (evaluations < 2 * params.max_iterations) {
+  while (evaluations < params.max_evaluations) {
     Normal A = jtj;
     A.diagonal() += lambda * jtj.diagonal().cwiseMax(1e-9);
     const Params step = -A.ldlt().solve(jtr);

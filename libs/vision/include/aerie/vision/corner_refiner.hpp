@@ -31,7 +31,7 @@
 namespace aerie::vision {
 
 struct CornerRefinerParams {
-  int max_iterations = 10;
+  int max_evaluations = 20;    ///< passes over the samples (one per trial step)
   int max_samples = 600;       ///< edge pixels used per tag (evenly thinned above)
   double max_shift_px = 1.0;   ///< larger corner moves are not trusted
   double initial_sigma_px = 0.8;
