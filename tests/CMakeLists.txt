@@ -21,7 +21,7 @@ aerie_add_test(control_sitl_test LABELS control sitl
 
 aerie_add_test(vision_sitl_test LABELS vision sitl
   SOURCES sitl/vision_sitl_test.cpp
-  DEPS aerie::runtime)
+  DEPS aerie::runtime opencv_imgcodecs)
 
 aerie_add_test(estimation_sitl_test LABELS estimation sitl
   SOURCES sitl/estimation_sitl_test.cpp

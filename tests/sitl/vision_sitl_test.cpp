@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <opencv2/imgcodecs.hpp>
 
 #include "aerie/core/random.hpp"
 #include "aerie/geometry/rotation.hpp"
@@ -317,5 +318,55 @@ TEST(VisionSitl, DetectionRangeOfEveryTagSizeOfThePapersStudy) {
   EXPECT_GT(ranges[3].second, 12.0);  // 48 cm
 }
 
-}  // namespace
+// The bitmap corner fit against libapriltag's corners on the tags under 32 px
+// of rendered frames from 3-12 m, tilted by up to 20 deg, JPEG-compressed
+// (as a logging pipeline might store them): RMS against the true projections.
+TEST(VisionSitl, CornerFitBeatsLibapriltagOnSmallTagsAlsoAfterJpeg) {
+  for (int quality : {100, 60}) {
+    double rms[2] = {0.0, 0.0};
+    int corners = 0;
+    for (int refine = 0; refine < 2; ++refine) {
+      Rig rig(flight_bundle(), 3);
+      v::DetectorParams params;
+      params.refine_corners = refine == 1;
+      const v::TagDetector detector(rig.family, params);
+      aerie::Rng rng(11);
+      double sum_sq = 0.0;
+      int n = 0;
+      for (int i = 0; i < 40; ++i) {
+        const double h = rng.uniform(3.0, 12.0);
+        const geo::Pose T_PC = looking_down(
+            Vector3d(0.85 + rng.uniform(-0.2, 0.2) * h, rng.uniform(-0.2, 0.2) * h, h),
+            rng.uniform(-20, 20), rng.uniform(-20, 20), rng.uniform(-180, 180));
+        for (int k = 0; k < (i == 0 ? 8 : 0); ++k) (void)rig.renderer.render(T_PC, T_PC, 1.0);
+        cv::Mat pinhole;
+        rig.undistorter.undistort(rig.renderer.render(T_PC, T_PC, 1.0), pinhole);
+        std::vector<uint8_t> jpeg;
+        cv::imencode(".jpg", pinhole, jpeg, {cv::IMWRITE_JPEG_QUALITY, quality});
+        const cv::Mat image = cv::imdecode(jpeg, cv::IMREAD_GRAYSCALE);
+        const auto& K = rig.undistorter.target();
+        const geo::Pose T_CP = T_PC.inverse();
+        for (const auto& d : rig.undistorter.inside(detector.detect(image))) {
+          if ((d.corners[1] - d.corners[0]).norm() > 30.0) continue;
+          const auto truth = rig.bundle.find(d.id)->corners_P();
+          for (int j = 0; j < 4; ++j) {
+            const Vector3d p_C = T_CP * truth[j];
+            const Eigen::Vector2d px(K.fu() * p_C.x() / p_C.z() + K.pu(),
+                                     K.fv() * p_C.y() / p_C.z() + K.pv());
+            sum_sq += (d.corners[j] - px).squaredNorm();
+            ++n;
+          }
+        }
+      }
+      ASSERT_GT(n, 40);
+      rms[refine] = std::sqrt(sum_sq / n);
+      corners = n;
+    }
+    std::printf("JPEG quality %d, %d corners: libapriltag %.3f px, bitmap fit %.3f px RMS\n",
+                quality, corners, rms[0], rms[1]);
+    EXPECT_LT(rms[1], 0.05) << quality;
+    EXPECT_LT(rms[1], rms[0] / 3.0) << quality;
+  }
+}
 
+}  // namespace

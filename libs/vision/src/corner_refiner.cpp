@@ -60,7 +60,7 @@ const NormalTable& normal_table() {
 // Homography from tag cells (origin at the tag centre, +b towards bitmap row
 // 0, the black border square spanning +-w/2) to pixels, fixed by the four
 // corners. The unit square to quadrilateral map is Heckbert's closed form
-// (Heckbert 1989, "Fundamentals of Texture Mapping and Image Warping", §2.2.3).
+// (Heckbert 1989, "Fundamentals of Texture Mapping and Image Warping").
 std::optional<Matrix3d> cells_to_pixels(const std::array<Vector2d, 4>& c, double w) {
   const double sx = c[0].x() - c[1].x() + c[2].x() - c[3].x();
   const double sy = c[0].y() - c[1].y() + c[2].y() - c[3].y();
@@ -83,7 +83,9 @@ Vector2d apply(const Matrix3d& H, const Vector2d& x) {
   return y.head<2>() / y.z();
 }
 
-constexpr int kParams = 11;  // 8 corner coordinates, sigma, alpha, beta
+// 8 corner coordinates, sigma, alpha (black level), beta (white minus black),
+// and the surround beyond the printed tag (0 black .. 1 white).
+constexpr int kParams = 12;
 using Params = Eigen::Matrix<double, kParams, 1>;
 using Normal = Eigen::Matrix<double, kParams, kParams>;
 
@@ -165,17 +167,17 @@ class BitmapFit {
     for (size_t i = 0; i < samples_.size(); ++i) {
       const Vector2d& x = samples_[i];
       const Vector2d u = apply(Hi, x);
-      double b, db_da, db_db, db_dsa, db_dsb;
-      pattern(u, b, db_da, db_db, db_dsa, db_dsb);
-      const double r = p[9] + p[10] * b - intensity_[i];
+      const Pattern b = pattern(u, p[11]);
+      const double r = p[9] + p[10] * b.value - intensity_[i];
       cost += r * r;
       for (int k = 0; k < 8; ++k) {
         const Vector2d du = (apply(Hi_k[k], x) - u) / kEps;
-        J[k] = p[10] * (db_da * du.x() + db_db * du.y());
+        J[k] = p[10] * (b.d_a * du.x() + b.d_b * du.y());
       }
-      J[8] = p[10] * (db_dsa * ka_ + db_dsb * kb_) * dsigma_eff;
+      J[8] = p[10] * (b.d_sa * ka_ + b.d_sb * kb_) * dsigma_eff;
       J[9] = 1.0;
-      J[10] = b;
+      J[10] = b.value;
+      J[11] = p[10] * b.d_surround;
       jtj.selfadjointView<Eigen::Upper>().rankUpdate(J);
       jtr += J * r;
     }
@@ -183,7 +185,7 @@ class BitmapFit {
     return cost;
   }
 
-  // alpha, beta by linear least squares for the corners and sigma of p.
+  // alpha, beta by linear least squares for the corners, sigma and surround of p.
   void fit_levels(Params& p) {
     const auto H = cells_to_pixels(corners_of(p), w_);
     if (!H) return;
@@ -192,9 +194,7 @@ class BitmapFit {
     Eigen::Matrix2d A = Eigen::Matrix2d::Zero();
     Eigen::Vector2d y = Eigen::Vector2d::Zero();
     for (size_t i = 0; i < samples_.size(); ++i) {
-      double b, d0, d1, d2, d3;
-      pattern(apply(Hi, samples_[i]), b, d0, d1, d2, d3);
-      const Eigen::Vector2d row(1.0, b);
+      const Eigen::Vector2d row(1.0, pattern(apply(Hi, samples_[i]), p[11]).value);
       A += row * row.transpose();
       y += row * intensity_[i];
     }
@@ -241,18 +241,23 @@ class BitmapFit {
     return any_black && any_white;
   }
 
-  // The blurred pattern at tag point u: 1 minus the PSF mass on black cells,
-  // and its derivatives by u and by the spreads.
-  void pattern(const Vector2d& u, double& b, double& db_da, double& db_db, double& db_dsa,
-               double& db_dsb) const {
+  // The blurred pattern at tag point u -- the PSF mass on white cells plus
+  // `surround` times the mass beyond the bitmap -- and its derivatives by u,
+  // by the spreads and by the surround level.
+  struct Pattern {
+    double value, d_a, d_b, d_sa, d_sb, d_surround;
+  };
+  [[nodiscard]] Pattern pattern(const Vector2d& u, double surround) const {
     constexpr int kMaxCells = 16;
     const NormalTable& n = normal_table();
     const double half = 0.5 * total_;
     // Per axis: mass, d mass / d centre and d mass / d spread of each cell
-    // of the window within 4 spreads of u.
+    // of the window within 4 spreads of u, and the same for the whole
+    // bitmap's extent [-half, half].
     struct Axis {
       int first = 0, count = 0;
       double p[kMaxCells], dp_du[kMaxCells], dp_ds[kMaxCells];
+      double in, din_du, din_ds;
     };
     auto axis = [&](double centre, double s, Axis& out) {
       const double lo = centre + half - 4.0 * s, hi = centre + half + 4.0 * s;
@@ -270,6 +275,13 @@ class BitmapFit {
         out.dp_ds[k] = (z_prev * pdf_prev - z * pdf) / s;
         z_prev = z, cdf_prev = cdf, pdf_prev = pdf;
       }
+      const double z0 = (-half - centre) / s, z1 = (half - centre) / s;
+      double c0, f0, c1, f1;
+      n.at(z0, c0, f0);
+      n.at(z1, c1, f1);
+      out.in = c1 - c0;
+      out.din_du = (f0 - f1) / s;
+      out.din_ds = (z0 * f0 - z1 * f1) / s;
     };
     Axis a, v;
     axis(u.x(), sa_, a);
@@ -288,11 +300,16 @@ class BitmapFit {
       dm_dv += s * v.dp_du[j];
       dm_dsv += s * v.dp_ds[j];
     }
-    b = 1.0 - mass;
-    db_da = -dm_da;
-    db_db = dm_dv;  // v = -b
-    db_dsa = -dm_dsa;
-    db_dsb = -dm_dsv;
+    // value = surround + (1 - surround) * in - black, in = in_a * in_v.
+    const double in = a.in * v.in, k = 1.0 - surround;
+    Pattern out;
+    out.value = surround + k * in - mass;
+    out.d_a = k * a.din_du * v.in - dm_da;
+    out.d_b = -(k * a.in * v.din_du - dm_dv);  // v = -b
+    out.d_sa = k * a.din_ds * v.in - dm_dsa;
+    out.d_sb = k * a.in * v.din_ds - dm_dsv;
+    out.d_surround = 1.0 - in;
+    return out;
   }
 
   const cv::Mat& gray_;
@@ -317,6 +334,7 @@ std::optional<RefinedCorners> refine_tag_corners(const cv::Mat& gray, const cv::
   Params p;
   for (int k = 0; k < 4; ++k) p.segment<2>(2 * k) = corners[k];
   p[8] = params.initial_sigma_px;
+  p[11] = 1.0;  // a tag printed on white
   BitmapFit fit(gray, bitmap, width_at_border);
   if (!fit.select_samples(p, params.max_samples)) return std::nullopt;
   fit.fit_levels(p);
@@ -353,8 +371,12 @@ std::optional<RefinedCorners> refine_tag_corners(const cv::Mat& gray, const cv::
   const double n = static_cast<double>(fit.sample_count());
   out.rms_before = std::sqrt(cost0 / n);
   out.rms_after = std::sqrt(cost / n);
+  double side = 0.0;
+  for (int k = 0; k < 4; ++k) side = std::max(side, (corners[(k + 1) % 4] - corners[k]).norm());
+  const double max_shift =
+      std::min(params.max_shift_px, params.max_shift_cells * side / width_at_border);
   for (int k = 0; k < 4; ++k) {
-    if ((out.corners[k] - corners[k]).norm() > params.max_shift_px) return std::nullopt;
+    if ((out.corners[k] - corners[k]).norm() > max_shift) return std::nullopt;
   }
   if (!(p[10] >= params.min_contrast) || p[8] < 0.1 || p[8] > 5.0) return std::nullopt;
   return out;

@@ -27,7 +27,8 @@ struct Imaged {
 // A tag whose black border square has `side_px`, turned by `angle_rad`, its
 // far edge foreshortened by `keystone` (fraction), centred near (cx, cy).
 Imaged image_tag(const v::TagFamily& family, int id, double side_px, double angle_rad,
-                 double keystone, double blur_px, double noise_dn, aerie::Rng& rng) {
+                 double keystone, double blur_px, double noise_dn, aerie::Rng& rng,
+                 int surround = 255) {
   const cv::Mat bitmap = family.bitmap(id);
   const int total = bitmap.cols, w = family.width_at_border();
   const int size = 96;
@@ -59,7 +60,7 @@ Imaged image_tag(const v::TagFamily& family, int id, double side_px, double angl
       (cv::Mat_<double>(3, 3) << 1.0 / 64, 0, 0.5 / 64, 0, 1.0 / 64, 0.5 / 64, 0, 0, 1);
   cv::Mat big;
   cv::warpPerspective(bits, big, H * scale, cv::Size(size * kSuper, size * kSuper),
-                      cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(255));
+                      cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(surround));
   cv::Mat bigf;
   big.convertTo(bigf, CV_32F, 150.0 / 255.0, 40.0);  // black 40, white 190
   cv::GaussianBlur(bigf, bigf, cv::Size(0, 0), blur_px * kSuper);
@@ -112,6 +113,34 @@ TEST(CornerRefiner, RecoversCornersOfSmallBlurredTags) {
   std::printf("%d tags of 12-30 px: RMS corner error %.3f px, worst %.3f px\n", n, rms, worst);
   EXPECT_LT(rms, 0.03);
   EXPECT_LT(worst, 0.08);
+}
+
+// Beyond the tag's one-cell white border lies whatever the tag is mounted on:
+// the fit has a level for it, so a black, grey or white surround is alike.
+TEST(CornerRefiner, ToleratesASurroundThatIsNotWhite) {
+  auto family = v::TagFamily::create("tag36h11").value();
+  for (int surround : {0, 100, 255}) {
+    aerie::Rng rng(9);
+    double sum_sq = 0.0;
+    int n = 0;
+    for (double side : {12.0, 16.0, 22.0, 30.0}) {
+      for (int trial = 0; trial < 4; ++trial) {
+        const Imaged im = image_tag(*family, 3, side, rng.uniform(-3.1, 3.1),
+                                    rng.uniform(0.0, 0.08), rng.uniform(0.5, 1.0), 1.5, rng,
+                                    surround);
+        std::array<Vector2d, 4> start = im.corners;
+        for (auto& c : start) c += Vector2d(rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3));
+        const auto fit =
+            v::refine_tag_corners(im.gray, family->bitmap(3), family->width_at_border(), start);
+        ASSERT_TRUE(fit.has_value()) << side << " px, surround " << surround;
+        for (int k = 0; k < 4; ++k) sum_sq += (fit->corners[k] - im.corners[k]).squaredNorm();
+        n += 4;
+      }
+    }
+    const double rms = std::sqrt(sum_sq / n);
+    std::printf("surround %3d grey levels: RMS corner error %.3f px\n", surround, rms);
+    EXPECT_LT(rms, 0.03) << surround;
+  }
 }
 
 TEST(CornerRefiner, FitsTheBlurOfTheImage) {

@@ -12,16 +12,18 @@
 ///   I(x) ~ alpha + beta * B(u(x)),   u(x) = H(c)^-1 x
 ///
 /// with H the homography from tag cells to pixels fixed by the four corners c,
-/// and B the bitmap (0 black, 1 white; white beyond it) seen through a
+/// and B the bitmap (0 black, 1 white; beyond it a fitted level s for what
+/// the tag is mounted on) seen through a
 /// Gaussian point-spread function of unknown sigma plus the pixel's own
 /// aperture. B is evaluated in closed form: the PSF mapped into tag cells by
 /// H's local scale is a Gaussian, and the probability mass it puts on each
 /// cell is a product of two differences of normal CDFs (separable: the
 /// correlation a sheared view would add is neglected). Levenberg-Marquardt
-/// over (c, sigma, alpha, beta) minimises the photometric residual over the
-/// pixels where B changes (the pattern's edges), inside the tag's white
-/// border. The fit is kept only if it lowers the residual and moves no corner
-/// further than `max_shift_px`.
+/// over (c, sigma, alpha, beta, s) minimises the photometric residual over
+/// the pixels where B changes (the pattern's edges), inside the tag's white
+/// border. The fit is kept only if it moves no corner further than
+/// `max_shift_px` or 0.35 of a cell (on rendered frames no fit moves one that
+/// far; on real photographs with in-camera sharpening some would).
 
 #include <Eigen/Core>
 #include <array>
@@ -33,7 +35,11 @@ namespace aerie::vision {
 struct CornerRefinerParams {
   int max_evaluations = 20;    ///< passes over the samples (one per trial step)
   int max_samples = 600;       ///< edge pixels used per tag (evenly thinned above)
-  double max_shift_px = 1.0;   ///< larger corner moves are not trusted
+  /// A fit that moves a corner further than this (the lesser of the two)
+  /// does not describe the image -- it corrects a detector's sub-pixel bias,
+  /// not its mistakes -- and is not kept.
+  double max_shift_px = 1.0;
+  double max_shift_cells = 0.35;
   double initial_sigma_px = 0.8;
   double min_contrast = 8.0;  ///< white minus black [grey levels] of a fit kept
 };
