@@ -322,6 +322,7 @@ TEST(VisionSitl, DetectionRangeOfEveryTagSizeOfThePapersStudy) {
 // of rendered frames from 3-12 m, tilted by up to 20 deg, JPEG-compressed
 // (as a logging pipeline might store them): RMS against the true projections.
 TEST(VisionSitl, CornerFitBeatsLibapriltagOnSmallTagsAlsoAfterJpeg) {
+  double worst_centre = 0.0;
   for (int quality : {100, 60}) {
     double rms[2] = {0.0, 0.0};
     int corners = 0;
@@ -348,7 +349,14 @@ TEST(VisionSitl, CornerFitBeatsLibapriltagOnSmallTagsAlsoAfterJpeg) {
         const geo::Pose T_CP = T_PC.inverse();
         for (const auto& d : rig.undistorter.inside(detector.detect(image))) {
           if ((d.corners[1] - d.corners[0]).norm() > 30.0) continue;
-          const auto truth = rig.bundle.find(d.id)->corners_P();
+          const auto* tag = rig.bundle.find(d.id);
+          const auto truth = tag->corners_P();
+          if (d.refined) {  // the centre moves with the fitted corners
+            const Vector3d c_C = T_CP * tag->T_PT.p;
+            const Eigen::Vector2d c(K.fu() * c_C.x() / c_C.z() + K.pu(),
+                                    K.fv() * c_C.y() / c_C.z() + K.pv());
+            worst_centre = std::max(worst_centre, (d.center - c).norm());
+          }
           for (int j = 0; j < 4; ++j) {
             const Vector3d p_C = T_CP * truth[j];
             const Eigen::Vector2d px(K.fu() * p_C.x() / p_C.z() + K.pu(),
@@ -367,6 +375,8 @@ TEST(VisionSitl, CornerFitBeatsLibapriltagOnSmallTagsAlsoAfterJpeg) {
     EXPECT_LT(rms[1], 0.05) << quality;
     EXPECT_LT(rms[1], rms[0] / 3.0) << quality;
   }
+  std::printf("fitted tags' centres: worst %.3f px from the true centre\n", worst_centre);
+  EXPECT_LT(worst_centre, 0.15);
 }
 
 }  // namespace

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cmath>
+#include <optional>
 
 #include "aerie/vision/corner_refiner.hpp"
 
@@ -10,6 +12,19 @@ extern "C" {
 }
 
 namespace aerie::vision {
+
+namespace {
+
+// The tag centre under perspective: where the quadrilateral's diagonals meet.
+std::optional<Eigen::Vector2d> diagonals_intersection(const std::array<Eigen::Vector2d, 4>& c) {
+  const Eigen::Vector2d d1 = c[2] - c[0], d2 = c[3] - c[1], r = c[1] - c[0];
+  const double den = d1.x() * d2.y() - d1.y() * d2.x();
+  if (std::abs(den) < 1e-12) return std::nullopt;
+  const double t = (r.x() * d2.y() - r.y() * d2.x()) / den;
+  return c[0] + t * d1;
+}
+
+}  // namespace
 
 using params::Bounds;
 
@@ -80,6 +95,7 @@ std::vector<TagDetection> TagDetector::detect(const cv::Mat& gray) const {
                                           d.corners);
       if (fit) {
         d.corners = fit->corners;
+        d.center = diagonals_intersection(d.corners).value_or(d.center);
         d.refined = true;
       }
     }
