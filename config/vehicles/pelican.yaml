@@ -216,7 +216,7 @@ estimator:
     baro_timeout_s: 1.0
     mag_timeout_s: 1.0
     max_position_sigma_m: 10.0
-    stuck_imu_samples: 20
+    stuck_imu_samples: 20        # identical IMU samples: a stuck sensor (0: no test)
     divergence_nis: 6.0          # mean NIS of accepted GPS fixes (3 expected)
   history_s: 0.5
   output_smoothing_s: 0.3       # corrections reach the controllers over this time constant

@@ -251,6 +251,18 @@ TEST(EstimatorSitl, RtkClassGpsTracksUnderThirtyCentimetres) {
   EXPECT_LT(rep->tracking_rms_m, 0.30);
 }
 
+// A noise-free simulated IMU repeats its output exactly at rest; the
+// stuck-IMU test must not ground the vehicle for it (it did: "not landed
+// after 3600 s", the estimate never valid).
+TEST(EstimatorSitl, FliesOnANoiseFreeSimulatedImu) {
+  const auto rep = r::fly(t::vehicle(), t::scenario({"seed=2", "imu.noise_scale=0"}),
+                          t::mission("survey-2min"), ekf_options());
+  ASSERT_TRUE(rep.ok());
+  EXPECT_TRUE(rep->landed) << rep->failure;
+  EXPECT_FALSE(rep->crashed);
+  EXPECT_LT(rep->estimate_rms_m, rep->gps_rms_m);
+}
+
 TEST(EstimatorSitl, DefaultGpsEstimateNeverWorseThanTheRawGps) {
   for (int seed : {1, 2, 3}) {
     const auto rep = r::fly(t::vehicle(),

@@ -90,7 +90,7 @@ EstimatorParams EstimatorParams::read(const params::Reader& root, double gravity
     p.baro_timeout_s = h.number("baro_timeout_s", Bounds::positive());
     p.mag_timeout_s = h.number("mag_timeout_s", Bounds::positive());
     p.max_position_sigma_m = h.number("max_position_sigma_m", Bounds::positive());
-    p.stuck_samples = static_cast<int>(h.integer("stuck_imu_samples", Bounds::closed(2, 10000)));
+    p.stuck_samples = static_cast<int>(h.integer("stuck_imu_samples", Bounds::closed(0, 10000)));
     p.divergence_nis = h.number("divergence_nis", Bounds::positive());
     h.finish();
   }
@@ -379,7 +379,7 @@ void Estimator::update_health(Timestamp now) {
   h.initialised = initialised_;
   auto late = [&](Timestamp last, double limit) { return (now - last).seconds() > limit; };
   h.imu_timeout = late(last_imu_t_, p_.imu_timeout_s);
-  h.imu_stuck = identical_imu_ >= p_.stuck_samples;
+  h.imu_stuck = p_.stuck_samples > 0 && identical_imu_ >= p_.stuck_samples;
   h.gps_timeout = late(last_gps_t_, p_.gps_timeout_s);
   h.gps_lost = late(last_gps_t_, p_.gps_lost_s);
   h.gps_inconsistent = initialised_ && !h.gps_timeout && late(last_gps_accepted_t_, p_.gps_timeout_s);

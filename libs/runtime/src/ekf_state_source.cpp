@@ -14,9 +14,23 @@ estimation::Site site_of(const sim::Scenario& scenario, const sim::VehicleModel&
   return s;
 }
 
+namespace {
+
+// A noise-free simulated IMU (`imu.noise_scale: 0`) repeats its output
+// exactly while the vehicle rests, which the stuck-IMU test rightly takes for
+// a failed sensor -- and the vehicle would never take off. For such an IMU
+// the test means nothing, so it is switched off.
+estimation::EstimatorParams for_the_simulated_imu(estimation::EstimatorParams p,
+                                                  const sim::Simulator& sim) {
+  if (sim.scenario().imu_noise_scale == 0.0) p.stuck_samples = 0;
+  return p;
+}
+
+}  // namespace
+
 EkfStateSource::EkfStateSource(sim::Simulator& sim, const estimation::EstimatorParams& params,
                                const estimation::Site& site)
-    : sim_(sim), estimator_(params, site) {
+    : sim_(sim), estimator_(for_the_simulated_imu(params, sim), site) {
   imu_.f_B = Eigen::Vector3d(0, 0, params.gravity_mps2);
 }
 

@@ -73,7 +73,7 @@ struct EstimatorParams {
   double imu_timeout_s = 0.05, gps_timeout_s = 1.0, gps_lost_s = 5.0;
   double baro_timeout_s = 1.0, mag_timeout_s = 1.0;
   double max_position_sigma_m = 10.0;
-  int stuck_samples = 20;
+  int stuck_samples = 20;  ///< identical IMU samples that flag a stuck IMU; 0: no test
   double divergence_nis = 6.0;  ///< mean NIS of accepted GPS fixes (3 dof: 3 expected)
   double history_s = 0.5;
   /// Corrections reach the output estimate with this time constant [s] (0: at once).
