@@ -42,11 +42,11 @@ struct Rig {
   aerie::sim::CameraRenderer renderer;
   v::Undistorter undistorter;
   v::TagDetector detector;
-  explicit Rig(v::TagBundle b, uint64_t seed = 1, std::optional<aerie::sim::CameraSensorParams> sp = {})
+  explicit Rig(v::TagBundle b, uint64_t seed = 1)
       : bundle(std::move(b)),
         family(v::TagFamily::create(bundle.family).value()),
         scene(bundle, *family, aerie::sim::PadParams{}, seed),
-        renderer(vehicle.camera.model, scene, sp ? *sp : vehicle.sim.camera_sensor, aerie::Rng(seed)),
+        renderer(vehicle.camera.model, scene, vehicle.sim.camera_sensor, aerie::Rng(seed)),
         undistorter(vehicle.camera.model, vehicle.camera.model.rectified()),
         detector(family, v::DetectorParams{}) {}
   // T_PC: camera in the pad frame (the pad is at the world origin).
@@ -125,9 +125,11 @@ std::vector<GridResult> pose_grid(double prior_noise_rad, const std::vector<doub
       r.worst_deg_beyond_prior =
           std::max(r.worst_deg_beyond_prior, deg - geo::rad_to_deg(prior_error_rad));
     }
-    std::printf("%5.1f m  %6.2f %% of distance  %6.2f deg   beyond the prior's error: %6.2f %%  %6.2f deg   missed %d\n",
-                h, 100 * r.worst_rel, r.worst_deg, 100 * r.worst_rel_beyond_prior,
-                r.worst_deg_beyond_prior, r.missed);
+    std::printf(
+        "%5.1f m  %6.2f %% of distance  %6.2f deg   beyond the prior's error: %6.2f %%  %6.2f deg  "
+        " missed %d\n",
+        h, 100 * r.worst_rel, r.worst_deg, 100 * r.worst_rel_beyond_prior, r.worst_deg_beyond_prior,
+        r.missed);
     out.push_back(r);
   }
   return out;
@@ -171,7 +173,9 @@ TEST(VisionSitl, WithoutAttitudePriorMeetsTheTargetTo2m) {
 // target, and where the tags are large enough to measure the tilt (2 m) the
 // target holds outright.
 TEST(VisionSitl, WithTheEstimatorsTiltErrorThePipelineAddsNoMoreThanTheTarget) {
-  std::printf("attitude prior off by 0.7 deg per axis\nheight  worst position error  worst attitude error\n");
+  std::printf(
+      "attitude prior off by 0.7 deg per axis\nheight  worst position error  worst attitude "
+      "error\n");
   for (const auto& r : pose_grid(geo::deg_to_rad(0.7), kGridHeights, 20)) {
     EXPECT_LE(r.missed, r.height_m > 10.0 ? 2 : 0) << r.height_m;
     EXPECT_LT(r.worst_rel_beyond_prior, 0.01) << r.height_m;
@@ -336,9 +340,9 @@ TEST(VisionSitl, CornerFitBeatsLibapriltagOnSmallTagsAlsoAfterJpeg) {
       int n = 0;
       for (int i = 0; i < 40; ++i) {
         const double h = rng.uniform(3.0, 12.0);
-        const geo::Pose T_PC = looking_down(
-            Vector3d(0.85 + rng.uniform(-0.2, 0.2) * h, rng.uniform(-0.2, 0.2) * h, h),
-            rng.uniform(-20, 20), rng.uniform(-20, 20), rng.uniform(-180, 180));
+        const geo::Pose T_PC =
+            looking_down(Vector3d(0.85 + rng.uniform(-0.2, 0.2) * h, rng.uniform(-0.2, 0.2) * h, h),
+                         rng.uniform(-20, 20), rng.uniform(-20, 20), rng.uniform(-180, 180));
         for (int k = 0; k < (i == 0 ? 8 : 0); ++k) (void)rig.renderer.render(T_PC, T_PC, 1.0);
         cv::Mat pinhole;
         rig.undistorter.undistort(rig.renderer.render(T_PC, T_PC, 1.0), pinhole);

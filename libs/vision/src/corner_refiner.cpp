@@ -137,8 +137,8 @@ class BitmapFit {
     intensity_.clear();
     for (size_t i = 0; i < all.size(); i += stride) {
       samples_.push_back(all[i]);
-      intensity_.push_back(gray_.at<uint8_t>(static_cast<int>(all[i].y()),
-                                              static_cast<int>(all[i].x())));
+      intensity_.push_back(
+          gray_.at<uint8_t>(static_cast<int>(all[i].y()), static_cast<int>(all[i].x())));
     }
     return true;
   }

@@ -88,11 +88,12 @@ std::vector<TagDetection> TagDetector::detect(const cv::Mat& gray) const {
     d.center = Eigen::Vector2d(det->c[0], det->c[1]) - shift;
     for (int k = 0; k < 4; ++k) d.corners[k] = Eigen::Vector2d(det->p[k][0], det->p[k][1]) - shift;
     double side = 0.0;
-    for (int k = 0; k < 4; ++k) side = std::max(side, (d.corners[(k + 1) % 4] - d.corners[k]).norm());
+    for (int k = 0; k < 4; ++k)
+      side = std::max(side, (d.corners[(k + 1) % 4] - d.corners[k]).norm());
     if (params_.refine_corners && side < params_.refine_max_side_px && d.id >= 0 &&
         d.id < static_cast<int>(bitmaps_.size())) {
-      const auto fit = refine_tag_corners(gray, bitmaps_[d.id], family_->width_at_border(),
-                                          d.corners);
+      const auto fit =
+          refine_tag_corners(gray, bitmaps_[d.id], family_->width_at_border(), d.corners);
       if (fit) {
         d.corners = fit->corners;
         d.center = diagonals_intersection(d.corners).value_or(d.center);

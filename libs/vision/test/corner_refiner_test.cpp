@@ -46,8 +46,10 @@ Imaged image_tag(const v::TagFamily& family, int id, double side_px, double angl
   // high-resolution image: the black border square's corners, bitmap order
   // (-,-), (+,-), (+,+), (-,+) in the tag frame, +y towards row 0.
   const double lo = 0.5 * (total - w), hi = lo + w;
-  const std::vector<cv::Point2f> cells{{float(lo), float(hi)}, {float(hi), float(hi)},
-                                       {float(hi), float(lo)}, {float(lo), float(lo)}};
+  const std::vector<cv::Point2f> cells{{float(lo), float(hi)},
+                                       {float(hi), float(hi)},
+                                       {float(hi), float(lo)},
+                                       {float(lo), float(lo)}};
   std::vector<cv::Point2f> super;
   for (const auto& c : out.corners) {
     super.emplace_back(float((c.x() + 0.5) * kSuper - 0.5), float((c.y() + 0.5) * kSuper - 0.5));
@@ -90,8 +92,8 @@ TEST(CornerRefiner, RecoversCornersOfSmallBlurredTags) {
     double worst_here = 0.0, sum_sq = 0.0;
     for (int trial = 0; trial < 6; ++trial) {
       const double angle = rng.uniform(-3.1, 3.1), keystone = rng.uniform(0.0, 0.08);
-      const Imaged im = image_tag(*family, 5 + trial, side, angle, keystone,
-                                  rng.uniform(0.5, 1.0), 1.5, rng);
+      const Imaged im =
+          image_tag(*family, 5 + trial, side, angle, keystone, rng.uniform(0.5, 1.0), 1.5, rng);
       // Start where a detector would: up to 0.3 px off.
       std::array<Vector2d, 4> start = im.corners;
       for (auto& c : start) c += Vector2d(rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3));
@@ -125,9 +127,9 @@ TEST(CornerRefiner, ToleratesASurroundThatIsNotWhite) {
     int n = 0;
     for (double side : {12.0, 16.0, 22.0, 30.0}) {
       for (int trial = 0; trial < 4; ++trial) {
-        const Imaged im = image_tag(*family, 3, side, rng.uniform(-3.1, 3.1),
-                                    rng.uniform(0.0, 0.08), rng.uniform(0.5, 1.0), 1.5, rng,
-                                    surround);
+        const Imaged im =
+            image_tag(*family, 3, side, rng.uniform(-3.1, 3.1), rng.uniform(0.0, 0.08),
+                      rng.uniform(0.5, 1.0), 1.5, rng, surround);
         std::array<Vector2d, 4> start = im.corners;
         for (auto& c : start) c += Vector2d(rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3));
         const auto fit =

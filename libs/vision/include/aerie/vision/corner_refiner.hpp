@@ -33,8 +33,8 @@
 namespace aerie::vision {
 
 struct CornerRefinerParams {
-  int max_evaluations = 20;    ///< passes over the samples (one per trial step)
-  int max_samples = 600;       ///< edge pixels used per tag (evenly thinned above)
+  int max_evaluations = 20;  ///< passes over the samples (one per trial step)
+  int max_samples = 600;     ///< edge pixels used per tag (evenly thinned above)
   /// A fit that moves a corner further than this (the lesser of the two)
   /// does not describe the image -- it corrects a detector's sub-pixel bias,
   /// not its mistakes -- and is not kept.
@@ -46,8 +46,8 @@ struct CornerRefinerParams {
 
 struct RefinedCorners {
   std::array<Eigen::Vector2d, 4> corners;
-  double sigma_px = 0.0;     ///< fitted blur of the pattern's edges
-  double rms_before = 0.0;   ///< photometric residual RMS [grey levels]
+  double sigma_px = 0.0;    ///< fitted blur of the pattern's edges
+  double rms_before = 0.0;  ///< photometric residual RMS [grey levels]
   double rms_after = 0.0;
 };
 
