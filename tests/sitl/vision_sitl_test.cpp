@@ -137,7 +137,7 @@ std::vector<GridResult> pose_grid(double prior_noise_rad, const std::vector<doub
 
 const std::vector<double> kGridHeights{0.5, 1.0, 2.0, 4.0, 7.0, 10.0, 14.0};
 
-// Target (issue): within 1 % of the distance and 0.5 deg from 0.5 m to 14 m.
+// Target: within 1 % of the distance and 0.5 deg from 0.5 m to 14 m.
 // The pad is level, so the pipeline takes the direction of gravity in the
 // camera frame from the vehicle's attitude; the tilt of a 14 px tag cannot be
 // measured from its corners (next test). Here that prior is exact, so the
