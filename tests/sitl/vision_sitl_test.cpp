@@ -356,16 +356,14 @@ TEST(VisionSitl, CornerFitBeatsLibapriltagOnSmallTagsAlsoAfterJpeg) {
           const auto* tag = rig.bundle.find(d.id);
           const auto truth = tag->corners_P();
           if (d.refined) {  // the centre moves with the fitted corners
-            const Vector3d c_C = T_CP * tag->T_PT.p;
-            const Eigen::Vector2d c(K.fu() * c_C.x() / c_C.z() + K.pu(),
-                                    K.fv() * c_C.y() / c_C.z() + K.pv());
-            worst_centre = std::max(worst_centre, (d.center - c).norm());
+            const auto c = K.project(T_CP * tag->T_PT.p);
+            ASSERT_TRUE(c.has_value());
+            worst_centre = std::max(worst_centre, (d.center - *c).norm());
           }
           for (int j = 0; j < 4; ++j) {
-            const Vector3d p_C = T_CP * truth[j];
-            const Eigen::Vector2d px(K.fu() * p_C.x() / p_C.z() + K.pu(),
-                                     K.fv() * p_C.y() / p_C.z() + K.pv());
-            sum_sq += (d.corners[j] - px).squaredNorm();
+            const auto px = K.project(T_CP * truth[j]);
+            ASSERT_TRUE(px.has_value());
+            sum_sq += (d.corners[j] - *px).squaredNorm();
             ++n;
           }
         }

@@ -93,10 +93,8 @@ std::string_view to_string(MasterState s) {
 }
 
 std::optional<MasterState> master_state_named(std::string_view name) {
-  for (S s : {S::kIdle, S::kTakeoff, S::kMission, S::kLanding, S::kEmergencyLanding,
-              S::kEmergencyControl, S::kCharging, S::kRelanding, S::kLandedAway, S::kGrounded,
-              S::kDone}) {
-    if (to_string(s) == name) return s;
+  for (int i = 0; i <= static_cast<int>(S::kDone); ++i) {  // kDone is the last state
+    if (to_string(static_cast<S>(i)) == name) return static_cast<S>(i);
   }
   return std::nullopt;
 }

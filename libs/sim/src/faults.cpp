@@ -46,7 +46,6 @@ Fault read_fault(const params::Reader& r) {
                "battery_resistance", "computer_reset"});
   f.at_s = r.number("at_s", Bounds::non_negative());
   f.after_liftoff = static_cast<int>(r.integer_or("after_liftoff", 0, Bounds::closed(0, 1000000)));
-  if (f.after_liftoff > 0) f.base_s = -1.0;  // until that liftoff
   if (type != "battery_capacity_loss" && type != "computer_reset") {
     f.duration_s = r.number_or("duration_s", f.duration_s, Bounds::positive());
   }

@@ -122,7 +122,7 @@ class BitmapFit {
     const int c1 = std::min(gray_.cols - 1, static_cast<int>(std::ceil(x1)));
     const int r0 = std::max(0, static_cast<int>(std::floor(y0)));
     const int r1 = std::min(gray_.rows - 1, static_cast<int>(std::ceil(y1)));
-    set_scale(Hi, p[8]);
+    set_scale(*H, Hi, p[8]);
     std::vector<Vector2d> all;
     for (int r = r0; r <= r1; ++r) {
       for (int c = c0; c <= c1; ++c) {
@@ -148,7 +148,7 @@ class BitmapFit {
     const auto H = cells_to_pixels(corners_of(p), w_);
     if (!H || !(p[8] > 0.0)) return std::nullopt;
     const Matrix3d Hi = H->inverse();
-    set_scale(Hi, p[8]);
+    set_scale(*H, Hi, p[8]);
     // d u / d corner coordinate, by differencing the inverse homography.
     std::array<Matrix3d, 8> Hi_k;
     constexpr double kEps = 1e-4;
@@ -190,7 +190,7 @@ class BitmapFit {
     const auto H = cells_to_pixels(corners_of(p), w_);
     if (!H) return;
     const Matrix3d Hi = H->inverse();
-    set_scale(Hi, p[8]);
+    set_scale(*H, Hi, p[8]);
     Eigen::Matrix2d A = Eigen::Matrix2d::Zero();
     Eigen::Vector2d y = Eigen::Vector2d::Zero();
     for (size_t i = 0; i < samples_.size(); ++i) {
@@ -208,8 +208,7 @@ class BitmapFit {
   // The PSF's spread in cells along a and b: the Jacobian of pixels -> cells
   // at the tag centre (the tag is small enough for one scale), applied to an
   // isotropic Gaussian of sigma plus the pixel aperture (variance 1/12).
-  void set_scale(const Matrix3d& Hi, double sigma) {
-    const Matrix3d H = Hi.inverse();
+  void set_scale(const Matrix3d& H, const Matrix3d& Hi, double sigma) {
     const Vector2d centre = apply(H, Vector2d::Zero());
     constexpr double h = 1e-3;
     const Vector2d du_dx = (apply(Hi, centre + Vector2d(h, 0)) - apply(Hi, centre)) / h;

@@ -21,7 +21,7 @@ enum class MasterState {
   kRelanding,          ///< no charge current: lift off and land again
   kLandedAway,         ///< down away from the pad (after an emergency): waits for a human
   kGrounded,           ///< a check failed on the pad: no flight until a human looks
-  kDone,               ///< mission-end command received on the pad
+  kDone,               ///< mission-end command received on the pad (the last state)
 };
 
 enum class Event {

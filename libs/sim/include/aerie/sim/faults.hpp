@@ -29,6 +29,7 @@
 
 #include <Eigen/Core>
 #include <limits>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -61,14 +62,13 @@ struct Fault {
   int motor = 0;
   double value = 0.0;  ///< efficiency, capacity fraction, drain [W] or resistance [ohm]
   int after_liftoff = 0;  ///< 0: at_s from the start; N: from the N-th liftoff
-  /// Where at_s counts from [s]: 0, or the N-th liftoff once it happened.
-  double base_s = 0.0;
+  std::optional<double> liftoff_s;  ///< when that liftoff happened [s]
   Eigen::Vector3d vector = Eigen::Vector3d::Zero();  ///< offset [m], gust [m/s], field [uT]
 
   /// When it starts (infinite while its liftoff has not happened).
   [[nodiscard]] double start_s() const {
-    return after_liftoff > 0 && base_s < 0.0 ? std::numeric_limits<double>::infinity()
-                                              : base_s + at_s;
+    if (after_liftoff == 0) return at_s;
+    return liftoff_s ? *liftoff_s + at_s : std::numeric_limits<double>::infinity();
   }
   [[nodiscard]] bool active(Timestamp t) const {
     const double s = t.seconds();
@@ -88,7 +88,7 @@ class FaultTimeline {
   /// The vehicle's n-th liftoff happened at t: faults counted from it start.
   void on_liftoff(int n, Timestamp t) {
     for (Fault& f : faults_) {
-      if (f.after_liftoff == n) f.base_s = t.seconds();
+      if (f.after_liftoff == n) f.liftoff_s = t.seconds();
     }
   }
 
