@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <sstream>
 #include <nlohmann/json.hpp>
 
 #include "aerie/estimation/log_replay.hpp"
@@ -17,10 +18,34 @@ struct ReplayCliOptions {
   std::string format = "inertialnav";
   std::string dir;
   std::string vehicle;
+  std::string track;  ///< CSV of the estimate (and the reference) per IMU step
   bool json = false;
   bool ignore_delays = false;
   double declination_deg = 8.5, inclination_deg = 66.0;
 };
+
+// One row per IMU step: ours (attitude as a unit quaternion, body FLU to
+// ENU), then the onboard reference (empty cells where
+// the log has no reference sample close in time). ENU, metres, m/s.
+std::string track_csv(const estimation::ReplayReport& r) {
+  std::ostringstream csv;
+  csv << "t,px,py,pz,vx,vy,vz,qw,qx,qy,qz,ref_px,ref_py,ref_pz,ref_vx,ref_vy,ref_vz\n";
+  csv.precision(9);
+  for (const auto& row : r.track) {
+    csv << row.t_s;
+    for (int k = 0; k < 3; ++k) csv << ',' << row.p_W[k];
+    for (int k = 0; k < 3; ++k) csv << ',' << row.v_W[k];
+    csv << ',' << row.q_WB.w() << ',' << row.q_WB.x() << ',' << row.q_WB.y() << ',' << row.q_WB.z();
+    for (const auto& ref : {row.p_ref_W, row.v_ref_W}) {
+      for (int k = 0; k < 3; ++k) {
+        csv << ',';
+        if (ref) csv << (*ref)[k];
+      }
+    }
+    csv << '\n';
+  }
+  return csv.str();
+}
 
 void run_replay(const ReplayCliOptions& o) {
   const auto start = std::chrono::steady_clock::now();
@@ -49,6 +74,7 @@ void run_replay(const ReplayCliOptions& o) {
   ro.ignore_delays = o.ignore_delays;
   const estimation::ReplayReport r = estimation::replay(*log, p, ro);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!o.track.empty()) write_file_atomically(o.track, track_csv(r));
   auto or_null = [&](double v) { return r.has_reference ? nlohmann::json(v) : nlohmann::json(); };
   if (o.json) {
     nlohmann::json j = {{"duration_s", r.duration_s},
@@ -56,6 +82,7 @@ void run_replay(const ReplayCliOptions& o) {
                         {"pos_v_rms_m", or_null(r.pos_v_rms_m)},
                         {"vel_rms_mps", or_null(r.vel_rms_mps)},
                         {"vel_h_rms_mps", or_null(r.vel_h_rms_mps)},
+                        {"vel_v_rms_mps", or_null(r.vel_v_rms_mps)},
                         {"pos_h_rms_all_m", or_null(r.pos_h_rms_all_m)},
                         {"vel_rms_all_mps", or_null(r.vel_rms_all_mps)},
                         {"max_jump_m", r.max_jump_m},
@@ -67,6 +94,16 @@ void run_replay(const ReplayCliOptions& o) {
                         {"glitch_reference_gps_distance_m", r.glitch_reference_gps_distance_m},
                         {"finite", r.finite},
                         {"wall_s", wall}};
+    if (r.rest_to_s > r.rest_from_s) {
+      j["rest_from_s"] = r.rest_from_s;
+      j["rest_to_s"] = r.rest_to_s;
+      j["rest_vel_rms_mps"] = r.rest_vel_rms_mps;
+      j["rest_vel_v_rms_mps"] = r.rest_vel_v_rms_mps;
+      j["rest_ref_vel_rms_mps"] = or_null(r.rest_ref_vel_rms_mps);
+      j["rest_ref_vel_v_rms_mps"] = or_null(r.rest_ref_vel_v_rms_mps);
+      j["vz_change_vs_imu_rms_mps"] = r.vz_change_vs_imu_rms_mps;
+      j["ref_vz_change_vs_imu_rms_mps"] = or_null(r.ref_vz_change_vs_imu_rms_mps);
+    }
     if (r.hard_iron) {
       j["mag_hard_iron_ut"] = {r.hard_iron->offset.x(), r.hard_iron->offset.y(),
                                r.hard_iron->offset.z()};
@@ -87,9 +124,9 @@ void run_replay(const ReplayCliOptions& o) {
                 *r.glitch_t_s, r.glitch_gps_distance_m, r.glitch_reference_gps_distance_m);
   }
   if (r.has_reference) {
-    std::printf("  vs the onboard estimate%s: position %.3f m horizontal, %.3f m vertical RMS; velocity %.3f m/s RMS (%.3f horizontal)\n",
+    std::printf("  vs the onboard estimate%s: position %.3f m horizontal, %.3f m vertical RMS; velocity %.3f m/s RMS (%.3f horizontal, %.3f vertical)\n",
                 r.glitch_t_s ? " before the glitch" : "", r.pos_h_rms_m, r.pos_v_rms_m, r.vel_rms_mps,
-                r.vel_h_rms_mps);
+                r.vel_h_rms_mps, r.vel_v_rms_mps);
     if (r.glitch_t_s) {
       std::printf("  over the whole log: position %.3f m horizontal RMS, velocity %.3f m/s RMS\n",
                   r.pos_h_rms_all_m, r.vel_rms_all_mps);
@@ -97,8 +134,22 @@ void run_replay(const ReplayCliOptions& o) {
   } else {
     std::printf("  (the log has no onboard reference to compare with)\n");
   }
-  std::printf("  largest position jump %.3f m (%.3f m before the glitch); %s\n", r.max_jump_m,
-              r.max_jump_before_glitch_m, r.finite ? "no NaN" : "NaN in the estimate");
+  if (r.rest_to_s > r.rest_from_s) {
+    std::printf("  at rest before takeoff (%.1f-%.1f s, true velocity zero): ours %.3f m/s RMS (%.3f vertical)",
+                r.rest_from_s, r.rest_to_s, r.rest_vel_rms_mps, r.rest_vel_v_rms_mps);
+    if (r.has_reference) {
+      std::printf(", the onboard estimate %.3f m/s (%.3f vertical)", r.rest_ref_vel_rms_mps,
+                  r.rest_ref_vel_v_rms_mps);
+    }
+    std::printf("\n");
+    std::printf("  vertical velocity change over %.1f s minus the IMU's integral, in flight: ours %.3f m/s RMS",
+                estimation::ReplayOptions{}.imu_consistency_window_s, r.vz_change_vs_imu_rms_mps);
+    if (r.has_reference) std::printf(", the onboard estimate %.3f m/s", r.ref_vz_change_vs_imu_rms_mps);
+    std::printf("\n");
+  }
+  std::printf("  largest position jump %.3f m", r.max_jump_m);
+  if (r.glitch_t_s) std::printf(" (%.3f m before the glitch)", r.max_jump_before_glitch_m);
+  std::printf("; %s\n", r.finite ? "no NaN" : "NaN in the estimate");
 }
 
 }  // namespace
@@ -115,6 +166,7 @@ void add_estimate_commands(CLI::App& app) {
   rp->add_option("--inclination-deg", o->inclination_deg, "Magnetic inclination at the log's site");
   rp->add_flag("--ignore-delays", o->ignore_delays,
                "Fuse samples at their log time (no latency compensation)");
+  rp->add_option("--track", o->track, "Write the estimate and the reference per IMU step (CSV)");
   rp->add_flag("--json", o->json, "Print one JSON object");
   rp->callback([o] { run_replay(*o); });
 }

@@ -39,9 +39,25 @@ TEST(EstimateCli, ReplaysTheF450GlitchLogWithinTheTargets) {
     GTEST_SKIP() << "no ../shared/data/flight-logs beside the clone";
   const fs::path dir = unzip_log("f450_glitch_log.zip");
   ASSERT_FALSE(dir.empty()) << "could not unzip the log";
-  const auto r = run_aerie("estimate replay --format inertialnav '" + dir.string() + "' --json");
+  const fs::path track = dir.string() + "_track.csv";
+  const auto r = run_aerie("estimate replay --format inertialnav '" + dir.string() +
+                           "' --json --track '" + track.string() + "'");
   fs::remove_all(dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
+  {  // the track: a header, then one row per IMU step with our state and the reference's
+    std::ifstream in(track);
+    std::string line;
+    ASSERT_TRUE(std::getline(in, line));
+    EXPECT_EQ(line, "t,px,py,pz,vx,vy,vz,qw,qx,qy,qz,ref_px,ref_py,ref_pz,ref_vx,ref_vy,ref_vz");
+    int rows = 0, with_ref = 0;
+    while (std::getline(in, line)) {
+      ++rows;
+      with_ref += line.back() != ',';
+    }
+    EXPECT_GT(rows, 6000);  // ~37 Hz for ~169 s
+    EXPECT_GT(with_ref, rows / 2);
+  }
+  fs::remove(track);
   const auto j = nlohmann::json::parse(r.out);
   for (const char* key : {"duration_s", "pos_h_rms_m", "pos_v_rms_m", "vel_rms_mps",
                           "max_jump_m", "gps_rejected", "wall_s"}) {
@@ -53,9 +69,19 @@ TEST(EstimateCli, ReplaysTheF450GlitchLogWithinTheTargets) {
   // estimator followed the GPS and ours did not).
   EXPECT_LT(j["pos_h_rms_m"].get<double>(), 1.5);
   EXPECT_LT(j["vel_h_rms_mps"].get<double>(), 0.5);
-  // Measured 0.94 m/s: the onboard vertical velocity differs from both the
-  // GPS climb rate and the barometer's by 1.2-1.3 m/s RMS (docs/estimation.md).
+  // Measured 0.94 m/s in 3-D, missing the 0.5 target: the onboard vertical
+  // velocity differs from both the GPS climb rate and the barometer's by
+  // 1.2-1.3 m/s RMS (docs/estimation.md).
   EXPECT_LT(j["vel_rms_mps"].get<double>(), 1.0);
+  // Before takeoff the truth is known, zero, and the onboard estimate is
+  // itself 0.55 m/s from it: ours must be closer.
+  ASSERT_TRUE(j.contains("rest_vel_rms_mps"));
+  EXPECT_GT(j["rest_to_s"].get<double>() - j["rest_from_s"].get<double>(), 5.0);
+  EXPECT_LT(j["rest_vel_rms_mps"].get<double>(), j["rest_ref_vel_rms_mps"].get<double>());
+  // In flight our vertical velocity changes as the log's IMU says, plus the
+  // GPS and barometer corrections (measured 0.16 m/s over 1 s windows; the
+  // onboard estimate's changes differ from the IMU's by 0.73 m/s).
+  EXPECT_LT(j["vz_change_vs_imu_rms_mps"].get<double>(), 0.3);
   // The glitch: detected, rejected, not followed -- the GPS ends up tens of
   // metres from our estimate while our estimate moves smoothly.
   ASSERT_FALSE(j["glitch_t_s"].is_null());

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 #include "aerie/geometry/frames.hpp"
@@ -75,6 +76,60 @@ struct Accumulator {
     ++n;
   }
 };
+
+// Log time the vehicle first moves: the first IMU sample turning faster than
+// `gyro` or whose specific force is off the first second's mean magnitude by
+// more than `accel`. Empty when it never moves.
+std::optional<Timestamp> first_motion(const std::vector<msgs::ImuSample>& imu, double gyro,
+                                      double accel) {
+  if (imu.empty()) return std::nullopt;
+  double g = 0.0;
+  int n = 0;
+  for (const auto& s : imu) {
+    if ((s.t - imu.front().t).seconds() > 1.0) break;
+    g += s.f_B.norm(), ++n;
+  }
+  g /= n;
+  for (const auto& s : imu) {
+    if (s.w_B.norm() > gyro || std::abs(s.f_B.norm() - g) > accel) return s.t;
+  }
+  return std::nullopt;
+}
+
+// The vertical velocity's change over each `window_s` against the IMU's
+// integral of upward acceleration, in flight (after the still period) and up
+// to the glitch; gravity is the still period's mean upward specific force.
+void imu_consistency(double window_s, ReplayReport& rep) {
+  const auto& tr = rep.track;
+  double g = 0.0;
+  int n_g = 0;
+  for (const auto& row : tr) {
+    if (row.t_s >= rep.rest_to_s) break;
+    g += row.f_up_mps2, ++n_g;
+  }
+  if (n_g == 0) return;  // no still period to take gravity from
+  g /= n_g;
+  const double end_s = rep.glitch_t_s.value_or(tr.back().t_s + 1.0);
+  double ss = 0.0, ss_ref = 0.0;
+  int n = 0;
+  size_t j = 0;
+  for (size_t i = 0; i < tr.size(); ++i) {
+    if (tr[i].t_s < rep.rest_to_s || !tr[i].v_ref_W) continue;
+    j = std::max(j, i);
+    while (j + 1 < tr.size() && tr[j].t_s < tr[i].t_s + window_s) ++j;
+    if (tr[j].t_s < tr[i].t_s + window_s || tr[j].t_s >= end_s || !tr[j].v_ref_W) continue;
+    double dv_imu = 0.0;  // trapezoidal integral of f_up - g over [t_i, t_j]
+    for (size_t k = i + 1; k <= j; ++k) {
+      dv_imu += 0.5 * (tr[k].f_up_mps2 + tr[k - 1].f_up_mps2 - 2.0 * g) * (tr[k].t_s - tr[k - 1].t_s);
+    }
+    const double d = tr[j].v_W.z() - tr[i].v_W.z() - dv_imu;
+    const double d_ref = tr[j].v_ref_W->z() - tr[i].v_ref_W->z() - dv_imu;
+    ss += d * d, ss_ref += d_ref * d_ref, ++n;
+  }
+  if (n == 0) return;
+  rep.vz_change_vs_imu_rms_mps = std::sqrt(ss / n);
+  rep.ref_vz_change_vs_imu_rms_mps = std::sqrt(ss_ref / n);
+}
 
 }  // namespace
 
@@ -287,6 +342,8 @@ ReplayReport replay(const FlightLog& log_in, const EstimatorParams& params,
     }
     prev = e;
     track.emplace_back(s.t, e);
+    rep.track.push_back({s.t.seconds(), e.p_WB, e.v_WB, e.q_WB, (e.q_WB * s.f_B).z(),
+                         std::nullopt, std::nullopt});
     for (; ir < log.reference.size() && log.reference[ir].t <= s.t; ++ir) {
       const ReferenceSample& r = log.reference[ir];
       if ((s.t - r.t).seconds() > 0.05) continue;  // compare only close in time
@@ -297,12 +354,38 @@ ReplayReport replay(const FlightLog& log_in, const EstimatorParams& params,
       if (!height_offset) height_offset = p_ref.z() - e.p_WB.z();
       p_ref.z() -= *height_offset;
       ref_track.emplace_back(s.t, p_ref);
+      rep.track.back().p_ref_W = p_ref;
+      rep.track.back().v_ref_W = r.v_W;
       const Vector3d d = e.p_WB - p_ref;
       const Vector3d dv = e.v_WB - r.v_W;
       compared.push_back(
           {s.t, d.head<2>().squaredNorm(), d.z() * d.z(), dv.squaredNorm(), dv.head<2>().squaredNorm()});
     }
   }
+  // Before takeoff the true velocity is zero: how far each estimate is from it.
+  if (const auto moved = first_motion(log.imu, o.rest_gyro_radps, o.rest_accel_mps2);
+      moved && !rep.track.empty()) {
+    const double to = moved->seconds() - o.rest_margin_s;
+    double ss = 0, ss_v = 0, ss_ref = 0, ss_ref_v = 0;
+    int n = 0, n_ref = 0;
+    for (const auto& row : rep.track) {
+      if (row.t_s >= to) break;
+      ss += row.v_W.squaredNorm(), ss_v += row.v_W.z() * row.v_W.z(), ++n;
+      if (row.v_ref_W) {
+        ss_ref += row.v_ref_W->squaredNorm(), ss_ref_v += row.v_ref_W->z() * row.v_ref_W->z();
+        ++n_ref;
+      }
+    }
+    if (n > 0) {
+      rep.rest_from_s = rep.track.front().t_s, rep.rest_to_s = to;
+      rep.rest_vel_rms_mps = std::sqrt(ss / n), rep.rest_vel_v_rms_mps = std::sqrt(ss_v / n);
+      if (n_ref > 0) {
+        rep.rest_ref_vel_rms_mps = std::sqrt(ss_ref / n_ref);
+        rep.rest_ref_vel_v_rms_mps = std::sqrt(ss_ref_v / n_ref);
+      }
+    }
+  }
+  imu_consistency(o.imu_consistency_window_s, rep);
   Accumulator before, all;
   for (const auto& c : compared) {
     all.add(c);
@@ -315,6 +398,7 @@ ReplayReport replay(const FlightLog& log_in, const EstimatorParams& params,
   rep.pos_v_rms_m = rms(before.v2, before.n);
   rep.vel_rms_mps = rms(before.vel2, before.n);
   rep.vel_h_rms_mps = rms(before.vel_h2, before.n);
+  rep.vel_v_rms_mps = rms(before.vel2 - before.vel_h2, before.n);
   rep.pos_h_rms_all_m = rms(all.h2, all.n);
   rep.pos_v_rms_all_m = rms(all.v2, all.n);
   rep.vel_rms_all_mps = rms(all.vel2, all.n);

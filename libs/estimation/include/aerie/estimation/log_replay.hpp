@@ -56,12 +56,43 @@ struct ReplayOptions {
   double glitch_rejection_s = 1.0;
   /// Fuse every sample at its log time, as if it had no latency.
   bool ignore_delays = false;
+  /// The vehicle is taken to sit still before takeoff until the IMU first
+  /// turns faster than this or its specific force leaves the first second's
+  /// magnitude by more than `rest_accel_mps2`; `rest_margin_s` before that
+  /// moment the still period ends. There the true velocity is known: zero.
+  double rest_gyro_radps = 0.1, rest_accel_mps2 = 0.5, rest_margin_s = 1.0;
+  /// Window over which a vertical velocity's change is compared with the
+  /// IMU's integral of vertical acceleration.
+  double imu_consistency_window_s = 1.0;
+};
+
+/// One IMU step of the replay: our estimate and, when the log has one close
+/// in time, the onboard reference (its height datum aligned to ours).
+struct ReplayTrackRow {
+  double t_s = 0.0;                  ///< log time
+  Eigen::Vector3d p_W, v_W;          ///< ours, ENU at the first fix [m, m/s]
+  Eigen::Quaterniond q_WB;           ///< ours
+  double f_up_mps2 = 0.0;            ///< the IMU's specific force, upwards through q_WB
+  std::optional<Eigen::Vector3d> p_ref_W, v_ref_W;
 };
 
 struct ReplayReport {
   double duration_s = 0.0;
   /// Versus the reference, up to the glitch (or the whole log without one).
   double pos_h_rms_m = 0.0, pos_v_rms_m = 0.0, vel_rms_mps = 0.0, vel_h_rms_mps = 0.0;
+  double vel_v_rms_mps = 0.0;  ///< vertical velocity alone, up to the glitch
+  /// Before takeoff, where the truth is zero velocity: the still period
+  /// compared (log time, from our initialisation), our speed's RMS and the
+  /// reference's. 0 s when the log starts in flight.
+  double rest_from_s = 0.0, rest_to_s = 0.0;
+  double rest_vel_rms_mps = 0.0, rest_ref_vel_rms_mps = 0.0;
+  double rest_vel_v_rms_mps = 0.0, rest_ref_vel_v_rms_mps = 0.0;
+  /// In flight up to the glitch: RMS over `imu_consistency_window_s` windows
+  /// of a vertical velocity's change minus the IMU's vertical acceleration
+  /// integrated through our attitude -- ours (what our GPS and barometer
+  /// corrections add) and the reference's (what it holds that the log's IMU
+  /// does not explain).
+  double vz_change_vs_imu_rms_mps = 0.0, ref_vz_change_vs_imu_rms_mps = 0.0;
   /// Versus the reference over the whole log.
   double pos_h_rms_all_m = 0.0, pos_v_rms_all_m = 0.0, vel_rms_all_mps = 0.0;
   /// The reference's height datum minus ours (removed before comparing heights).
@@ -78,6 +109,7 @@ struct ReplayReport {
   bool finite = true;  ///< no NaN anywhere
   int compared = 0;
   std::optional<HardIronFit> hard_iron;  ///< when fitted [uT]
+  std::vector<ReplayTrackRow> track;     ///< every IMU step once initialised
 };
 
 [[nodiscard]] ReplayReport replay(const FlightLog& log, const EstimatorParams& params,
