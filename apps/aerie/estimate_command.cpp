@@ -143,7 +143,7 @@ void run_replay(const ReplayCliOptions& o) {
     }
     std::printf("\n");
     std::printf("  vertical velocity change over %.1f s minus the IMU's integral, in flight: ours %.3f m/s RMS",
-                estimation::ReplayOptions{}.imu_consistency_window_s, r.vz_change_vs_imu_rms_mps);
+                ro.imu_consistency_window_s, r.vz_change_vs_imu_rms_mps);
     if (r.has_reference) std::printf(", the onboard estimate %.3f m/s", r.ref_vz_change_vs_imu_rms_mps);
     std::printf("\n");
   }

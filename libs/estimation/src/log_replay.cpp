@@ -111,24 +111,26 @@ void imu_consistency(double window_s, ReplayReport& rep) {
   g /= n_g;
   const double end_s = rep.glitch_t_s.value_or(tr.back().t_s + 1.0);
   double ss = 0.0, ss_ref = 0.0;
-  int n = 0;
+  int n = 0, n_ref = 0;
   size_t j = 0;
   for (size_t i = 0; i < tr.size(); ++i) {
-    if (tr[i].t_s < rep.rest_to_s || !tr[i].v_ref_W) continue;
+    if (tr[i].t_s < rep.rest_to_s) continue;
     j = std::max(j, i);
     while (j + 1 < tr.size() && tr[j].t_s < tr[i].t_s + window_s) ++j;
-    if (tr[j].t_s < tr[i].t_s + window_s || tr[j].t_s >= end_s || !tr[j].v_ref_W) continue;
+    if (tr[j].t_s < tr[i].t_s + window_s || tr[j].t_s >= end_s) break;
     double dv_imu = 0.0;  // trapezoidal integral of f_up - g over [t_i, t_j]
     for (size_t k = i + 1; k <= j; ++k) {
       dv_imu += 0.5 * (tr[k].f_up_mps2 + tr[k - 1].f_up_mps2 - 2.0 * g) * (tr[k].t_s - tr[k - 1].t_s);
     }
     const double d = tr[j].v_W.z() - tr[i].v_W.z() - dv_imu;
-    const double d_ref = tr[j].v_ref_W->z() - tr[i].v_ref_W->z() - dv_imu;
-    ss += d * d, ss_ref += d_ref * d_ref, ++n;
+    ss += d * d, ++n;
+    if (tr[i].v_ref_W && tr[j].v_ref_W) {
+      const double d_ref = tr[j].v_ref_W->z() - tr[i].v_ref_W->z() - dv_imu;
+      ss_ref += d_ref * d_ref, ++n_ref;
+    }
   }
-  if (n == 0) return;
-  rep.vz_change_vs_imu_rms_mps = std::sqrt(ss / n);
-  rep.ref_vz_change_vs_imu_rms_mps = std::sqrt(ss_ref / n);
+  if (n > 0) rep.vz_change_vs_imu_rms_mps = std::sqrt(ss / n);
+  if (n_ref > 0) rep.ref_vz_change_vs_imu_rms_mps = std::sqrt(ss_ref / n_ref);
 }
 
 }  // namespace
@@ -296,8 +298,7 @@ ReplayReport replay(const FlightLog& log_in, const EstimatorParams& params,
   std::optional<double> height_offset;
   size_t ig = 0, im = 0, ib = 0, ir = 0;
   std::optional<msgs::StateEstimate> prev;
-  std::vector<std::pair<Timestamp, msgs::StateEstimate>> track;
-  std::vector<std::pair<Timestamp, Vector3d>> ref_track;
+  std::vector<std::pair<double, Vector3d>> ref_track;  // log time [s], reference position
   for (const auto& s : log.imu) {
     // Feed every aiding measurement that reached the log by this IMU sample,
     // stamped with its sample time (the estimator fuses it there).
@@ -341,7 +342,6 @@ ReplayReport replay(const FlightLog& log_in, const EstimatorParams& params,
       if (!rep.glitch_t_s) rep.max_jump_before_glitch_m = std::max(rep.max_jump_before_glitch_m, jump);
     }
     prev = e;
-    track.emplace_back(s.t, e);
     rep.track.push_back({s.t.seconds(), e.p_WB, e.v_WB, e.q_WB, (e.q_WB * s.f_B).z(),
                          std::nullopt, std::nullopt});
     for (; ir < log.reference.size() && log.reference[ir].t <= s.t; ++ir) {
@@ -353,7 +353,7 @@ ReplayReport replay(const FlightLog& log_in, const EstimatorParams& params,
       // between the two at the first comparison.
       if (!height_offset) height_offset = p_ref.z() - e.p_WB.z();
       p_ref.z() -= *height_offset;
-      ref_track.emplace_back(s.t, p_ref);
+      ref_track.emplace_back(s.t.seconds(), p_ref);
       rep.track.back().p_ref_W = p_ref;
       rep.track.back().v_ref_W = r.v_W;
       const Vector3d d = e.p_WB - p_ref;
@@ -406,18 +406,20 @@ ReplayReport replay(const FlightLog& log_in, const EstimatorParams& params,
   if (rep.glitch_t_s) {
     // How far the GPS got from our estimate and from the onboard one after
     // the glitch began (at the nearest earlier estimate of each).
-    auto at = [](const auto& tr, Timestamp t) {
+    auto at = [](const auto& tr, double t, auto time_of) {
       auto it = std::upper_bound(tr.begin(), tr.end(), t,
-                                 [](Timestamp a, const auto& b) { return a < b.first; });
+                                 [&](double a, const auto& b) { return a < time_of(b); });
       return it == tr.begin() ? tr.end() : std::prev(it);
     };
+    const auto row_time = [](const ReplayTrackRow& r) { return r.t_s; };
+    const auto ref_time = [](const std::pair<double, Vector3d>& r) { return r.first; };
     for (const auto& f : fixes) {
       if (f.t.seconds() < *rep.glitch_t_s) continue;
-      if (auto it = at(track, f.t); it != track.end()) {
-        rep.glitch_gps_distance_m = std::max(
-            rep.glitch_gps_distance_m, (f.p_W - it->second.p_WB).head<2>().norm());
+      if (auto it = at(rep.track, f.t.seconds(), row_time); it != rep.track.end()) {
+        rep.glitch_gps_distance_m =
+            std::max(rep.glitch_gps_distance_m, (f.p_W - it->p_W).head<2>().norm());
       }
-      if (auto it = at(ref_track, f.t); it != ref_track.end()) {
+      if (auto it = at(ref_track, f.t.seconds(), ref_time); it != ref_track.end()) {
         rep.glitch_reference_gps_distance_m = std::max(
             rep.glitch_reference_gps_distance_m, (f.p_W - it->second).head<2>().norm());
       }
