@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
-#include <sstream>
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "aerie/estimation/log_replay.hpp"
 #include "aerie/runtime/vehicle_config.hpp"
@@ -49,7 +49,8 @@ std::string track_csv(const estimation::ReplayReport& r) {
 
 void run_replay(const ReplayCliOptions& o) {
   const auto start = std::chrono::steady_clock::now();
-  auto vehicle = runtime::load_vehicle_config(o.vehicle.empty() ? config_path("vehicles/pelican.yaml") : o.vehicle);
+  auto vehicle = runtime::load_vehicle_config(
+      o.vehicle.empty() ? config_path("vehicles/pelican.yaml") : o.vehicle);
   if (!vehicle) throw CommandError(vehicle.error().message);
   auto log = estimation::read_inertialnav_log(o.dir);
   if (!log) throw CommandError(log.error().message);
@@ -73,27 +74,29 @@ void run_replay(const ReplayCliOptions& o) {
   ro.inclination_deg = o.inclination_deg;
   ro.ignore_delays = o.ignore_delays;
   const estimation::ReplayReport r = estimation::replay(*log, p, ro);
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double wall =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (!o.track.empty()) write_file_atomically(o.track, track_csv(r));
   auto or_null = [&](double v) { return r.has_reference ? nlohmann::json(v) : nlohmann::json(); };
   if (o.json) {
-    nlohmann::json j = {{"duration_s", r.duration_s},
-                        {"pos_h_rms_m", or_null(r.pos_h_rms_m)},
-                        {"pos_v_rms_m", or_null(r.pos_v_rms_m)},
-                        {"vel_rms_mps", or_null(r.vel_rms_mps)},
-                        {"vel_h_rms_mps", or_null(r.vel_h_rms_mps)},
-                        {"vel_v_rms_mps", or_null(r.vel_v_rms_mps)},
-                        {"pos_h_rms_all_m", or_null(r.pos_h_rms_all_m)},
-                        {"vel_rms_all_mps", or_null(r.vel_rms_all_mps)},
-                        {"max_jump_m", r.max_jump_m},
-                        {"max_jump_before_glitch_m", r.max_jump_before_glitch_m},
-                        {"gps_rejected", r.gps_rejected},
-                        {"gps_used", r.gps_used},
-                        {"glitch_t_s", r.glitch_t_s ? nlohmann::json(*r.glitch_t_s) : nlohmann::json()},
-                        {"glitch_gps_distance_m", r.glitch_gps_distance_m},
-                        {"glitch_reference_gps_distance_m", r.glitch_reference_gps_distance_m},
-                        {"finite", r.finite},
-                        {"wall_s", wall}};
+    nlohmann::json j = {
+        {"duration_s", r.duration_s},
+        {"pos_h_rms_m", or_null(r.pos_h_rms_m)},
+        {"pos_v_rms_m", or_null(r.pos_v_rms_m)},
+        {"vel_rms_mps", or_null(r.vel_rms_mps)},
+        {"vel_h_rms_mps", or_null(r.vel_h_rms_mps)},
+        {"vel_v_rms_mps", or_null(r.vel_v_rms_mps)},
+        {"pos_h_rms_all_m", or_null(r.pos_h_rms_all_m)},
+        {"vel_rms_all_mps", or_null(r.vel_rms_all_mps)},
+        {"max_jump_m", r.max_jump_m},
+        {"max_jump_before_glitch_m", r.max_jump_before_glitch_m},
+        {"gps_rejected", r.gps_rejected},
+        {"gps_used", r.gps_used},
+        {"glitch_t_s", r.glitch_t_s ? nlohmann::json(*r.glitch_t_s) : nlohmann::json()},
+        {"glitch_gps_distance_m", r.glitch_gps_distance_m},
+        {"glitch_reference_gps_distance_m", r.glitch_reference_gps_distance_m},
+        {"finite", r.finite},
+        {"wall_s", wall}};
     if (r.rest_to_s > r.rest_from_s) {
       j["rest_from_s"] = r.rest_from_s;
       j["rest_to_s"] = r.rest_to_s;
@@ -115,18 +118,23 @@ void run_replay(const ReplayCliOptions& o) {
   std::printf("replayed %.1f s of %s in %.2f s (%d GPS fixes fused, %d rejected by the gate)\n",
               r.duration_s, o.dir.c_str(), wall, r.gps_used, r.gps_rejected);
   if (r.hard_iron) {
-    std::printf("  magnetometer hard iron fitted: [%.1f %.1f %.1f] uT, field %.1f uT (residual %.2f)\n",
-                r.hard_iron->offset.x(), r.hard_iron->offset.y(), r.hard_iron->offset.z(),
-                r.hard_iron->radius, r.hard_iron->rms_residual);
+    std::printf(
+        "  magnetometer hard iron fitted: [%.1f %.1f %.1f] uT, field %.1f uT (residual %.2f)\n",
+        r.hard_iron->offset.x(), r.hard_iron->offset.y(), r.hard_iron->offset.z(),
+        r.hard_iron->radius, r.hard_iron->rms_residual);
   }
   if (r.glitch_t_s) {
-    std::printf("  GPS glitch from %.1f s: the GPS went %.1f m from our estimate (%.1f m from the onboard one)\n",
-                *r.glitch_t_s, r.glitch_gps_distance_m, r.glitch_reference_gps_distance_m);
+    std::printf(
+        "  GPS glitch from %.1f s: the GPS went %.1f m from our estimate (%.1f m from the onboard "
+        "one)\n",
+        *r.glitch_t_s, r.glitch_gps_distance_m, r.glitch_reference_gps_distance_m);
   }
   if (r.has_reference) {
-    std::printf("  vs the onboard estimate%s: position %.3f m horizontal, %.3f m vertical RMS; velocity %.3f m/s RMS (%.3f horizontal, %.3f vertical)\n",
-                r.glitch_t_s ? " before the glitch" : "", r.pos_h_rms_m, r.pos_v_rms_m, r.vel_rms_mps,
-                r.vel_h_rms_mps, r.vel_v_rms_mps);
+    std::printf(
+        "  vs the onboard estimate%s: position %.3f m horizontal, %.3f m vertical RMS; velocity "
+        "%.3f m/s RMS (%.3f horizontal, %.3f vertical)\n",
+        r.glitch_t_s ? " before the glitch" : "", r.pos_h_rms_m, r.pos_v_rms_m, r.vel_rms_mps,
+        r.vel_h_rms_mps, r.vel_v_rms_mps);
     if (r.glitch_t_s) {
       std::printf("  over the whole log: position %.3f m horizontal RMS, velocity %.3f m/s RMS\n",
                   r.pos_h_rms_all_m, r.vel_rms_all_mps);
@@ -135,16 +143,21 @@ void run_replay(const ReplayCliOptions& o) {
     std::printf("  (the log has no onboard reference to compare with)\n");
   }
   if (r.rest_to_s > r.rest_from_s) {
-    std::printf("  at rest before takeoff (%.1f-%.1f s, true velocity zero): ours %.3f m/s RMS (%.3f vertical)",
-                r.rest_from_s, r.rest_to_s, r.rest_vel_rms_mps, r.rest_vel_v_rms_mps);
+    std::printf(
+        "  at rest before takeoff (%.1f-%.1f s, true velocity zero): ours %.3f m/s RMS (%.3f "
+        "vertical)",
+        r.rest_from_s, r.rest_to_s, r.rest_vel_rms_mps, r.rest_vel_v_rms_mps);
     if (r.has_reference) {
       std::printf(", the onboard estimate %.3f m/s (%.3f vertical)", r.rest_ref_vel_rms_mps,
                   r.rest_ref_vel_v_rms_mps);
     }
     std::printf("\n");
-    std::printf("  vertical velocity change over %.1f s minus the IMU's integral, in flight: ours %.3f m/s RMS",
-                ro.imu_consistency_window_s, r.vz_change_vs_imu_rms_mps);
-    if (r.has_reference) std::printf(", the onboard estimate %.3f m/s", r.ref_vz_change_vs_imu_rms_mps);
+    std::printf(
+        "  vertical velocity change over %.1f s minus the IMU's integral, in flight: ours %.3f m/s "
+        "RMS",
+        ro.imu_consistency_window_s, r.vz_change_vs_imu_rms_mps);
+    if (r.has_reference)
+      std::printf(", the onboard estimate %.3f m/s", r.ref_vz_change_vs_imu_rms_mps);
     std::printf("\n");
   }
   std::printf("  largest position jump %.3f m", r.max_jump_m);
@@ -159,7 +172,9 @@ void add_estimate_commands(CLI::App& app) {
   CLI::App* est = app.add_subcommand("estimate", "State estimation tools");
   est->require_subcommand(1);
   CLI::App* rp = est->add_subcommand("replay", "Run the EKF over a real flight log");
-  rp->add_option("--format", o->format, "Log format")->check(CLI::IsMember({"inertialnav"}))->required();
+  rp->add_option("--format", o->format, "Log format")
+      ->check(CLI::IsMember({"inertialnav"}))
+      ->required();
   rp->add_option("DIR", o->dir, "Directory of an unzipped log")->required();
   rp->add_option("--vehicle", o->vehicle, "Vehicle YAML (estimator section)");
   rp->add_option("--declination-deg", o->declination_deg, "Magnetic declination at the log's site");

@@ -59,8 +59,8 @@ TEST(EstimateCli, ReplaysTheF450GlitchLogWithinTheTargets) {
   }
   fs::remove(track);
   const auto j = nlohmann::json::parse(r.out);
-  for (const char* key : {"duration_s", "pos_h_rms_m", "pos_v_rms_m", "vel_rms_mps",
-                          "max_jump_m", "gps_rejected", "wall_s"}) {
+  for (const char* key : {"duration_s", "pos_h_rms_m", "pos_v_rms_m", "vel_rms_mps", "max_jump_m",
+                          "gps_rejected", "wall_s"}) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
   EXPECT_NEAR(j["duration_s"].get<double>(), 170.4, 0.5);

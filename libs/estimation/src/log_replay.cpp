@@ -2,70 +2,15 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <optional>
-#include <sstream>
 
-#include "aerie/geometry/frames.hpp"
 #include "aerie/geometry/rotation.hpp"
 
 namespace aerie::estimation {
 
-namespace fs = std::filesystem;
 using Eigen::Vector3d;
 
 namespace {
-
-// Rows of whitespace-separated numbers; every row must have at least
-// `min_cols` finite numbers.
-Result<std::vector<std::vector<double>>> read_table(const fs::path& path, size_t min_cols,
-                                                   bool time_ordered = true) {
-  std::ifstream in(path);
-  if (!in) return Error{path.string() + ": cannot open the file for reading"};
-  std::vector<std::vector<double>> rows;
-  std::string line;
-  int n = 0;
-  while (std::getline(in, line)) {
-    ++n;
-    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-    std::istringstream ss(line);
-    std::vector<double> row;
-    std::string tok;
-    while (ss >> tok) {
-      char* end = nullptr;
-      const double v = std::strtod(tok.c_str(), &end);
-      if (end == tok.c_str() || *end != '\0' || !std::isfinite(v)) {
-        return Error{path.string() + ":" + std::to_string(n) + ": '" + tok + "' is not a number"};
-      }
-      row.push_back(v);
-    }
-    if (row.size() < min_cols) {
-      return Error{path.string() + ":" + std::to_string(n) + ": expected at least " +
-                   std::to_string(min_cols) + " columns, got " + std::to_string(row.size()) +
-                   " (truncated row?)"};
-    }
-    if (time_ordered && !rows.empty() && row[0] < rows.back()[0]) {
-      return Error{path.string() + ":" + std::to_string(n) + ": time goes backwards"};
-    }
-    rows.push_back(std::move(row));
-  }
-  if (rows.empty()) return Error{path.string() + ": no data rows"};
-  return rows;
-}
-
-Timestamp ms(double t) {
-  return Timestamp::from_seconds(t * 1e-3);
-}
-
-// All numbers of a file, in order (timing.txt holds one per line).
-Result<std::vector<double>> read_numbers(const fs::path& path) {
-  auto rows = read_table(path, 1, /*time_ordered=*/false);
-  if (!rows) return rows.error();
-  std::vector<double> v;
-  for (const auto& r : *rows) v.insert(v.end(), r.begin(), r.end());
-  return v;
-}
 
 struct Accumulator {
   double h2 = 0, v2 = 0, vel2 = 0, vel_h2 = 0;
@@ -120,7 +65,8 @@ void imu_consistency(double window_s, ReplayReport& rep) {
     if (tr[j].t_s < tr[i].t_s + window_s || tr[j].t_s >= end_s) break;
     double dv_imu = 0.0;  // trapezoidal integral of f_up - g over [t_i, t_j]
     for (size_t k = i + 1; k <= j; ++k) {
-      dv_imu += 0.5 * (tr[k].f_up_mps2 + tr[k - 1].f_up_mps2 - 2.0 * g) * (tr[k].t_s - tr[k - 1].t_s);
+      dv_imu +=
+          0.5 * (tr[k].f_up_mps2 + tr[k - 1].f_up_mps2 - 2.0 * g) * (tr[k].t_s - tr[k - 1].t_s);
     }
     const double d = tr[j].v_W.z() - tr[i].v_W.z() - dv_imu;
     ss += d * d, ++n;
@@ -134,110 +80,6 @@ void imu_consistency(double window_s, ReplayReport& rep) {
 }
 
 }  // namespace
-
-Result<FlightLog> read_inertialnav_log(const std::string& dir) {
-  const fs::path d(dir);
-  if (!fs::is_directory(d)) return Error{dir + ": not a directory (unzip the log first)"};
-  FlightLog log;
-  auto imu = read_table(d / "IMU.txt", 8);
-  if (!imu) return imu.error();
-  for (const auto& r : *imu) {
-    msgs::ImuSample s;
-    s.t = ms(r[0]);
-    s.w_B = geometry::frd_to_flu(Vector3d(r[2], r[3], r[4]));
-    s.f_B = geometry::frd_to_flu(Vector3d(r[5], r[6], r[7]));
-    log.imu.push_back(s);
-  }
-  auto gps = read_table(d / "GPS.txt", 13);
-  if (!gps) return gps.error();
-  // GPSraw.txt, where present, has the receiver's NED velocity row by row
-  // (the original harness prefers it). Without it, velocity comes from ground
-  // speed and course; the course column is in degrees in quad106 but in
-  // radians in f450 (its values span 0..6.28), so the raw file is the safe source.
-  std::vector<std::vector<double>> raw;
-  if (fs::exists(d / "GPSraw.txt")) {
-    auto r = read_table(d / "GPSraw.txt", 7);
-    if (!r) return r.error();
-    if (r->size() != gps->size()) {
-      return Error{(d / "GPSraw.txt").string() + ": " + std::to_string(r->size()) +
-                   " rows, but GPS.txt has " + std::to_string(gps->size()) +
-                   " (expected one raw row per fix)"};
-    }
-    raw = std::move(*r);
-    log.gps_velocity_ned = true;
-  }
-  for (size_t i = 0; i < gps->size(); ++i) {
-    const auto& r = (*gps)[i];
-    msgs::GpsFix f;
-    f.t = ms(r[0]);
-    f.fix = r[1] >= 3 ? msgs::GpsFixType::kFix3d : msgs::GpsFixType::kNone;
-    f.lat_deg = r[6];
-    f.lon_deg = r[7];
-    f.alt_m = r[8];
-    if (!raw.empty()) {
-      if (std::abs(raw[i][0] - r[0]) > 1.0) {
-        return Error{(d / "GPSraw.txt").string() + ":" + std::to_string(i + 1) +
-                     ": time does not match GPS.txt's row (expected " + std::to_string(r[0]) +
-                     " ms)"};
-      }
-      f.v_W = geometry::ned_to_enu(Vector3d(raw[i][4], raw[i][5], raw[i][6]));
-    } else {
-      // Ground speed and course (clockwise from north, degrees), vertical speed down.
-      const double course = geometry::deg_to_rad(r[11]);
-      f.v_W = Vector3d(r[10] * std::sin(course), r[10] * std::cos(course), -r[12]);
-    }
-    log.gps.push_back(f);
-  }
-  auto mag = read_table(d / "MAG.txt", 8);
-  if (!mag) return mag.error();
-  for (const auto& r : *mag) {
-    msgs::MagSample m;
-    m.t = ms(r[0]);
-    // milligauss minus the autopilot's offsets -> uT (1 mG = 0.1 uT).
-    const Vector3d frd(r[2] - r[5], r[3] - r[6], r[4] - r[7]);
-    m.m_B_uT = geometry::frd_to_flu(frd) * 0.1;
-    log.mag.push_back(m);
-  }
-  if (fs::exists(d / "NTUN.txt")) {
-    auto ntun = read_table(d / "NTUN.txt", 9);
-    if (!ntun) return ntun.error();
-    for (const auto& r : *ntun) {
-      if (r[8] == 0.0) continue;  // no barometer reading in this row
-      msgs::BaroSample b;
-      b.t = ms(r[0]);
-      // Column 8 is the barometric altitude: back to the ISA pressure the
-      // estimator's barometer model expects.
-      b.pressure_pa = 101325.0 * std::pow(1.0 - 2.25577e-5 * r[8], 5.25588);
-      log.baro.push_back(b);
-    }
-  }
-  if (fs::exists(d / "GPOSonboard.txt")) {
-    auto ref = read_table(d / "GPOSonboard.txt", 7);
-    if (!ref) return ref.error();
-    for (const auto& r : *ref) {
-      log.reference.push_back(
-          {ms(r[0]), r[1], r[2], r[3], geometry::ned_to_enu(Vector3d(r[4], r[5], r[6]))});
-    }
-  }
-  if (fs::exists(d / "timing.txt")) {
-    // align, start, end [s]; delays of GPS velocity, GPS position, height,
-    // magnetometer [ms]; ...
-    auto t = read_numbers(d / "timing.txt");
-    if (!t) return t.error();
-    if (t->size() < 7) {
-      return Error{(d / "timing.txt").string() + ": expected at least 7 numbers, got " +
-                   std::to_string(t->size())};
-    }
-    for (int k = 3; k <= 6; ++k) {
-      if ((*t)[k] < 0.0 || (*t)[k] > 1000.0) {
-        return Error{(d / "timing.txt").string() + ": number " + std::to_string(k + 1) +
-                     " is a sensor delay in ms, expected 0..1000"};
-      }
-    }
-    log.delays = {(*t)[4] * 1e-3, (*t)[3] * 1e-3, (*t)[5] * 1e-3, (*t)[6] * 1e-3};
-  }
-  return log;
-}
 
 ReplayReport replay(const FlightLog& log_in, const EstimatorParams& params,
                     const ReplayOptions& o) {
@@ -293,7 +135,7 @@ ReplayReport replay(const FlightLog& log_in, const EstimatorParams& params,
     Vector3d p_W;
   };
   std::vector<GpsAfter> fixes;  // every fed fix, for the after-glitch distances
-  Timestamp streak;  // first fix of the current run of rejections
+  Timestamp streak;             // first fix of the current run of rejections
   bool in_streak = false;
   std::optional<double> height_offset;
   size_t ig = 0, im = 0, ib = 0, ir = 0;
@@ -339,11 +181,12 @@ ReplayReport replay(const FlightLog& log_in, const EstimatorParams& params,
       const double dt = (e.t - prev->t).seconds();
       const double jump = (e.p_WB - prev->p_WB - 0.5 * (e.v_WB + prev->v_WB) * dt).norm();
       rep.max_jump_m = std::max(rep.max_jump_m, jump);
-      if (!rep.glitch_t_s) rep.max_jump_before_glitch_m = std::max(rep.max_jump_before_glitch_m, jump);
+      if (!rep.glitch_t_s)
+        rep.max_jump_before_glitch_m = std::max(rep.max_jump_before_glitch_m, jump);
     }
     prev = e;
-    rep.track.push_back({s.t.seconds(), e.p_WB, e.v_WB, e.q_WB, (e.q_WB * s.f_B).z(),
-                         std::nullopt, std::nullopt});
+    rep.track.push_back(
+        {s.t.seconds(), e.p_WB, e.v_WB, e.q_WB, (e.q_WB * s.f_B).z(), std::nullopt, std::nullopt});
     for (; ir < log.reference.size() && log.reference[ir].t <= s.t; ++ir) {
       const ReferenceSample& r = log.reference[ir];
       if ((s.t - r.t).seconds() > 0.05) continue;  // compare only close in time
@@ -358,8 +201,8 @@ ReplayReport replay(const FlightLog& log_in, const EstimatorParams& params,
       rep.track.back().v_ref_W = r.v_W;
       const Vector3d d = e.p_WB - p_ref;
       const Vector3d dv = e.v_WB - r.v_W;
-      compared.push_back(
-          {s.t, d.head<2>().squaredNorm(), d.z() * d.z(), dv.squaredNorm(), dv.head<2>().squaredNorm()});
+      compared.push_back({s.t, d.head<2>().squaredNorm(), d.z() * d.z(), dv.squaredNorm(),
+                          dv.head<2>().squaredNorm()});
     }
   }
   // Before takeoff the true velocity is zero: how far each estimate is from it.
@@ -420,8 +263,8 @@ ReplayReport replay(const FlightLog& log_in, const EstimatorParams& params,
             std::max(rep.glitch_gps_distance_m, (f.p_W - it->p_W).head<2>().norm());
       }
       if (auto it = at(ref_track, f.t.seconds(), ref_time); it != ref_track.end()) {
-        rep.glitch_reference_gps_distance_m = std::max(
-            rep.glitch_reference_gps_distance_m, (f.p_W - it->second).head<2>().norm());
+        rep.glitch_reference_gps_distance_m =
+            std::max(rep.glitch_reference_gps_distance_m, (f.p_W - it->second).head<2>().norm());
       }
     }
   }
@@ -432,4 +275,3 @@ ReplayReport replay(const FlightLog& log_in, const EstimatorParams& params,
 }
 
 }  // namespace aerie::estimation
-

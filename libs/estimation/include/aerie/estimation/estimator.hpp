@@ -55,7 +55,7 @@ struct EstimatorParams {
   double gravity_mps2 = 9.80665;
   Eigen::Vector3d gps_antenna_B = Eigen::Vector3d(0, 0, 0.12);
   double gps_noise_h_m = 0.3, gps_noise_v_m = 0.5;  ///< white part, 1 sigma
-  double gps_velocity_noise_mps = 0.1;    ///< horizontal, per axis
+  double gps_velocity_noise_mps = 0.1;              ///< horizontal, per axis
   double gps_velocity_noise_v_mps = 0.15;
   double baro_noise_m = 0.3;
   double mag_noise = 0.02;  ///< of the unit field vector, per axis
@@ -73,7 +73,7 @@ struct EstimatorParams {
   double imu_timeout_s = 0.05, gps_timeout_s = 1.0, gps_lost_s = 5.0;
   double baro_timeout_s = 1.0, mag_timeout_s = 1.0;
   double max_position_sigma_m = 10.0;
-  int stuck_samples = 20;  ///< identical IMU samples that flag a stuck IMU; 0: no test
+  int stuck_samples = 20;       ///< identical IMU samples that flag a stuck IMU; 0: no test
   double divergence_nis = 6.0;  ///< mean NIS of accepted GPS fixes (3 dof: 3 expected)
   double history_s = 0.5;
   /// Corrections reach the output estimate with this time constant [s] (0: at once).
@@ -158,7 +158,8 @@ class Estimator {
   std::optional<msgs::ImuSample> last_imu_;
   int identical_imu_ = 0;
   Timestamp last_imu_t_, last_gps_t_, last_baro_t_, last_mag_t_, last_gps_accepted_t_;
-  Eigen::Vector3d output_offset_p_ = Eigen::Vector3d::Zero(), output_offset_v_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d output_offset_p_ = Eigen::Vector3d::Zero(),
+                  output_offset_v_ = Eigen::Vector3d::Zero();
   std::deque<double> gps_nis_;
   EstimatorHealth health_;
   std::optional<Eigen::Vector3d> known_p_WB_;

@@ -1,10 +1,7 @@
 #pragma once
-/// Replay of real flight logs in the InertialNav text format (the logs of
-/// ../shared/data/flight-logs; column meanings in their README): IMU, GPS,
-/// MAG and NTUN (barometric altitude) tables, and where present the onboard
-/// estimator's position and velocity (GPOSonboard) as a reference. The
-/// autopilot's frames (body FRD, navigation NED) are converted to aerie's
-/// (FLU, ENU) here, at the reader, never inside the filter.
+/// Replay of a real flight log (inertialnav_log.hpp) through the estimator,
+/// compared with the onboard estimate the log holds, and with what is known
+/// without it: zero velocity before takeoff, the log's own IMU in flight.
 
 #include <optional>
 #include <string>
@@ -12,37 +9,10 @@
 
 #include "aerie/core/result.hpp"
 #include "aerie/estimation/estimator.hpp"
+#include "aerie/estimation/inertialnav_log.hpp"
 #include "aerie/estimation/mag_calibration.hpp"
 
 namespace aerie::estimation {
-
-struct ReferenceSample {
-  Timestamp t;
-  double lat_deg, lon_deg, alt_m;
-  Eigen::Vector3d v_W;  ///< ENU
-};
-
-/// How long after sampling each sensor's data reached the log (timing.txt,
-/// the original harness's estimates); zero when the log does not say.
-struct LogDelays {
-  double gps_position_s = 0.0, gps_velocity_s = 0.0, baro_s = 0.0, mag_s = 0.0;
-};
-
-/// Samples stamped with their log (arrival) time; `delays` gives the sample time.
-struct FlightLog {
-  std::vector<msgs::ImuSample> imu;
-  std::vector<msgs::GpsFix> gps;
-  std::vector<msgs::MagSample> mag;
-  std::vector<msgs::BaroSample> baro;
-  std::vector<ReferenceSample> reference;  ///< empty when the log has none
-  LogDelays delays;
-  bool gps_velocity_ned = false;  ///< velocity from GPSraw.txt (NED) rather than speed/course
-};
-
-/// Reads IMU.txt, GPS.txt, MAG.txt and, if present, GPSraw.txt, NTUN.txt,
-/// GPOSonboard.txt and timing.txt from `dir`. Malformed or truncated rows give
-/// an error naming the file and line.
-[[nodiscard]] Result<FlightLog> read_inertialnav_log(const std::string& dir);
 
 struct ReplayOptions {
   double declination_deg = 8.5;  ///< site field (the f450 log: Colorado, NOAA WMM)
@@ -69,10 +39,10 @@ struct ReplayOptions {
 /// One IMU step of the replay: our estimate and, when the log has one close
 /// in time, the onboard reference (its height datum aligned to ours).
 struct ReplayTrackRow {
-  double t_s = 0.0;                  ///< log time
-  Eigen::Vector3d p_W, v_W;          ///< ours, ENU at the first fix [m, m/s]
-  Eigen::Quaterniond q_WB;           ///< ours
-  double f_up_mps2 = 0.0;            ///< the IMU's specific force, upwards through q_WB
+  double t_s = 0.0;          ///< log time
+  Eigen::Vector3d p_W, v_W;  ///< ours, ENU at the first fix [m, m/s]
+  Eigen::Quaterniond q_WB;   ///< ours
+  double f_up_mps2 = 0.0;    ///< the IMU's specific force, upwards through q_WB
   std::optional<Eigen::Vector3d> p_ref_W, v_ref_W;
 };
 
