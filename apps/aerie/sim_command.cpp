@@ -64,16 +64,16 @@ nlohmann::json summary_json(const runtime::AutonomyRunReport& r) {
 std::string flights_csv(const runtime::AutonomyRunReport& r) {
   std::string s =
       "flight,takeoff_s,touchdown_s,outcome,touchdown_x_m,touchdown_y_m,error_m,mission_s,search_s,"
-      "min_soc\n";
+      "min_soc,gps_error_m\n";
   char line[256];
   for (const auto& f : r.flights) {
     if (f.has_touchdown) {
-      std::snprintf(line, sizeof line, "%d,%.2f,%.2f,%s,%.4f,%.4f,%.4f,%.2f,%.2f,%.4f\n",
+      std::snprintf(line, sizeof line, "%d,%.2f,%.2f,%s,%.4f,%.4f,%.4f,%.2f,%.2f,%.4f,%.3f\n",
                     f.engine.number, f.engine.takeoff_s, f.engine.touchdown_s, f.outcome.c_str(),
                     f.touchdown_P.x(), f.touchdown_P.y(), f.error_m, f.engine.mission_s,
-                    f.engine.search_s, f.engine.min_soc);
+                    f.engine.search_s, f.engine.min_soc, f.gps_error_m);
     } else {
-      std::snprintf(line, sizeof line, "%d,%.2f,,%s,,,,%.2f,%.2f,%.4f\n", f.engine.number,
+      std::snprintf(line, sizeof line, "%d,%.2f,,%s,,,,%.2f,%.2f,%.4f,\n", f.engine.number,
                     f.engine.takeoff_s, f.outcome.c_str(), f.engine.mission_s, f.engine.search_s,
                     f.engine.min_soc);
     }
@@ -121,7 +121,9 @@ void run_sim(const SimOptions& o) {
     out = o.out;
     std::error_code ec;
     fs::create_directories(out, ec);
-    if (ec) throw CommandError(out.string() + ": cannot create the output directory (" + ec.message() + ")");
+    if (ec)
+      throw CommandError(out.string() + ": cannot create the output directory (" + ec.message() +
+                         ")");
     ro.storage_path = (out / "engine.sqlite").string();
     for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(ro.storage_path + suffix, ec);
     write_file(out / "scenario.yaml", scenario->effective_yaml);
@@ -130,9 +132,11 @@ void run_sim(const SimOptions& o) {
   ro.progress = [&](double t, int flights) {
     if (o.json && !tty) return;
     if (tty) {
-      std::fprintf(stderr, "\r  %s simulated, %d flights ", format_duration(Duration::seconds(t)).c_str(), flights);
+      std::fprintf(stderr, "\r  %s simulated, %d flights ",
+                   format_duration(Duration::seconds(t)).c_str(), flights);
     } else if (static_cast<long>(t) % 1800 < 60) {
-      std::fprintf(stderr, "  %s simulated, %d flights\n", format_duration(Duration::seconds(t)).c_str(), flights);
+      std::fprintf(stderr, "  %s simulated, %d flights\n",
+                   format_duration(Duration::seconds(t)).c_str(), flights);
     }
   };
   auto report = runtime::run_autonomy(*vehicle, *scenario, *mission, ro);
@@ -152,7 +156,8 @@ void run_sim(const SimOptions& o) {
                 format_duration(Duration::seconds(r.sim_s)).c_str(), r.wall_s,
                 r.sim_s / std::max(r.wall_s, 1e-9));
     std::printf("  flights %zu: %d on the pad, %d off it, %d emergency landings, %d crashes\n",
-                r.flights.size(), r.landed_on_pad, r.landed_off_pad, r.emergency_landings, r.crashes);
+                r.flights.size(), r.landed_on_pad, r.landed_off_pad, r.emergency_landings,
+                r.crashes);
     std::printf("  searches %d, aborted approaches %d, charge failures %d\n", r.searches,
                 r.aborted_approaches, r.charge_failures);
     std::printf("  landing error 2-sigma %.3f m x %.3f m; %.1f %% of the time collecting data\n",
@@ -173,13 +178,15 @@ void add_sim_command(CLI::App& app) {
   CLI::App* s = app.add_subcommand(
       "sim", "Run the whole autonomous system in SITL: flights, landings, charging, for hours");
   s->add_option("SCENARIO", o->scenario, "Scenario YAML (default: scenarios/outdoor-4h.yaml)");
-  s->add_option("--duration", o->duration, "How long to run, e.g. 4h, 90m (default: the scenario's)");
+  s->add_option("--duration", o->duration,
+                "How long to run, e.g. 4h, 90m (default: the scenario's)");
   s->add_option("--seed", o->seed, "Random seed (overrides the scenario's)");
   s->add_option("--set", o->overrides, "Override a scenario key: KEY=VALUE (repeatable)");
   s->add_option("--flights", o->flights,
-                 "Stop after this many flights (on the pad, after the last charge), "
-                 "even before the duration");
-  s->add_option("--out", o->out, "Directory for summary.json, flights.csv, events.csv, scenario.yaml");
+                "Stop after this many flights (on the pad, after the last charge), "
+                "even before the duration");
+  s->add_option("--out", o->out,
+                "Directory for summary.json, flights.csv, events.csv, scenario.yaml");
   s->add_flag("--json", o->json, "Print the summary as one JSON object");
   s->callback([o] { run_sim(*o); });
 }

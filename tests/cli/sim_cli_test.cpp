@@ -18,9 +18,9 @@ namespace {
 namespace fs = std::filesystem;
 
 struct TempDir {
-  fs::path path = fs::temp_directory_path() /
-                  ("aerie_sim_" + std::to_string(::getpid()) + "_" +
-                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  fs::path path =
+      fs::temp_directory_path() / ("aerie_sim_" + std::to_string(::getpid()) + "_" +
+                                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
   TempDir() {
     fs::remove_all(path);
     fs::create_directories(path);
@@ -72,10 +72,12 @@ TEST(SimCli, FourFlightsFollowThePapersSequence) {
   EXPECT_EQ(flights[0].causes, (V{"start", "takeoff_done", "mission_done", "touchdown"}));
   // (2) a low battery aborts the mission
   EXPECT_EQ(flights[1].states, (V{"takeoff", "mission", "landing", "charging"}));
-  EXPECT_EQ(flights[1].causes, (V{"charging_complete", "takeoff_done", "battery_low", "touchdown"}));
+  EXPECT_EQ(flights[1].causes,
+            (V{"charging_complete", "takeoff_done", "battery_low", "touchdown"}));
   // (3) the pad is not visible on return: spiral search (below, from flights.csv)
   EXPECT_EQ(flights[2].states, (V{"takeoff", "mission", "landing", "charging"}));
-  EXPECT_EQ(flights[2].causes, (V{"charging_complete", "takeoff_done", "mission_done", "touchdown"}));
+  EXPECT_EQ(flights[2].causes,
+            (V{"charging_complete", "takeoff_done", "mission_done", "touchdown"}));
   // (4) a critically low battery: emergency landing in place
   EXPECT_EQ(flights[3].states, (V{"takeoff", "mission", "emergency_landing", "landed_away"}));
   EXPECT_EQ(flights[3].causes,
@@ -83,8 +85,9 @@ TEST(SimCli, FourFlightsFollowThePapersSequence) {
 
   const auto rows = csv(slurp(out.path / "flights.csv"));
   ASSERT_EQ(rows.size(), 5u);
-  EXPECT_EQ(rows[0], (V{"flight", "takeoff_s", "touchdown_s", "outcome", "touchdown_x_m",
-                        "touchdown_y_m", "error_m", "mission_s", "search_s", "min_soc"}));
+  EXPECT_EQ(rows[0],
+            (V{"flight", "takeoff_s", "touchdown_s", "outcome", "touchdown_x_m", "touchdown_y_m",
+               "error_m", "mission_s", "search_s", "min_soc", "gps_error_m"}));
   EXPECT_EQ(rows[1][3], "pad");
   EXPECT_EQ(rows[2][3], "pad");
   EXPECT_EQ(rows[3][3], "pad");
@@ -97,10 +100,10 @@ TEST(SimCli, FourFlightsFollowThePapersSequence) {
   for (int i = 1; i <= 3; ++i) EXPECT_LT(std::stod(rows[i][6]), 0.45) << "flight " << i;
 
   const auto j = nlohmann::json::parse(slurp(out.path / "summary.json"));
-  for (const char* key : {"sim_s", "wall_s", "flights", "landed_on_pad", "landed_off_pad",
-                          "emergency_landings", "crashes", "searches", "aborted_approaches",
-                          "charge_failures", "time_in_state_s", "landing_error_2sigma_major_m",
-                          "landing_error_2sigma_minor_m", "data_flight_fraction"}) {
+  for (const char* key :
+       {"sim_s", "wall_s", "flights", "landed_on_pad", "landed_off_pad", "emergency_landings",
+        "crashes", "searches", "aborted_approaches", "charge_failures", "time_in_state_s",
+        "landing_error_2sigma_major_m", "landing_error_2sigma_minor_m", "data_flight_fraction"}) {
     EXPECT_TRUE(j.contains(key)) << key;
   }
   EXPECT_EQ(j["flights"], 4);
@@ -114,8 +117,8 @@ TEST(SimCli, FourFlightsFollowThePapersSequence) {
 }
 
 TEST(SimCli, JsonSummaryAndSeedOverride) {
-  const auto r = run_aerie("sim " + source_path("config/scenarios/estimator-loss.yaml") +
-                           " --seed 3 --json");
+  const auto r =
+      run_aerie("sim " + source_path("config/scenarios/estimator-loss.yaml") + " --seed 3 --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["flights"], 1);
@@ -143,8 +146,8 @@ TEST(SimCli, StorageThatCannotBeOpenedIsAnError) {
   TempDir out;
   // A non-empty directory where the database file should be.
   fs::create_directories(out.path / "engine.sqlite" / "x");
-  const auto r = run_aerie("sim " + source_path("config/scenarios/estimator-loss.yaml") + " --out " +
-                           out.path.string());
+  const auto r = run_aerie("sim " + source_path("config/scenarios/estimator-loss.yaml") +
+                           " --out " + out.path.string());
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("engine.sqlite: cannot open the storage database"), std::string::npos)
       << r.err;

@@ -23,7 +23,8 @@ struct SitlRun {
 };
 
 SitlRun fly(const std::string& scenario_name, const std::string& storage_path = "") {
-  const auto scenario = aerie::sim::load_scenario(t::config_file("scenarios/" + scenario_name + ".yaml"));
+  const auto scenario =
+      aerie::sim::load_scenario(t::config_file("scenarios/" + scenario_name + ".yaml"));
   EXPECT_TRUE(scenario) << scenario.error().message;
   const auto vehicle = rt::load_vehicle_config(scenario->vehicle_path).value();
   const auto mission = aerie::guidance::load_mission_file(scenario->mission_path).value();
@@ -89,6 +90,24 @@ TEST(AutonomySitl, PadNeverFoundMeansABoundedSearchThenALandingInPlace) {
   EXPECT_GT(f.engine.min_soc, 0.5);
 }
 
+// §4.2, last paragraph: a receiver off by metres, yet every landing on the
+// surface -- the pad in the camera re-localises the vehicle.
+TEST(AutonomySitl, GpsDriftedByMetresStillLandsOnThePad) {
+  const SitlRun r = fly("gps-drift");
+  EXPECT_EQ(r.report.crashes, 0);
+  EXPECT_EQ(r.report.emergency_landings, 0);
+  ASSERT_GE(r.report.flights.size(), 4u);
+  EXPECT_EQ(r.report.landed_on_pad, static_cast<int>(r.report.flights.size()));
+  double worst_gps = 0.0;
+  for (const auto& f : r.report.flights) {
+    ASSERT_TRUE(f.has_touchdown);
+    worst_gps = std::max(worst_gps, f.gps_error_m);
+    EXPECT_LT(f.error_m, 0.2) << "flight " << f.engine.number << ", GPS off by " << f.gps_error_m
+                              << " m";
+  }
+  EXPECT_GT(worst_gps, 1.5) << "the scenario should put the receiver metres off";
+}
+
 TEST(AutonomySitl, EstimatorLossHandsOverToTheEmergencyLandingController) {
   const SitlRun r = fly("estimator-loss");
   EXPECT_EQ(r.events, (std::vector<std::string>{"start", "takeoff_done", "state_estimate_lost",
@@ -124,8 +143,9 @@ TEST(AutonomySitl, RestartMidChargeResumesFromStorage) {
   // It kept charging (its charge count came from storage): no early takeoff.
   const auto& resume = *std::find_if(r.report.events.begin(), r.report.events.end(),
                                      [](const auto& e) { return e.event == "resume"; });
-  const auto next = std::find_if(r.report.events.begin(), r.report.events.end(),
-                                 [&](const auto& e) { return e.t_s > resume.t_s && e.event.rfind("health:", 0) != 0; });
+  const auto next = std::find_if(
+      r.report.events.begin(), r.report.events.end(),
+      [&](const auto& e) { return e.t_s > resume.t_s && e.event.rfind("health:", 0) != 0; });
   ASSERT_NE(next, r.report.events.end());
   EXPECT_GT(next->t_s - resume.t_s, 60.0);
   // Same flight count and home: flights go on numbered 2, 3, ... and land on the pad.
@@ -141,7 +161,8 @@ TEST(AutonomySitl, RestartMidChargeResumesFromStorage) {
   std::unique_ptr<aerie::autonomy::Storage> storage = std::move(opened).value();
   EXPECT_EQ(storage->flight_count().value(), r.report.engine_flight_count);
   const auto home = storage->home().value().value();
-  const auto site = aerie::sim::load_scenario(t::config_file("scenarios/computer-reset.yaml")).value();
+  const auto site =
+      aerie::sim::load_scenario(t::config_file("scenarios/computer-reset.yaml")).value();
   EXPECT_LT(std::hypot(home.x() - site.pad.x_m, home.y() - site.pad.y_m), 1e-9);
   // Every event of both engines is in the log.
   EXPECT_EQ(storage->event_count().value(), static_cast<int>(r.report.events.size()));
@@ -150,7 +171,8 @@ TEST(AutonomySitl, RestartMidChargeResumesFromStorage) {
 }
 
 TEST(AutonomySitl, RestartInTheAirGoesHomeAndLands) {
-  auto scenario = aerie::sim::load_scenario(t::config_file("scenarios/computer-reset.yaml")).value();
+  auto scenario =
+      aerie::sim::load_scenario(t::config_file("scenarios/computer-reset.yaml")).value();
   ASSERT_EQ(scenario.faults.size(), 1u);
   scenario.faults[0].at_s = 40.0;  // in the mission of flight 1
   const auto vehicle = rt::load_vehicle_config(scenario.vehicle_path).value();

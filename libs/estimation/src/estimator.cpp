@@ -1,9 +1,9 @@
 #include "aerie/estimation/estimator.hpp"
 
-#include <cmath>
-#include <numeric>
 #include <algorithm>
+#include <cmath>
 #include <memory>
+#include <numeric>
 
 #include "aerie/geometry/rotation.hpp"
 
@@ -296,30 +296,37 @@ void Estimator::add_gps(const msgs::GpsFix& s) {
     return;
   }
   const Vector3d p = to_local(s);
-  const Matrix3d Rp =
-      Eigen::Vector3d(p_.gps_noise_h_m * p_.gps_noise_h_m, p_.gps_noise_h_m * p_.gps_noise_h_m,
-                      p_.gps_noise_v_m * p_.gps_noise_v_m)
-          .asDiagonal();
+  // The receiver's own accuracy figures, as PX4's EKF2 uses them: where it
+  // reports a larger error than the model's total (white and wandering part),
+  // the white noise is taken larger by the same ratio -- a receiver in poor
+  // sky view is then believed less instead of making the filter look diverged.
+  // Reports within the model (or none, 0) leave the model as it is.
+  const auto ratio = [](double reported, double model) {
+    return model > 0.0 && reported > model ? reported / model : 1.0;
+  };
+  const double k_h = ratio(s.h_acc_m, std::hypot(p_.gps_noise_h_m, p_.process.gps_bias_sigma.x()));
+  const double k_v = ratio(s.v_acc_m, std::hypot(p_.gps_noise_v_m, p_.process.gps_bias_sigma.z()));
+  const double k_vel = ratio(s.vel_acc_mps, p_.gps_velocity_noise_mps);
+  const double sh = k_h * p_.gps_noise_h_m, sv = k_v * p_.gps_noise_v_m;
+  const Matrix3d Rp = Eigen::Vector3d(sh * sh, sh * sh, sv * sv).asDiagonal();
   const Vector3d w_B = last_imu_ ? Vector3d(last_imu_->w_B - ekf_.state().b_w) : Vector3d::Zero();
-  const Matrix3d Rv =
-      Eigen::Vector3d(p_.gps_velocity_noise_mps, p_.gps_velocity_noise_mps,
-                      p_.gps_velocity_noise_v_mps)
-          .cwiseAbs2()
-          .asDiagonal();
+  const Matrix3d Rv = (k_vel * Eigen::Vector3d(p_.gps_velocity_noise_mps, p_.gps_velocity_noise_mps,
+                                               p_.gps_velocity_noise_v_mps))
+                          .cwiseAbs2()
+                          .asDiagonal();
   // Position, then velocity -- horizontal and vertical apart: a receiver's
   // vertical velocity glitches on its own (a climb rate the barometer does
   // not see) and must not take the horizontal aiding with it. One fusion
   // (one re-run of the filter from the fix's time) for all three.
   auto vel_ok = std::make_shared<bool>(false);
-  const UpdateResult pos =
-      fuse_at(s.t, [p, Rp, v = s.v_W, Rv, w_B, g3 = p_.gate_3dof, g2 = p_.gate_2dof,
-                    g1 = p_.gate_1dof, vel_ok](Ekf& f) {
-        const UpdateResult r = f.update_gps_position(p, Rp, g3);
-        const bool h = f.update_gps_velocity(v, Rv, w_B, g2, VelocityAxes::kHorizontal).accepted;
-        const bool z = f.update_gps_velocity(v, Rv, w_B, g1, VelocityAxes::kVertical).accepted;
-        *vel_ok = h && z;
-        return r;
-      });
+  const UpdateResult pos = fuse_at(s.t, [p, Rp, v = s.v_W, Rv, w_B, g3 = p_.gate_3dof,
+                                         g2 = p_.gate_2dof, g1 = p_.gate_1dof, vel_ok](Ekf& f) {
+    const UpdateResult r = f.update_gps_position(p, Rp, g3);
+    const bool h = f.update_gps_velocity(v, Rv, w_B, g2, VelocityAxes::kHorizontal).accepted;
+    const bool z = f.update_gps_velocity(v, Rv, w_B, g1, VelocityAxes::kVertical).accepted;
+    *vel_ok = h && z;
+    return r;
+  });
   if (pos.accepted) {
     last_gps_accepted_t_ = s.t;
     // Divergence shows in the fixes the gate lets through: a consistent
@@ -365,9 +372,8 @@ void Estimator::add_mag(const msgs::MagSample& s) {
 
 void Estimator::add_position(Timestamp t, const Vector3d& p_WB, const Matrix3d& R) {
   if (!initialised_) return;
-  (void)fuse_at(t, [p_WB, R, gate = p_.gate_3dof](Ekf& f) {
-    return f.update_position(p_WB, R, gate);
-  });
+  (void)fuse_at(
+      t, [p_WB, R, gate = p_.gate_3dof](Ekf& f) { return f.update_position(p_WB, R, gate); });
 }
 
 void Estimator::check(Timestamp now) {
@@ -382,7 +388,8 @@ void Estimator::update_health(Timestamp now) {
   h.imu_stuck = p_.stuck_samples > 0 && identical_imu_ >= p_.stuck_samples;
   h.gps_timeout = late(last_gps_t_, p_.gps_timeout_s);
   h.gps_lost = late(last_gps_t_, p_.gps_lost_s);
-  h.gps_inconsistent = initialised_ && !h.gps_timeout && late(last_gps_accepted_t_, p_.gps_timeout_s);
+  h.gps_inconsistent =
+      initialised_ && !h.gps_timeout && late(last_gps_accepted_t_, p_.gps_timeout_s);
   h.baro_timeout = late(last_baro_t_, p_.baro_timeout_s);
   h.mag_timeout = late(last_mag_t_, p_.mag_timeout_s);
   const Covariance& P = ekf_.covariance();

@@ -14,12 +14,15 @@ using Eigen::Vector3d;
 namespace {
 
 // A vehicle resting at p_WB, its sensors synthesised at 200/10/50/50 Hz with
-// white noise (seeded), and the GPS off by `gps_error_W`.
+// white noise (seeded), and the GPS off by `gps_error_W`. The receiver's white
+// noise is `gps_noise_scale` times 0.3 m / 0.5 m / 0.05 m/s, and it reports
+// `gps_reported_scale` times the model's accuracy (0: reports none).
 struct StillVehicle {
   e::EstimatorParams p;
   e::Site site;
   Vector3d p_WB = Vector3d(0, 0, 0.1);
   Vector3d gps_error_W = Vector3d::Zero();
+  double gps_noise_scale = 1.0, gps_reported_scale = 0.0;
   aerie::Rng rng{7};
   Timestamp t;
   int k = 0;
@@ -38,10 +41,16 @@ struct StillVehicle {
         aerie::msgs::GpsFix g;
         g.t = t;
         g.fix = aerie::msgs::GpsFixType::kFix3d;
-        const Vector3d a = p_WB + p.gps_antenna_B + gps_error_W +
-                           Vector3d(0.3 * rng.normal(), 0.3 * rng.normal(), 0.5 * rng.normal());
+        const double k_n = gps_noise_scale;
+        const Vector3d a =
+            p_WB + p.gps_antenna_B + gps_error_W +
+            k_n * Vector3d(0.3 * rng.normal(), 0.3 * rng.normal(), 0.5 * rng.normal());
         local.Reverse(a.x(), a.y(), a.z(), g.lat_deg, g.lon_deg, g.alt_m);
-        g.v_W = Vector3d(0.05 * rng.normal(), 0.05 * rng.normal(), 0.05 * rng.normal());
+        g.v_W = k_n * Vector3d(0.05 * rng.normal(), 0.05 * rng.normal(), 0.05 * rng.normal());
+        const double k_r = gps_reported_scale;
+        g.h_acc_m = k_r * std::hypot(p.gps_noise_h_m, p.process.gps_bias_sigma.x());
+        g.v_acc_m = k_r * std::hypot(p.gps_noise_v_m, p.process.gps_bias_sigma.z());
+        g.vel_acc_mps = k_r * 0.05;
         est.add_gps(g);
       }
       if (k % 4 == 0) {
@@ -54,13 +63,15 @@ struct StillVehicle {
       if (k % 4 == 2) {
         aerie::msgs::MagSample m;
         m.t = t;
-        m.m_B_uT = site.field_W_ut + p.mag_hard_iron_ut + 0.3 * Vector3d(rng.normal(), rng.normal(), rng.normal());
+        m.m_B_uT = site.field_W_ut + p.mag_hard_iron_ut +
+                   0.3 * Vector3d(rng.normal(), rng.normal(), rng.normal());
         est.add_mag(m);
       }
       aerie::msgs::ImuSample s;
       s.t = t;
       s.w_B = 3e-4 * Vector3d(rng.normal(), rng.normal(), rng.normal());
-      s.f_B = Vector3d(0, 0, p.gravity_mps2) + 4e-3 * std::sqrt(200.0) * Vector3d(rng.normal(), rng.normal(), rng.normal());
+      s.f_B = Vector3d(0, 0, p.gravity_mps2) +
+              4e-3 * std::sqrt(200.0) * Vector3d(rng.normal(), rng.normal(), rng.normal());
       est.add_imu(s);
     }
   }
@@ -72,7 +83,7 @@ struct StillVehicle {
 TEST(Estimator, PadRelocalisationCorrectsTheGpsDrift) {
   StillVehicle v;
   v.gps_error_W = Vector3d(1.5, -1.0, 0.0);  // the receiver's slowly wandering error
-  e::Estimator est(v.p, v.site);              // no known pad: initialise at the mean fix
+  e::Estimator est(v.p, v.site);             // no known pad: initialise at the mean fix
   v.run(est, 5.0);
   ASSERT_TRUE(est.initialised());
   v.run(est, 20.0);
@@ -91,6 +102,44 @@ TEST(Estimator, PadRelocalisationCorrectsTheGpsDrift) {
   // The biased fixes go on; the estimate stays on the pad.
   v.run(est, 20.0);
   EXPECT_LT((est.ekf().state().p_WB - v.p_WB).head<2>().norm(), 0.2);
+}
+
+// A receiver three times noisier than the model: when it says so (its
+// accuracy figures), the filter believes it less and stays consistent; when
+// it does not, the fixes it lets through show the filter overconfident, and
+// the divergence test says so.
+TEST(Estimator, ReceiverReportedAccuracyWidensTheGpsNoise) {
+  for (const double reported : {3.0, 0.0}) {
+    StillVehicle v;
+    v.gps_noise_scale = 3.0;
+    v.gps_reported_scale = reported;
+    e::Estimator est(v.p, v.site);
+    v.run(est, 5.0);
+    ASSERT_TRUE(est.initialised());
+    v.run(est, 30.0);
+    est.check(v.t);
+    const e::EstimatorHealth& h = est.health();
+    if (reported > 0.0) {
+      EXPECT_NEAR(h.gps_nis_mean, 3.0, 1.0) << "a consistent filter's NIS is its 3 dof";
+      EXPECT_FALSE(h.diverged);
+      EXPECT_TRUE(h.valid);
+    } else {
+      EXPECT_GT(h.gps_nis_mean, v.p.divergence_nis);
+      EXPECT_TRUE(h.diverged);
+    }
+  }
+}
+
+// Accuracy figures within the model change nothing: the filter's own noise
+// is a floor, not replaced by a receiver claiming better.
+TEST(Estimator, ReportedAccuracyWithinTheModelChangesNothing) {
+  StillVehicle a, b;
+  b.gps_reported_scale = 0.5;
+  e::Estimator ea(a.p, a.site), eb(b.p, b.site);
+  a.run(ea, 20.0);
+  b.run(eb, 20.0);
+  EXPECT_EQ(ea.ekf().state().p_WB, eb.ekf().state().p_WB);
+  EXPECT_EQ(ea.health().gps_nis_mean, eb.health().gps_nis_mean);
 }
 
 TEST(Estimator, KnownPadInitialisationMeasuresTheGpsError) {

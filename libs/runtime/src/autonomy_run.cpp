@@ -1,16 +1,16 @@
 #include "aerie/runtime/autonomy_run.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <algorithm>
 #include <deque>
 #include <filesystem>
 
 #include "aerie/geometry/rotation.hpp"
 #include "aerie/runtime/ekf_state_source.hpp"
-#include "aerie/runtime/fly.hpp"
 #include "aerie/runtime/flight_stack.hpp"
+#include "aerie/runtime/fly.hpp"
 #include "aerie/vision/landing_vision.hpp"
 #include "aerie/vision/pose_buffer.hpp"
 #include "aerie/vision/tag_bundle.hpp"
@@ -66,17 +66,35 @@ class SimVehicleIo final : public autonomy::VehicleCommands {
   bool nav_on_ = true, camera_on_ = false;
 };
 
+// §4.2, last paragraph: the pad seen by the camera re-localises the vehicle.
+// The measurement put the pad at p_WP using the vehicle pose of the frame;
+// the pad really is at its surveyed position, so the vehicle was where that
+// pose says, shifted by the difference. Fused as a position fix, it corrects
+// the GPS drift (the estimator's b_G takes up what the receiver is off by).
+// Its noise: the bundle pose's, and the attitude error turning the
+// pad-to-vehicle offset.
+void relocalise_on_pad(estimation::Estimator& est, const Vector3d& surveyed_p_WP,
+                       const geometry::Pose& T_WB, const vision::PadMeasurement& m) {
+  const Vector3d p_WB = T_WB.p + (surveyed_p_WP - m.p_WP);
+  const auto& P = est.ekf().covariance();
+  const int th = estimation::idx::kTheta;
+  const double tilt_var = 0.5 * (P(th, th) + P(th + 1, th + 1));
+  const Eigen::Matrix3d R =
+      m.covariance.topLeftCorner<3, 3>() +
+      Eigen::Matrix3d::Identity() * tilt_var * (m.p_WP - T_WB.p).squaredNorm();
+  est.add_position(m.t, p_WB, R);
+}
+
 Vector2d in_pad_frame(const sim::PadParams& pad, const Vector3d& p_W) {
   const Eigen::Rotation2Dd R(-pad.yaw_rad);
   return R * Vector2d(p_W.x() - pad.x_m, p_W.y() - pad.y_m);
 }
 
-
 // The flights of every engine of the run (a computer reset starts a new
 // one): a resumed engine continues the flight it was charging after, or the
 // one it was restarted in (whose takeoff and mission the first engine saw).
-std::vector<autonomy::FlightRecord> merge_flights(std::vector<autonomy::FlightRecord> flights,
-                                                  const std::vector<autonomy::FlightRecord>& later) {
+std::vector<autonomy::FlightRecord> merge_flights(
+    std::vector<autonomy::FlightRecord> flights, const std::vector<autonomy::FlightRecord>& later) {
   for (const auto& f : later) {
     if (!flights.empty() && flights.back().number == f.number) {
       const autonomy::FlightRecord before = flights.back();
@@ -104,6 +122,7 @@ void score(const std::vector<autonomy::FlightRecord>& flights,
       sf.has_touchdown = it->second.has_touchdown;
       sf.touchdown_P = it->second.touchdown_P;
       sf.error_m = it->second.error_m;
+      sf.gps_error_m = it->second.gps_error_m;
     }
     const bool last = &f == &flights.back();
     if (last && crashed) {
@@ -124,7 +143,8 @@ void score(const std::vector<autonomy::FlightRecord>& flights,
     report.flights.push_back(sf);
   }
   for (const auto& e : report.events) {
-    if (e.event == "charging_failed" || e.event == "charge_retries_exhausted") ++report.charge_failures;
+    if (e.event == "charging_failed" || e.event == "charge_retries_exhausted")
+      ++report.charge_failures;
     if (e.event == "approach_aborted") ++report.aborted_approaches;
   }
   const auto [major, minor] = landing_error_2sigma(touchdowns);
@@ -228,11 +248,15 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
   // The landing vision: every frame delivered, while the camera is on.
   scheduler.add("vision", Duration::period_of(kGuidanceRateHz), [&](Timestamp t) {
     for (const auto& frame : sim.take_camera(t)) {
-      const vision::FrameResult r = vision.process(frame.image, frame.t, poses.at(frame.t));
+      const std::optional<geometry::Pose> T_WB = poses.at(frame.t);
+      const vision::FrameResult r = vision.process(frame.image, frame.t, T_WB);
+      if (r.measurement && T_WB)
+        relocalise_on_pad(ekf.estimator(), config.surveyed_pad.p_WP, *T_WB, *r.measurement);
       frame_times.push_back(frame.t);
       if (!r.detections.empty()) in.last_tag_seen = frame.t;
     }
-    while (!frame_times.empty() && (t - frame_times.front()).seconds() > 2.0) frame_times.pop_front();
+    while (!frame_times.empty() && (t - frame_times.front()).seconds() > 2.0)
+      frame_times.pop_front();
   });
 
   stack.set_pilot([&](Timestamp t) {
@@ -260,7 +284,8 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
     bool reset = false;
     for (size_t i = 0; i < reset_done.size(); ++i) {
       const sim::Fault& f = sim.faults().faults()[i];
-      if (f.type == sim::FaultType::kComputerReset && !reset_done[i] && t.seconds() >= f.start_s()) {
+      if (f.type == sim::FaultType::kComputerReset && !reset_done[i] &&
+          t.seconds() >= f.start_s()) {
         reset_done[i] = true;
         reset = true;
       }
@@ -288,17 +313,19 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
       f.has_touchdown = true;
       f.touchdown_P = in_pad_frame(scenario.pad, sim.state().p_WB);
       f.error_m = f.touchdown_P.norm();
+      f.gps_error_m = sim.gps().drift().head<2>().norm();
     }
     last_state = s;
     if (options.progress && t.seconds() - last_progress >= 60.0) {
       last_progress = t.seconds();
       options.progress(t.seconds(), engine->flight_count());
     }
-    const bool terminal = s == MasterState::kDone || s == MasterState::kGrounded ||
-                          s == MasterState::kLandedAway;
+    const bool terminal =
+        s == MasterState::kDone || s == MasterState::kGrounded || s == MasterState::kLandedAway;
     // A flight in the air at the end is flown to its end, not cut.
     const bool airborne = autonomy::MasterStateMachine::airborne(s);
-    const bool over = t.seconds() >= end_s && (!airborne || t.seconds() >= end_s + options.finish_flight_s);
+    const bool over =
+        t.seconds() >= end_s && (!airborne || t.seconds() >= end_s + options.finish_flight_s);
     // A terminal state ends the run once the vehicle is at rest (a touchdown
     // misjudged in the air must still fall and be scored).
     if (terminal && !terminal_since) terminal_since = t.seconds();
@@ -316,8 +343,8 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
     report.crash_reason = sim.crash()->reason;
     ++report.crashes;
   }
-  score(merge_flights(earlier_flights, engine->flights()), truth, scenario.pad, sim.crash().has_value(),
-        report);
+  score(merge_flights(earlier_flights, engine->flights()), truth, scenario.pad,
+        sim.crash().has_value(), report);
   report.final_state = std::string(autonomy::to_string(engine->state()));
   report.engine_flight_count = engine->flight_count();
   if (!report.storage_error) report.storage_error = engine->storage_error();

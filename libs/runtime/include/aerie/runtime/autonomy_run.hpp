@@ -37,6 +37,9 @@ struct ScoredFlight {
   std::string outcome;  ///< pad, off_pad, emergency, crash, aborted
   Eigen::Vector2d touchdown_P = Eigen::Vector2d::Zero();  ///< B's rest position in the pad frame
   double error_m = 0.0;
+  /// How far the GPS receiver was off horizontally at the touchdown (the
+  /// simulator's drift): what the pad re-localisation had to correct.
+  double gps_error_m = 0.0;
   bool has_touchdown = false;
 };
 
