@@ -21,8 +21,8 @@ LandingAutopilot::LandingAutopilot(const LandingParams& p, Planner planner)
     : p_(p),
       planner_(std::move(planner)),
       // The paper's touchdown thresholds; thrust below 0.8 of hover, held 0.5 s.
-      land_detector_(control::LandDetectorParams{p.touchdown_height_m, p.touchdown_speed_mps, 0.8,
-                                                 0.5}) {}
+      land_detector_(
+          control::LandDetectorParams{p.touchdown_height_m, p.touchdown_speed_mps, 0.8, 0.5}) {}
 
 void LandingAutopilot::to(Phase p, Timestamp t) {
   phase_ = p;
@@ -57,8 +57,7 @@ bool LandingAutopilot::pad_lost(const VehicleInputs& in) const {
 
 Vector3d LandingAutopilot::landing_point_B(const VehicleInputs& in) const {
   // B at rest over the landing point: the RLS estimate once it has one.
-  const Vector3d p_WP =
-      in.pad && in.pad->initialised() ? in.pad->p_WP() : goal_.pad_p_WP;
+  const Vector3d p_WP = in.pad && in.pad->initialised() ? in.pad->p_WP() : goal_.pad_p_WP;
   return p_WP + Vector3d(0, 0, goal_.rest_height_m);
 }
 
@@ -137,17 +136,16 @@ void LandingAutopilot::step(const VehicleInputs& in, VehicleCommands& cmd) {
     case Phase::kConverge:
       if (in.pad && in.pad->converged()) {
         // §4.1.2: the camera straight above the landing frame, looking down.
-        const vision::AlignedPose a = vision::landing_alignment(
-            in.pad->p_WP(), in.pad->yaw(), goal_.q_BC, p_.align_height_m);
+        const vision::AlignedPose a =
+            vision::landing_alignment(in.pad->p_WP(), in.pad->yaw(), goal_.q_BC, p_.align_height_m);
         align_yaw_ = geometry::yaw_of(a.q_WB);
-        align_p_WB_ = Vector3d(a.p_WB.x(), a.p_WB.y(),
-                               in.pad->p_WP().z() + p_.align_height_m);
+        align_p_WB_ = Vector3d(a.p_WB.x(), a.p_WB.y(), in.pad->p_WP().z() + p_.align_height_m);
         msgs::TrajectoryPoint goal;
         goal.p_WB = align_p_WB_;
         goal.yaw = align_yaw_;
         cmd.stop_trajectories();  // a move over the pad may still be playing
-        element_ = cmd.fly(planner_.transfer(in.reference, goal), guidance::ElementType::kSingle,
-                           "align");
+        element_ =
+            cmd.fly(planner_.transfer(in.reference, goal), guidance::ElementType::kSingle, "align");
         to(Phase::kAlign, in.t);
       } else if (pad_lost(in) && dwell > p_.pad_lost_s) {
         emit(Event::kPadLost);
@@ -160,8 +158,8 @@ void LandingAutopilot::step(const VehicleInputs& in, VehicleCommands& cmd) {
           msgs::TrajectoryPoint goal;
           goal.p_WB = above;
           goal.yaw = yaw;
-          element_ = cmd.fly(planner_.transfer(in.reference, goal),
-                             guidance::ElementType::kSingle, "over the pad");
+          element_ = cmd.fly(planner_.transfer(in.reference, goal), guidance::ElementType::kSingle,
+                             "over the pad");
         }
       } else if (dwell > p_.converge_timeout_s) {
         restart_approach(in, cmd, "the pad estimate did not converge");
@@ -178,10 +176,15 @@ void LandingAutopilot::step(const VehicleInputs& in, VehicleCommands& cmd) {
     case Phase::kSettle: {
       const Vector3d target = landing_point_B(in);
       const double err = (in.state.p_WB - target).head<2>().norm();
+      // How far the pad estimate has moved since the alignment was planned
+      // (it still settles after converging, e.g. while pad fixes re-localise
+      // the vehicle): the vehicle holds a point no longer over the pad.
+      const double moved = (align_p_WB_ - target).head<2>().norm();
       if (pad_lost(in)) {
         emit(Event::kPadLost);
         restart_approach(in, cmd, "pad lost while settling");
-      } else if (err > 3.0 * p_.align_tolerance_m && dwell > 1.0) {
+      } else if ((err > 3.0 * p_.align_tolerance_m || moved > p_.align_tolerance_m) &&
+                 dwell > 1.0) {
         // The pad estimate has moved: align again on it.
         to(Phase::kConverge, in.t);
       } else if (err <= p_.align_tolerance_m && dwell >= p_.align_settle_s) {
@@ -213,7 +216,8 @@ void LandingAutopilot::step(const VehicleInputs& in, VehicleCommands& cmd) {
       // At the decision height: commit or abort.
       if (height < p_.decision_height_m + 0.05 && height > p_.decision_height_m - 0.05 &&
           lateral > p_.lateral_tolerance_m) {
-        restart_approach(in, cmd, "lateral error " + std::to_string(lateral) + " m at the decision height");
+        restart_approach(in, cmd,
+                         "lateral error " + std::to_string(lateral) + " m at the decision height");
       } else if (height > p_.decision_height_m && pad_lost(in)) {
         emit(Event::kPadLost);
         restart_approach(in, cmd, "pad lost in the descent");

@@ -72,9 +72,11 @@ class SimVehicleIo final : public autonomy::VehicleCommands {
 // pose says, shifted by the difference. Fused as a position fix, it corrects
 // the GPS drift (the estimator's b_G takes up what the receiver is off by).
 // Its noise: the bundle pose's, and the attitude error turning the
-// pad-to-vehicle offset.
-void relocalise_on_pad(estimation::Estimator& est, const Vector3d& surveyed_p_WP,
-                       const geometry::Pose& T_WB, const vision::PadMeasurement& m) {
+// pad-to-vehicle offset. The pad filter measures the pad from the vehicle's
+// estimate, so it is moved by the correction the fix made.
+void relocalise_on_pad(estimation::Estimator& est, vision::PadFilter& pad_filter,
+                       const Vector3d& surveyed_p_WP, const geometry::Pose& T_WB,
+                       const vision::PadMeasurement& m) {
   const Vector3d p_WB = T_WB.p + (surveyed_p_WP - m.p_WP);
   const auto& P = est.ekf().covariance();
   const int th = estimation::idx::kTheta;
@@ -82,7 +84,9 @@ void relocalise_on_pad(estimation::Estimator& est, const Vector3d& surveyed_p_WP
   const Eigen::Matrix3d R =
       m.covariance.topLeftCorner<3, 3>() +
       Eigen::Matrix3d::Identity() * tilt_var * (m.p_WP - T_WB.p).squaredNorm();
+  const Vector3d before = est.ekf().state().p_WB;
   est.add_position(m.t, p_WB, R);
+  pad_filter.shift(est.ekf().state().p_WB - before);
 }
 
 Vector2d in_pad_frame(const sim::PadParams& pad, const Vector3d& p_W) {
@@ -251,7 +255,8 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
       const std::optional<geometry::Pose> T_WB = poses.at(frame.t);
       const vision::FrameResult r = vision.process(frame.image, frame.t, T_WB);
       if (r.measurement && T_WB)
-        relocalise_on_pad(ekf.estimator(), config.surveyed_pad.p_WP, *T_WB, *r.measurement);
+        relocalise_on_pad(ekf.estimator(), vision.filter(), config.surveyed_pad.p_WP, *T_WB,
+                          *r.measurement);
       frame_times.push_back(frame.t);
       if (!r.detections.empty()) in.last_tag_seen = frame.t;
     }

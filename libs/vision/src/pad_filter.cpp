@@ -44,6 +44,10 @@ void PadFilter::reset() {
   P_.setIdentity();
 }
 
+void PadFilter::shift(const Eigen::Vector3d& d_W) {
+  if (n_ > 0) p_WP_ += d_W;
+}
+
 void PadFilter::update(const PadMeasurement& m) {
   if (n_ == 0) {
     p_WP_ = m.p_WP;

@@ -54,6 +54,26 @@ TEST(PadFilter, WeighsMeasurementsByTheirVarianceAndWrapsYaw) {
   EXPECT_GT(std::abs(f.yaw()), 3.1);  // stayed near pi, not near 0
 }
 
+// A pad fix moved the vehicle's estimate: the pad, measured from it, moves
+// too, keeping its uncertainty; an empty filter has nothing to move.
+TEST(PadFilter, ShiftMovesThePadWithTheVehicleEstimate) {
+  v::PadFilter f(v::PadFilterParams{1.0, 1, 1, 1});
+  f.shift(Vector3d(5, 5, 5));
+  EXPECT_FALSE(f.initialised());
+  v::PadMeasurement m;
+  m.covariance = Eigen::Matrix4d::Identity() * 1e-4;
+  m.p_WP = Vector3d(1.0, 2.0, 0.0);
+  f.update(m);
+  const Eigen::Matrix4d P = f.covariance();
+  f.shift(Vector3d(-0.3, 0.2, 0.05));
+  EXPECT_TRUE(f.p_WP().isApprox(Vector3d(0.7, 2.2, 0.05)));
+  EXPECT_EQ(f.covariance(), P);
+  // Later measurements, taken from the corrected estimate, agree with it.
+  m.p_WP = Vector3d(0.7, 2.2, 0.05);
+  f.update(m);
+  EXPECT_TRUE(f.p_WP().isApprox(Vector3d(0.7, 2.2, 0.05)));
+}
+
 TEST(LandingAlignment, CameraLooksStraightDownAtTheLandingFrame) {
   // The default camera: optical axis down, image right = vehicle right.
   const Eigen::Matrix3d R_BC = (Eigen::Matrix3d() << 0, -1, 0, -1, 0, 0, 0, 0, -1).finished();

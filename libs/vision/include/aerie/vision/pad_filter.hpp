@@ -44,6 +44,9 @@ class PadFilter {
 
   void update(const PadMeasurement& m);
   void reset();
+  /// The vehicle's own position estimate was corrected by `d_W` (a pad fix
+  /// re-localised it): the pad, measured from that estimate, moves with it.
+  void shift(const Eigen::Vector3d& d_W);
 
   [[nodiscard]] bool initialised() const { return n_ > 0; }
   [[nodiscard]] const Eigen::Vector3d& p_WP() const { return p_WP_; }
