@@ -7,6 +7,7 @@ aerie_add_library(runtime
     src/bundle_study.cpp
     src/ekf_state_source.cpp
     src/autonomy_run.cpp
+    src/pad_relocalisation.cpp
   DEPS aerie::autonomy aerie::control aerie::estimation aerie::guidance aerie::sim aerie::vision aerie::core)
 
 if(AERIE_BUILD_TESTS)

@@ -11,6 +11,7 @@
 #include "aerie/runtime/ekf_state_source.hpp"
 #include "aerie/runtime/flight_stack.hpp"
 #include "aerie/runtime/fly.hpp"
+#include "aerie/runtime/pad_relocalisation.hpp"
 #include "aerie/vision/landing_vision.hpp"
 #include "aerie/vision/pose_buffer.hpp"
 #include "aerie/vision/tag_bundle.hpp"
@@ -65,29 +66,6 @@ class SimVehicleIo final : public autonomy::VehicleCommands {
   double ground_z_m_;
   bool nav_on_ = true, camera_on_ = false;
 };
-
-// §4.2, last paragraph: the pad seen by the camera re-localises the vehicle.
-// The measurement put the pad at p_WP using the vehicle pose of the frame;
-// the pad really is at its surveyed position, so the vehicle was where that
-// pose says, shifted by the difference. Fused as a position fix, it corrects
-// the GPS drift (the estimator's b_G takes up what the receiver is off by).
-// Its noise: the bundle pose's, and the attitude error turning the
-// pad-to-vehicle offset. The pad filter measures the pad from the vehicle's
-// estimate, so it is moved by the correction the fix made.
-void relocalise_on_pad(estimation::Estimator& est, vision::PadFilter& pad_filter,
-                       const Vector3d& surveyed_p_WP, const geometry::Pose& T_WB,
-                       const vision::PadMeasurement& m) {
-  const Vector3d p_WB = T_WB.p + (surveyed_p_WP - m.p_WP);
-  const auto& P = est.ekf().covariance();
-  const int th = estimation::idx::kTheta;
-  const double tilt_var = 0.5 * (P(th, th) + P(th + 1, th + 1));
-  const Eigen::Matrix3d R =
-      m.covariance.topLeftCorner<3, 3>() +
-      Eigen::Matrix3d::Identity() * tilt_var * (m.p_WP - T_WB.p).squaredNorm();
-  const Vector3d before = est.ekf().state().p_WB;
-  est.add_position(m.t, p_WB, R);
-  pad_filter.shift(est.ekf().state().p_WB - before);
-}
 
 Vector2d in_pad_frame(const sim::PadParams& pad, const Vector3d& p_W) {
   const Eigen::Rotation2Dd R(-pad.yaw_rad);
@@ -254,9 +232,10 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
     for (const auto& frame : sim.take_camera(t)) {
       const std::optional<geometry::Pose> T_WB = poses.at(frame.t);
       const vision::FrameResult r = vision.process(frame.image, frame.t, T_WB);
+      // §4.2: the pad in view re-localises the vehicle against its survey.
       if (r.measurement && T_WB)
-        relocalise_on_pad(ekf.estimator(), vision.filter(), config.surveyed_pad.p_WP, *T_WB,
-                          *r.measurement);
+        (void)relocalise_on_pad(ekf.estimator(), vision.filter(), config.surveyed_pad.p_WP, *T_WB,
+                                *r.measurement);
       frame_times.push_back(frame.t);
       if (!r.detections.empty()) in.last_tag_seen = frame.t;
     }
