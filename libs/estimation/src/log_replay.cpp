@@ -79,6 +79,31 @@ void imu_consistency(double window_s, ReplayReport& rep) {
   if (n_ref > 0) rep.ref_vz_change_vs_imu_rms_mps = std::sqrt(ss_ref / n_ref);
 }
 
+// Before takeoff the true velocity is zero: how far our estimate and the
+// reference are from it, over the still period (from our initialisation).
+void rest_figures(const FlightLog& log, const ReplayOptions& o, ReplayReport& rep) {
+  const auto moved = first_motion(log.imu, o.rest_gyro_radps, o.rest_accel_mps2);
+  if (!moved || rep.track.empty()) return;
+  const double to = moved->seconds() - o.rest_margin_s;
+  double ss = 0, ss_v = 0, ss_ref = 0, ss_ref_v = 0;
+  int n = 0, n_ref = 0;
+  for (const auto& row : rep.track) {
+    if (row.t_s >= to) break;
+    ss += row.v_W.squaredNorm(), ss_v += row.v_W.z() * row.v_W.z(), ++n;
+    if (row.v_ref_W) {
+      ss_ref += row.v_ref_W->squaredNorm(), ss_ref_v += row.v_ref_W->z() * row.v_ref_W->z();
+      ++n_ref;
+    }
+  }
+  if (n == 0) return;  // the log starts in flight (or we initialised after it moved)
+  rep.rest_from_s = rep.track.front().t_s, rep.rest_to_s = to;
+  rep.rest_vel_rms_mps = std::sqrt(ss / n), rep.rest_vel_v_rms_mps = std::sqrt(ss_v / n);
+  if (n_ref > 0) {
+    rep.rest_ref_vel_rms_mps = std::sqrt(ss_ref / n_ref);
+    rep.rest_ref_vel_v_rms_mps = std::sqrt(ss_ref_v / n_ref);
+  }
+}
+
 }  // namespace
 
 ReplayReport replay(const FlightLog& log_in, const EstimatorParams& params,
@@ -205,29 +230,7 @@ ReplayReport replay(const FlightLog& log_in, const EstimatorParams& params,
                           dv.head<2>().squaredNorm()});
     }
   }
-  // Before takeoff the true velocity is zero: how far each estimate is from it.
-  if (const auto moved = first_motion(log.imu, o.rest_gyro_radps, o.rest_accel_mps2);
-      moved && !rep.track.empty()) {
-    const double to = moved->seconds() - o.rest_margin_s;
-    double ss = 0, ss_v = 0, ss_ref = 0, ss_ref_v = 0;
-    int n = 0, n_ref = 0;
-    for (const auto& row : rep.track) {
-      if (row.t_s >= to) break;
-      ss += row.v_W.squaredNorm(), ss_v += row.v_W.z() * row.v_W.z(), ++n;
-      if (row.v_ref_W) {
-        ss_ref += row.v_ref_W->squaredNorm(), ss_ref_v += row.v_ref_W->z() * row.v_ref_W->z();
-        ++n_ref;
-      }
-    }
-    if (n > 0) {
-      rep.rest_from_s = rep.track.front().t_s, rep.rest_to_s = to;
-      rep.rest_vel_rms_mps = std::sqrt(ss / n), rep.rest_vel_v_rms_mps = std::sqrt(ss_v / n);
-      if (n_ref > 0) {
-        rep.rest_ref_vel_rms_mps = std::sqrt(ss_ref / n_ref);
-        rep.rest_ref_vel_v_rms_mps = std::sqrt(ss_ref_v / n_ref);
-      }
-    }
-  }
+  rest_figures(log, o, rep);
   imu_consistency(o.imu_consistency_window_s, rep);
   Accumulator before, all;
   for (const auto& c : compared) {

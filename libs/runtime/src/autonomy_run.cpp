@@ -234,8 +234,8 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
       const vision::FrameResult r = vision.process(frame.image, frame.t, T_WB);
       // §4.2: the pad in view re-localises the vehicle against its survey.
       if (r.measurement && T_WB)
-        (void)relocalise_on_pad(ekf.estimator(), vision.filter(), config.surveyed_pad.p_WP, *T_WB,
-                                *r.measurement);
+        relocalise_on_pad(ekf.estimator(), vision.filter(), config.surveyed_pad.p_WP, *T_WB,
+                          *r.measurement);
       frame_times.push_back(frame.t);
       if (!r.detections.empty()) in.last_tag_seen = frame.t;
     }

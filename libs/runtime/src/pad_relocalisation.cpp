@@ -4,9 +4,9 @@ namespace aerie::runtime {
 
 using Eigen::Vector3d;
 
-Vector3d relocalise_on_pad(estimation::Estimator& est, vision::PadFilter& pad_filter,
-                           const Vector3d& surveyed_p_WP, const geometry::Pose& T_WB,
-                           const vision::PadMeasurement& m) {
+void relocalise_on_pad(estimation::Estimator& est, vision::PadFilter& pad_filter,
+                       const Vector3d& surveyed_p_WP, const geometry::Pose& T_WB,
+                       const vision::PadMeasurement& m) {
   const Vector3d p_WB = T_WB.p + (surveyed_p_WP - m.p_WP);
   const auto& P = est.ekf().covariance();
   const int th = estimation::idx::kTheta;
@@ -16,9 +16,7 @@ Vector3d relocalise_on_pad(estimation::Estimator& est, vision::PadFilter& pad_fi
       Eigen::Matrix3d::Identity() * tilt_var * (m.p_WP - T_WB.p).squaredNorm();
   const Vector3d before = est.ekf().state().p_WB;
   est.add_position(m.t, p_WB, R);
-  const Vector3d correction = est.ekf().state().p_WB - before;
-  pad_filter.shift(correction);
-  return correction;
+  pad_filter.shift(est.ekf().state().p_WB - before);
 }
 
 }  // namespace aerie::runtime

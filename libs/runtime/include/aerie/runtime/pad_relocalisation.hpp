@@ -19,9 +19,9 @@ namespace aerie::runtime {
 /// pad-to-vehicle distance (the attitude error turns that offset); the
 /// estimator's GPS error state takes up what the receiver is off by.
 /// `pad_filter` measures the pad from the vehicle's estimate, so it is moved
-/// by the correction the fix made. Returns that correction [m].
-Eigen::Vector3d relocalise_on_pad(estimation::Estimator& est, vision::PadFilter& pad_filter,
-                                  const Eigen::Vector3d& surveyed_p_WP, const geometry::Pose& T_WB,
-                                  const vision::PadMeasurement& m);
+/// by the correction the fix made.
+void relocalise_on_pad(estimation::Estimator& est, vision::PadFilter& pad_filter,
+                       const Eigen::Vector3d& surveyed_p_WP, const geometry::Pose& T_WB,
+                       const vision::PadMeasurement& m);
 
 }  // namespace aerie::runtime
