@@ -207,6 +207,13 @@ estimator:
     chi2_1dof: 10.83
   init:
     still_s: 1.0
+    # The at-rest test of the still period (docs/estimation.md): the IMU's
+    # sample spread against its data-sheet noise.
+    still_noise_margin: 3.0            # noisier than the data sheet by up to this factor
+    still_gyro_motion_rms_radps: 0.01  # rocking on the feet tolerated, per axis
+    still_accel_motion_rms_mps2: 0.1
+    still_gravity_sigmas: 5.0          # |mean f| - g within this many turn-on bias sigmas
+    still_false_alarm: 1.0e-6          # chance of rejecting a vehicle at rest
     attitude_sigma_deg: 2.0
     yaw_sigma_deg: 5.0
   health:
@@ -229,6 +236,7 @@ autonomy:
     motor_check_spin_s: 1.5     # at idle before the speeds are read
     motor_check_tolerance_rpm: 400   # paper §7.3
     motor_check_attempts: 10         # paper §7.3
+    settle_s: 1.0               # motors off after the check: rotors stop, the gear settles
     estimator_timeout_s: 10
     estimator_attempts: 6       # a gust rocking the vehicle on the pad can spoil the still period
     estimator_pause_s: 10

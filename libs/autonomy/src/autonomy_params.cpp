@@ -22,7 +22,9 @@ AutonomyParams AutonomyParams::read(const params::Reader& root) {
     const params::Reader t = a.section("takeoff");
     p.takeoff.spin_s = t.number("motor_check_spin_s", Bounds::positive());
     p.takeoff.tolerance_rpm = t.number("motor_check_tolerance_rpm", Bounds::positive());
-    p.takeoff.attempts = static_cast<int>(t.integer("motor_check_attempts", Bounds::closed(1, 100)));
+    p.takeoff.attempts =
+        static_cast<int>(t.integer("motor_check_attempts", Bounds::closed(1, 100)));
+    p.takeoff.settle_s = t.number("settle_s", Bounds::closed(0, 60));
     p.takeoff.estimator_timeout_s = t.number("estimator_timeout_s", Bounds::positive());
     p.takeoff.estimator_attempts =
         static_cast<int>(t.integer("estimator_attempts", Bounds::closed(1, 100)));
@@ -59,8 +61,8 @@ AutonomyParams AutonomyParams::read(const params::Reader& root) {
     L.centre_distance_m = l.number("centre_distance_m", Bounds::positive());
     l.finish();
     if (L.decision_height_m >= L.align_height_m) {
-      l.fail("decision_height_m", "must be below align_height_m (" +
-                                      std::to_string(L.align_height_m) + ")");
+      l.fail("decision_height_m",
+             "must be below align_height_m (" + std::to_string(L.align_height_m) + ")");
     }
   }
   {

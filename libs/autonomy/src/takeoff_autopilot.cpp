@@ -9,9 +9,9 @@ namespace aerie::autonomy {
 
 namespace {
 const char* name(int phase) {
-  static const char* kNames[] = {"motor_spin_up", "motor_check", "motor_pause",
-                                 "estimator_reinit", "estimator_wait", "estimator_pause",
-                                 "arm", "climb"};
+  static const char* kNames[] = {
+      "motor_spin_up",  "motor_check",     "motor_pause", "motor_settle", "estimator_reinit",
+      "estimator_wait", "estimator_pause", "arm",         "climb"};
   return kNames[phase];
 }
 }  // namespace
@@ -54,7 +54,7 @@ void TakeoffAutopilot::step(const VehicleInputs& in, VehicleCommands& cmd) {
       }
       cmd.disarm();
       if (bad.str().empty()) {
-        to(Phase::kReinit, in.t);
+        to(Phase::kSettle, in.t);
       } else if (attempts_ >= p_.attempts) {
         emit(Event::kMotorCheckFailed);
         fail("motor check failed " + std::to_string(attempts_) + " times (nominal " +
@@ -66,6 +66,11 @@ void TakeoffAutopilot::step(const VehicleInputs& in, VehicleCommands& cmd) {
     }
     case Phase::kPause:
       if (dwell >= 1.0) to(Phase::kSpinUp, in.t);
+      return;
+    case Phase::kSettle:
+      // The rotors spin down and the landing gear stops bouncing before the
+      // estimator's still period begins.
+      if (dwell >= p_.settle_s) to(Phase::kReinit, in.t);
       return;
     case Phase::kReinit:
       // With the motors off: the estimator's still period must be still.

@@ -76,7 +76,12 @@ EstimatorParams EstimatorParams::read(const params::Reader& root, double gravity
   }
   {
     const params::Reader i = e.section("init");
-    p.still_s = i.number("still_s", Bounds::positive());
+    p.still_s = i.number("still_s", Bounds::closed(0.1, 60));
+    p.still.noise_margin = i.number("still_noise_margin", Bounds::closed(1, 100));
+    p.still.gyro_motion_rms_radps = i.number("still_gyro_motion_rms_radps", Bounds::closed(0, 1));
+    p.still.accel_motion_rms_mps2 = i.number("still_accel_motion_rms_mps2", Bounds::closed(0, 10));
+    p.still.gravity_sigmas = i.number("still_gravity_sigmas", Bounds::closed(1, 100));
+    p.still.false_alarm = i.number("still_false_alarm", Bounds::open_closed(0, 0.01));
     p.init_attitude_sigma_rad =
         geometry::deg_to_rad(i.number("attitude_sigma_deg", Bounds::positive()));
     p.init_yaw_sigma_rad = geometry::deg_to_rad(i.number("yaw_sigma_deg", Bounds::positive()));
@@ -129,21 +134,19 @@ double Estimator::baro_height(const msgs::BaroSample& s) const {
 void Estimator::try_initialise() {
   const double span = (still_.back().t - still_.front().t).seconds();
   if (span < p_.still_s || !last_mag_ || still_gps_.empty() || !last_baro_) return;
-  Vector3d w = Vector3d::Zero(), f = Vector3d::Zero();
-  for (const auto& s : still_) {
-    w += s.w_B;
-    f += s.f_B;
-  }
-  w /= static_cast<double>(still_.size());
-  f /= static_cast<double>(still_.size());
   // Still: the rate is only bias and the specific force is gravity.
-  double spread = 0.0;
-  for (const auto& s : still_) spread = std::max(spread, (s.w_B - w).norm());
-  if (spread > 0.05 || std::abs(f.norm() - p_.gravity_mps2) > 0.5) {
+  StillnessParams sp = p_.still;
+  sp.gyro_noise_density = p_.process.gyro_noise;
+  sp.accel_noise_density = p_.process.accel_noise;
+  sp.accel_bias_sigma = p_.init_accel_bias_sigma;
+  sp.gravity_mps2 = p_.gravity_mps2;
+  last_still_ = test_stillness(still_, sp);
+  if (!last_still_.still()) {
     still_.erase(still_.begin(), still_.begin() + static_cast<long>(still_.size() / 2));
     still_gps_.clear();
     return;
   }
+  const Vector3d w = last_still_.mean_w_B, f = last_still_.mean_f_B;
   // Roll and pitch: the rotation taking the measured up into z_W.
   const Eigen::Quaterniond q_tilt =
       Eigen::Quaterniond::FromTwoVectors(f.normalized(), Vector3d::UnitZ());

@@ -14,6 +14,7 @@ struct TakeoffParams {
   double nominal_rpm = 1432.0;      ///< idle speed the check expects (the controller's idle)
   double tolerance_rpm = 400.0;     ///< paper §7.3
   int attempts = 10;                ///< paper §7.3
+  double settle_s = 1.0;            ///< motors off after the check, before the still period
   double estimator_timeout_s = 10.0;  ///< for the re-initialised estimate to become valid
   int estimator_attempts = 6;          ///< re-initialisations before the takeoff fails
   double estimator_pause_s = 10.0;     ///< between them (a gust passes)

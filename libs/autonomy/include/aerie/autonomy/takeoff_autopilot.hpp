@@ -4,6 +4,8 @@
 ///   motor check: motors at idle, each rotor's measured speed within the
 ///     tolerance of nominal; up to `attempts` tries, else the takeoff fails
 ///     with `Event::kMotorCheckFailed`;
+///   a settling pause with the motors off (`settle_s`: the rotors spin down,
+///     the landing gear stops bouncing), then the
 ///   estimator re-initialisation at the stored home (after charging, the
 ///     estimate has been off with the navigation sensors); it needs the
 ///     vehicle still for a moment, which a gust rocking it on its feet can
@@ -36,7 +38,17 @@ class TakeoffAutopilot final : public Autopilot {
   [[nodiscard]] int motor_check_attempts() const { return attempts_; }
 
  private:
-  enum class Phase { kSpinUp, kCheck, kPause, kReinit, kWaitEstimator, kEstimatorPause, kArm, kClimb };
+  enum class Phase {
+    kSpinUp,
+    kCheck,
+    kPause,
+    kSettle,
+    kReinit,
+    kWaitEstimator,
+    kEstimatorPause,
+    kArm,
+    kClimb
+  };
   void to(Phase p, Timestamp t);
 
   TakeoffParams p_;

@@ -4,7 +4,8 @@
 /// monitoring (paper §4.2). Like OpenVINS' estimators it has no clock of its
 /// own: it is fed measurements stamped with their sample time.
 ///
-///  - Initialisation: after `still_s` of IMU samples at rest, roll and pitch
+///  - Initialisation: after `still_s` of IMU samples at rest (the noise-model
+///    test of stillness.hpp), roll and pitch
 ///    from the mean specific force, yaw from the (hard-iron corrected)
 ///    magnetometer against the site's field, gyro biases from the mean rate.
 ///    Position: on the landing pad the vehicle knows where it is (the pad's
@@ -36,6 +37,7 @@
 
 #include "aerie/core/params.hpp"
 #include "aerie/estimation/ekf.hpp"
+#include "aerie/estimation/stillness.hpp"
 #include "aerie/msgs/sensors.hpp"
 #include "aerie/msgs/state_estimate.hpp"
 
@@ -67,6 +69,9 @@ struct EstimatorParams {
   double gate_1dof = 10.83;
   // initialisation
   double still_s = 1.0;
+  /// The at-rest test of the still period; its noise densities and bias are
+  /// taken from `process` and `init_accel_bias_sigma` when it runs.
+  StillnessParams still;
   double init_attitude_sigma_rad = 0.035, init_yaw_sigma_rad = 0.09;
   double init_gyro_bias_sigma = 0.01, init_accel_bias_sigma = 0.2;
   // health
@@ -119,6 +124,8 @@ class Estimator {
   [[nodiscard]] const EstimatorHealth& health() const { return health_; }
   [[nodiscard]] const Ekf& ekf() const { return ekf_; }
   [[nodiscard]] const EstimatorParams& params() const { return p_; }
+  /// The at-rest test of the latest still period (why it is not initialised yet).
+  [[nodiscard]] const StillnessResult& last_stillness() const { return last_still_; }
   /// GPS fix converted to W (antenna position).
   [[nodiscard]] Eigen::Vector3d to_local(const msgs::GpsFix& fix) const;
   /// Barometric height above the datum [m].
@@ -163,6 +170,7 @@ class Estimator {
   std::deque<double> gps_nis_;
   EstimatorHealth health_;
   std::optional<Eigen::Vector3d> known_p_WB_;
+  StillnessResult last_still_;
 };
 
 }  // namespace aerie::estimation
