@@ -58,6 +58,7 @@ nlohmann::json summary_json(const runtime::AutonomyRunReport& r) {
                       {"final_state", r.final_state}};
   if (r.crash_reason) j["crash_reason"] = *r.crash_reason;
   if (r.storage_error) j["storage_error"] = *r.storage_error;
+  if (r.grounded_reason) j["grounded_reason"] = *r.grounded_reason;
   return j;
 }
 
@@ -82,13 +83,22 @@ std::string flights_csv(const runtime::AutonomyRunReport& r) {
   return s;
 }
 
+// A CSV field (RFC 4180): quoted, with quotes doubled, when it holds a
+// comma, a quote or a line break.
+std::string csv_field(const std::string& v) {
+  if (v.find_first_of(",\"\r\n") == std::string::npos) return v;
+  std::string q = "\"";
+  for (char c : v) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
 std::string events_csv(const runtime::AutonomyRunReport& r) {
-  std::string s = "t_s,event,from_state,to_state\n";
+  std::string s = "t_s,event,from_state,to_state,detail\n";
   char line[256];
   for (const auto& e : r.events) {
-    std::snprintf(line, sizeof line, "%.2f,%s,%s,%s\n", e.t_s, e.event.c_str(), e.from.c_str(),
+    std::snprintf(line, sizeof line, "%.2f,%s,%s,%s,", e.t_s, e.event.c_str(), e.from.c_str(),
                   e.to.c_str());
-    s += line;
+    s += line + csv_field(e.detail) + "\n";
   }
   return s;
 }

@@ -1,9 +1,11 @@
 # Failure path: a degraded motor (70 % of the commanded speed: a loose
 # I2C cable or a worn bearing, paper §7.3) fails the motor nominal-performance
-# check ten times, so the vehicle never takes off and the engine reports it.
+# check ten times at every takeoff. Each takeoff is aborted on the pad and
+# retried after a back-off; the sixth abort in a row (after about 33 min) is a
+# persistent fault, so the vehicle is grounded with the reason, never airborne.
 name: motor-check-fails
 seed: 7
-duration: 10m
+duration: 1h
 vehicle: ../vehicles/pelican.yaml
 mission: ../missions/outdoor-minute.yaml
 bundle: ../bundles/flight.yaml

@@ -242,6 +242,12 @@ autonomy:
     estimator_pause_s: 10
     altitude_m: 3.0
     climb_speed_mps: 1.0
+    # A takeoff stopped on the pad by a failed check: stay, charge, retry
+    # after a back-off doubling from 60 s to at most 30 min; the sixth abort
+    # in a row (about 33 min of trying) is a persistent fault: grounded.
+    retry_backoff_s: 60
+    retry_backoff_max_s: 1800
+    max_aborted_takeoffs: 6
   landing:
     approach_altitude_m: 4.0    # above home
     return_speed_mps: 2.0
@@ -269,6 +275,7 @@ autonomy:
     search_allowance_s: 90
     landing_allowance_s: 60
     takeoff_soc: 0.95
+    report_timeout_s: 2.0       # at boot, for the first battery report
   charging:
     contact_timeout_s: 10
     min_current_a: 0.5

@@ -44,17 +44,30 @@ int count(const std::vector<std::string>& v, const std::string& s) {
   return static_cast<int>(std::count(v.begin(), v.end(), s));
 }
 
-TEST(AutonomySitl, MotorCheckFailingTenTimesMeansNoTakeoff) {
+// A motor that fails its check every time is a persistent fault: each
+// takeoff is aborted on the pad and retried after a back-off that doubles
+// (60, 120, 240, 480, 960 s), and the sixth abort grounds the vehicle, with
+// the reason in the event.
+TEST(AutonomySitl, AMotorThatAlwaysFailsItsCheckGroundsTheVehicleAfterTheBackOffs) {
   const SitlRun r = fly("motor-check-fails");
   EXPECT_EQ(r.report.final_state, "grounded");
-  EXPECT_EQ(r.events, (std::vector<std::string>{"start", "motor_check_failed"}));
-  // The vehicle never left the pad, and the run says so.
-  ASSERT_EQ(r.report.flights.size(), 1u);
-  EXPECT_EQ(r.report.flights[0].outcome, "aborted");
+  EXPECT_EQ(count(r.events, "motor_check_failed"), 6);
+  EXPECT_EQ(count(r.events, "takeoff_aborted"), 5);
+  EXPECT_EQ(count(r.events, "retry_takeoff"), 5);
+  ASSERT_EQ(r.events.back(), "takeoff_failed");
+  const auto& failed = r.report.events.back();
+  EXPECT_EQ(failed.to, "grounded");
+  EXPECT_NE(failed.detail.find("persistent"), std::string::npos) << failed.detail;
+  EXPECT_NE(failed.detail.find("motor 3"), std::string::npos) << failed.detail;
+  ASSERT_TRUE(r.report.grounded_reason);
+  EXPECT_EQ(*r.report.grounded_reason, failed.detail);
+  // The vehicle never left the pad: no flight, no mission.
+  EXPECT_TRUE(r.report.flights.empty());
   EXPECT_EQ(r.report.time_in_state_s.count("mission"), 0u);
   EXPECT_EQ(r.report.crashes, 0);
-  // Ten attempts of (spin 1.5 s + pause) before giving up.
-  EXPECT_GT(r.report.events.back().t_s, 10 * 1.5);
+  // The back-offs: 60 + 120 + 240 + 480 + 960 s, plus six rounds of ten checks.
+  EXPECT_GT(failed.t_s, 1860.0 + 6 * 10 * 1.5);
+  EXPECT_LT(failed.t_s, 1860.0 + 6 * 10 * 3.0);
 }
 
 TEST(AutonomySitl, NoChargeCurrentMeansReLandThenReport) {
@@ -76,7 +89,7 @@ TEST(AutonomySitl, NoChargeCurrentMeansReLandThenReport) {
 
 TEST(AutonomySitl, PadNeverFoundMeansABoundedSearchThenALandingInPlace) {
   const SitlRun r = fly("pad-never-found");
-  EXPECT_EQ(r.events, (std::vector<std::string>{"start", "takeoff_done", "mission_done",
+  EXPECT_EQ(r.events, (std::vector<std::string>{"start", "liftoff", "takeoff_done", "mission_done",
                                                 "pad_not_found", "touchdown"}));
   EXPECT_EQ(r.report.final_state, "landed_away");
   EXPECT_EQ(r.report.crashes, 0);
@@ -110,8 +123,8 @@ TEST(AutonomySitl, GpsDriftedByMetresStillLandsOnThePad) {
 
 TEST(AutonomySitl, EstimatorLossHandsOverToTheEmergencyLandingController) {
   const SitlRun r = fly("estimator-loss");
-  EXPECT_EQ(r.events, (std::vector<std::string>{"start", "takeoff_done", "state_estimate_lost",
-                                                "touchdown"}));
+  EXPECT_EQ(r.events, (std::vector<std::string>{"start", "liftoff", "takeoff_done",
+                                                "state_estimate_lost", "touchdown"}));
   EXPECT_EQ(r.report.final_state, "landed_away");
   EXPECT_EQ(r.report.crashes, 0) << r.report.crash_reason.value_or("");
   // Lost some time after the GPS went at 30 s; down within seconds (-2 m/s from 10 m).
@@ -189,7 +202,9 @@ TEST(AutonomySitl, RestartInTheAirGoesHomeAndLands) {
   EXPECT_EQ(seq[3], "touchdown:charging");
   ASSERT_EQ(r.flights.size(), 1u);
   EXPECT_EQ(r.flights[0].outcome, "pad");
-  EXPECT_EQ(r.flights[0].engine.takeoff_s, 0.0);  // from the engine before the reset
+  // The liftoff, seen by the engine before the reset (after the motor check).
+  EXPECT_GT(r.flights[0].engine.takeoff_s, 0.0);
+  EXPECT_LT(r.flights[0].engine.takeoff_s, 10.0);
   EXPECT_GT(r.flights[0].engine.mission_s, 0.0);
   EXPECT_EQ(r.crashes, 0);
 }

@@ -31,6 +31,11 @@ AutonomyParams AutonomyParams::read(const params::Reader& root) {
     p.takeoff.estimator_pause_s = t.number("estimator_pause_s", Bounds::non_negative());
     p.takeoff.altitude_m = t.number("altitude_m", Bounds::positive());
     p.takeoff.climb_speed_mps = t.number("climb_speed_mps", Bounds::positive());
+    p.takeoff.retry_backoff_s = t.number("retry_backoff_s", Bounds::closed(1, 86400));
+    p.takeoff.retry_backoff_max_s =
+        t.number("retry_backoff_max_s", Bounds::closed(p.takeoff.retry_backoff_s, 86400));
+    p.takeoff.max_aborted_takeoffs =
+        static_cast<int>(t.integer("max_aborted_takeoffs", Bounds::closed(1, 1000)));
     t.finish();
   }
   {
@@ -80,6 +85,7 @@ AutonomyParams AutonomyParams::read(const params::Reader& root) {
     B.search_allowance_s = b.number("search_allowance_s", Bounds::non_negative());
     B.landing_allowance_s = b.number("landing_allowance_s", Bounds::non_negative());
     B.takeoff_soc = b.number("takeoff_soc", Bounds::closed(0.1, 1.0));
+    B.report_timeout_s = b.number("report_timeout_s", Bounds::closed(0.1, 60));
     b.finish();
     if (B.critical_fraction >= B.reserve_fraction) {
       b.fail("critical_fraction", "must be below reserve_fraction");

@@ -1,5 +1,8 @@
 #include "aerie/autonomy/engine.hpp"
 
+#include <algorithm>
+#include <cstdio>
+
 #include "aerie/geometry/rotation.hpp"
 
 namespace aerie::autonomy {
@@ -47,6 +50,9 @@ Status Engine::resume() {
   auto n = storage_->flight_count();
   if (!n) return n.error();
   flight_count_ = *n;
+  auto aborts = storage_->takeoff_aborts();
+  if (!aborts) return aborts.error();
+  takeoff_aborts_ = *aborts;
   auto soc = storage_->state_of_charge();
   if (!soc) return soc.error();
   if (*soc) battery_.restore(**soc);
@@ -66,7 +72,13 @@ Status Engine::resume() {
 }
 
 void Engine::check(Status s) {
-  if (!s && !storage_error_) storage_error_ = s.error().message;
+  if (s) {
+    storage_failing_.reset();
+    return;
+  }
+  if (!storage_error_) storage_error_ = s.error().message;
+  if (!storage_failing_) storage_failure_unlogged_ = true;  // a new streak of failures
+  storage_failing_ = s.error().message;
 }
 
 void Engine::begin_flight(int number, double takeoff_s) {
@@ -85,17 +97,22 @@ void Engine::end_flight(const VehicleInputs& in, const char* outcome) {
 }
 
 void Engine::log(const VehicleInputs& in, const std::string& event, MasterState from,
-                 MasterState to) {
-  events_.push_back({in.t.seconds(), event, std::string(to_string(from)), std::string(to_string(to))});
+                 MasterState to, std::string detail) {
+  events_.push_back({in.t.seconds(), event, std::string(to_string(from)),
+                     std::string(to_string(to)), std::move(detail)});
   if (storage_) {
-    check(storage_->log_event(in.t.seconds(), event, events_.back().from, events_.back().to));
+    const EventRecord& r = events_.back();
+    check(storage_->log_event(r.t_s, r.event, r.from, r.to, r.detail));
   }
 }
 
-void Engine::raise(Event e, const VehicleInputs& in, VehicleCommands& cmd) {
+void Engine::raise(Event e, const VehicleInputs& in, VehicleCommands& cmd, std::string detail) {
   const S from = state();
   const S to = master_.react(e);
-  log(in, std::string(to_string(e)), from, to);
+  if (to == S::kGrounded && from != S::kGrounded) {
+    grounded_reason_ = detail.empty() ? std::string(to_string(e)) : detail;
+  }
+  log(in, std::string(to_string(e)), from, to, std::move(detail));
   if (to == from) return;
   leave(from, cmd);
   enter(to, in, cmd);
@@ -115,8 +132,12 @@ LandingGoal Engine::landing_goal(double approach_altitude_m) const {
 
 void Engine::leave(MasterState s, VehicleCommands& cmd) {
   switch (s) {
-    case S::kTakeoff: takeoff_.abort(cmd); break;
-    case S::kMission: mission_.abort(cmd); break;
+    case S::kTakeoff:
+      takeoff_.abort(cmd);
+      break;
+    case S::kMission:
+      mission_.abort(cmd);
+      break;
     case S::kLanding:
       landing_.abort(cmd);
       if (!flights_.empty()) {
@@ -131,22 +152,27 @@ void Engine::leave(MasterState s, VehicleCommands& cmd) {
       takeoff_.abort(cmd);
       landing_.abort(cmd);
       break;
-    case S::kEmergencyLanding: emergency_.abort(cmd); break;
-    default: break;
+    case S::kEmergencyLanding:
+      emergency_.abort(cmd);
+      break;
+    default:
+      break;
   }
 }
 
 void Engine::enter(MasterState s, const VehicleInputs& in, VehicleCommands& cmd) {
   switch (s) {
     case S::kTakeoff:
-      ++flight_count_;
-      if (storage_) check(storage_->save_flight_count(flight_count_));
-      begin_flight(flight_count_, in.t.seconds());
       takeoff_.start({home_, 0.0, false, 0.0}, in.t);
       break;
+    case S::kStandby:
+      retry_at_s_ = in.t.seconds() + backoff_s(takeoff_aborts_);
+      cmd.disarm();
+      cmd.set_navigation_sensors(false);
+      break;
     case S::kMission:
-      mission_.start({std::make_shared<const guidance::Trajectory>(c_.mission->translated(home_)),
-                      c_.cyclic});
+      mission_.start(
+          {std::make_shared<const guidance::Trajectory>(c_.mission->translated(home_)), c_.cyclic});
       break;
     case S::kLanding:
       landing_.start(landing_goal(0.0), in.t);
@@ -173,7 +199,8 @@ void Engine::enter(MasterState s, const VehicleInputs& in, VehicleCommands& cmd)
       cmd.set_camera(false);
       break;
     case S::kGrounded:
-      if (!flights_.empty() && flights_.back().touchdown_s < 0.0 && flights_.back().outcome.empty()) {
+      if (!flights_.empty() && flights_.back().touchdown_s < 0.0 &&
+          flights_.back().outcome.empty()) {
         flights_.back().outcome = "grounded";
       }
       cmd.disarm();
@@ -202,11 +229,66 @@ bool Engine::run(Autopilot& a, const char* what, Event succeeded, Event failed,
     return true;
   }
   if (a.status() == ActionStatus::kFailed) {
-    log(in, std::string(what) + ": " + a.result(), state(), state());
-    raise(failed, in, cmd);
+    raise(failed, in, cmd, std::string(what) + ": " + a.result());
     return true;
   }
   return false;
+}
+
+double Engine::backoff_s(int aborts) const {
+  const auto& p = c_.params.takeoff;
+  double b = p.retry_backoff_s;
+  for (int i = 1; i < aborts && b < p.retry_backoff_max_s; ++i) b *= 2.0;
+  return std::min(b, p.retry_backoff_max_s);
+}
+
+void Engine::go(Event takeoff, const VehicleInputs& in, VehicleCommands& cmd) {
+  // Checked before every takeoff: a charge short of the takeoff level is
+  // charged first (at boot, the pack may be half empty).
+  if (!battery_.known()) {
+    raise(E::kChargeNeeded, in, cmd, "no battery report: charge first");
+  } else if (battery_.soc() < c_.params.battery.takeoff_soc) {
+    char why[96];
+    std::snprintf(why, sizeof why, "charge %.0f %% below the takeoff level %.0f %%",
+                  100.0 * battery_.soc(), 100.0 * c_.params.battery.takeoff_soc);
+    raise(E::kChargeNeeded, in, cmd, why);
+  } else {
+    raise(takeoff, in, cmd);
+  }
+}
+
+void Engine::takeoff_stopped(const std::string& reason, const VehicleInputs& in,
+                             VehicleCommands& cmd) {
+  ++takeoff_aborts_;
+  if (storage_) check(storage_->save_takeoff_aborts(takeoff_aborts_));
+  const std::string n = std::to_string(takeoff_aborts_);
+  if (takeoff_aborts_ >= c_.params.takeoff.max_aborted_takeoffs) {
+    raise(E::kTakeoffFailed, in, cmd, "persistent: " + n + " takeoffs in a row aborted; " + reason);
+  } else {
+    char retry[64];
+    std::snprintf(retry, sizeof retry, " (abort %s, retry in %.0f s)", n.c_str(),
+                  backoff_s(takeoff_aborts_));
+    raise(E::kTakeoffAborted, in, cmd, reason + retry);
+  }
+}
+
+void Engine::lifted_off(const VehicleInputs& in) {
+  ++flight_count_;
+  if (storage_) check(storage_->save_flight_count(flight_count_));
+  begin_flight(flight_count_, in.t.seconds());
+  flights_.back().takeoff_health = preflight_problems(in.health);
+  if (takeoff_aborts_ > 0) {
+    takeoff_aborts_ = 0;
+    if (storage_) check(storage_->save_takeoff_aborts(0));
+  }
+}
+
+void Engine::standby_step(const VehicleInputs& in, VehicleCommands& cmd) {
+  if (end_requested_) {
+    raise(E::kMissionEndCommand, in, cmd);
+  } else if (in.t.seconds() >= retry_at_s_) {
+    go(E::kRetryTakeoff, in, cmd);
+  }
 }
 
 void Engine::charging_step(const VehicleInputs& in, VehicleCommands& cmd) {
@@ -255,12 +337,16 @@ void Engine::step(const VehicleInputs& in, VehicleCommands& cmd) {
       begin_flight(flight_count_, -1.0);
       raise(E::kResumedInFlight, in, cmd);
     } else if (state() == S::kIdle) {
-      raise(end_requested_ ? E::kMissionEndCommand : E::kStart, in, cmd);
+      // The first takeoff is decided below, once the battery has reported.
     } else {
       log(in, "resume", state(), state());
-      if (state() == S::kCharging) enter(S::kCharging, in, cmd);
+      if (state() == S::kCharging || state() == S::kStandby) enter(state(), in, cmd);
     }
     return;
+  }
+  if (storage_failure_unlogged_ && storage_failing_) {
+    storage_failure_unlogged_ = false;
+    log(in, std::string(to_string(E::kStorageFailed)), state(), state(), *storage_failing_);
   }
   // In the air: the state means it and the loops fly (not idling on the pad).
   for (Event e : health_.update(in, flying && in.armed && !in.motors_idle)) raise(e, in, cmd);
@@ -277,12 +363,32 @@ void Engine::step(const VehicleInputs& in, VehicleCommands& cmd) {
   };
 
   switch (state()) {
-    case S::kTakeoff:
-      if (!run(takeoff_, "takeoff", E::kTakeoffDone, E::kTakeoffFailed, in, cmd) && in.armed &&
-          !in.playing) {
+    case S::kTakeoff: {
+      // Pre-flight: the storage must take writes (it holds what a restart
+      // resumes from); the state saved on entering the takeoff was the probe.
+      if (storage_failing_ && !takeoff_.lifted()) {
+        takeoff_.abort(cmd);
+        cmd.disarm();
+        takeoff_stopped("storage: " + *storage_failing_, in, cmd);
+        return;
+      }
+      const MasterState before = state();
+      takeoff_.step(in, cmd);
+      for (Event e : takeoff_.take_events()) {
+        if (e == E::kLiftoff) lifted_off(in);
+        raise(e, in, cmd);
+      }
+      if (state() != before) return;
+      if (takeoff_.status() == ActionStatus::kSucceeded) {
+        raise(E::kTakeoffDone, in, cmd);
+      } else if (takeoff_.status() == ActionStatus::kFailed) {
+        cmd.disarm();
+        takeoff_stopped("takeoff: " + takeoff_.result(), in, cmd);
+      } else if (in.armed && !in.playing) {
         battery_check(false);
       }
       return;
+    }
     case S::kMission:
       mission_.step(in, cmd);
       if (!flights_.empty()) flights_.back().mission_s = mission_.mission_s();
@@ -290,7 +396,8 @@ void Engine::step(const VehicleInputs& in, VehicleCommands& cmd) {
       if (state() == S::kMission) battery_check(true);
       return;
     case S::kLanding:
-      if (!run(landing_, "landing", E::kTouchdown, E::kLandingFailed, in, cmd)) battery_check(false);
+      if (!run(landing_, "landing", E::kTouchdown, E::kLandingFailed, in, cmd))
+        battery_check(false);
       return;
     case S::kRelanding:
       if (takeoff_.active()) {
@@ -314,7 +421,16 @@ void Engine::step(const VehicleInputs& in, VehicleCommands& cmd) {
     case S::kCharging:
       charging_step(in, cmd);
       return;
+    case S::kStandby:
+      standby_step(in, cmd);
+      return;
     case S::kIdle:
+      if (end_requested_) {
+        raise(E::kMissionEndCommand, in, cmd);
+      } else if (battery_.known() || in.t.seconds() >= c_.params.battery.report_timeout_s) {
+        go(E::kStart, in, cmd);
+      }
+      return;
     case S::kGrounded:
     case S::kLandedAway:
       if (end_requested_) raise(E::kMissionEndCommand, in, cmd);

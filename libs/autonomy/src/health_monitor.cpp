@@ -4,6 +4,28 @@
 
 namespace aerie::autonomy {
 
+std::string preflight_problems(const estimation::EstimatorHealth& h) {
+  const std::pair<bool, const char*> flags[] = {{!h.initialised, "not_initialised"},
+                                                {h.initialised && !h.valid, "invalid"},
+                                                {h.imu_timeout, "imu_timeout"},
+                                                {h.imu_stuck, "imu_stuck"},
+                                                {h.gps_timeout, "gps_timeout"},
+                                                {h.gps_lost, "gps_lost"},
+                                                {h.gps_inconsistent, "gps_inconsistent"},
+                                                {h.baro_timeout, "baro_timeout"},
+                                                {h.mag_timeout, "mag_timeout"},
+                                                {h.mag_disturbed, "mag_disturbed"},
+                                                {h.diverged, "diverged"},
+                                                {h.uncertain, "uncertain"}};
+  std::string out;
+  for (const auto& [set, name] : flags) {
+    if (!set) continue;
+    if (!out.empty()) out += ',';
+    out += name;
+  }
+  return out;
+}
+
 void HealthMonitor::warn(const std::string& name, bool on) {
   const auto it = std::find(active_.begin(), active_.end(), name);
   if (on && it == active_.end()) {

@@ -12,13 +12,16 @@ using E = Event;
 // The paper's master state machine (§7.2, its figure of the master state
 // machine), plus the robustness paths this implementation adds: relanding
 // on a dirty pad, a bounded search ending in a landing in place, the
-// estimate-loss controller, and the terminal states that wait for a human.
+// estimate-loss controller, a standby on the pad after a takeoff that a
+// transient fault stopped, charging before a takeoff when the charge is
+// short, and the terminal states that wait for a human.
 constexpr std::array kTable{
     Transition{S::kIdle, E::kStart, S::kTakeoff},
+    Transition{S::kIdle, E::kChargeNeeded, S::kCharging},
     Transition{S::kIdle, E::kMissionEndCommand, S::kDone},
     Transition{S::kIdle, E::kResumedInFlight, S::kLanding},
     Transition{S::kTakeoff, E::kTakeoffDone, S::kMission},
-    Transition{S::kTakeoff, E::kMotorCheckFailed, S::kGrounded},
+    Transition{S::kTakeoff, E::kTakeoffAborted, S::kStandby},
     Transition{S::kTakeoff, E::kTakeoffFailed, S::kGrounded},
     Transition{S::kTakeoff, E::kBatteryCritical, S::kEmergencyLanding},
     Transition{S::kTakeoff, E::kStateEstimateLost, S::kEmergencyControl},
@@ -42,6 +45,9 @@ constexpr std::array kTable{
     Transition{S::kCharging, E::kChargingFailed, S::kRelanding},
     Transition{S::kCharging, E::kChargeRetriesExhausted, S::kGrounded},
     Transition{S::kCharging, E::kMissionEndCommand, S::kDone},
+    Transition{S::kStandby, E::kRetryTakeoff, S::kTakeoff},
+    Transition{S::kStandby, E::kChargeNeeded, S::kCharging},
+    Transition{S::kStandby, E::kMissionEndCommand, S::kDone},
     Transition{S::kGrounded, E::kMissionEndCommand, S::kDone},
 };
 
@@ -77,17 +83,30 @@ bool MasterStateMachine::airborne(MasterState s) {
 
 std::string_view to_string(MasterState s) {
   switch (s) {
-    case S::kIdle: return "idle";
-    case S::kTakeoff: return "takeoff";
-    case S::kMission: return "mission";
-    case S::kLanding: return "landing";
-    case S::kEmergencyLanding: return "emergency_landing";
-    case S::kEmergencyControl: return "emergency_control";
-    case S::kCharging: return "charging";
-    case S::kRelanding: return "relanding";
-    case S::kLandedAway: return "landed_away";
-    case S::kGrounded: return "grounded";
-    case S::kDone: return "done";
+    case S::kIdle:
+      return "idle";
+    case S::kTakeoff:
+      return "takeoff";
+    case S::kMission:
+      return "mission";
+    case S::kLanding:
+      return "landing";
+    case S::kEmergencyLanding:
+      return "emergency_landing";
+    case S::kEmergencyControl:
+      return "emergency_control";
+    case S::kCharging:
+      return "charging";
+    case S::kRelanding:
+      return "relanding";
+    case S::kStandby:
+      return "standby";
+    case S::kLandedAway:
+      return "landed_away";
+    case S::kGrounded:
+      return "grounded";
+    case S::kDone:
+      return "done";
   }
   return "?";
 }
@@ -101,25 +120,54 @@ std::optional<MasterState> master_state_named(std::string_view name) {
 
 std::string_view to_string(Event e) {
   switch (e) {
-    case E::kStart: return "start";
-    case E::kResumedInFlight: return "resumed_in_flight";
-    case E::kTakeoffDone: return "takeoff_done";
-    case E::kMotorCheckFailed: return "motor_check_failed";
-    case E::kTakeoffFailed: return "takeoff_failed";
-    case E::kMissionDone: return "mission_done";
-    case E::kBatteryLow: return "battery_low";
-    case E::kBatteryCritical: return "battery_critical";
-    case E::kPadFound: return "pad_found";
-    case E::kPadLost: return "pad_lost";
-    case E::kPadNotFound: return "pad_not_found";
-    case E::kApproachAborted: return "approach_aborted";
-    case E::kLandingFailed: return "landing_failed";
-    case E::kTouchdown: return "touchdown";
-    case E::kStateEstimateLost: return "state_estimate_lost";
-    case E::kChargingComplete: return "charging_complete";
-    case E::kChargingFailed: return "charging_failed";
-    case E::kChargeRetriesExhausted: return "charge_retries_exhausted";
-    case E::kMissionEndCommand: return "mission_end_command";
+    case E::kStart:
+      return "start";
+    case E::kResumedInFlight:
+      return "resumed_in_flight";
+    case E::kTakeoffDone:
+      return "takeoff_done";
+    case E::kLiftoff:
+      return "liftoff";
+    case E::kMotorCheckFailed:
+      return "motor_check_failed";
+    case E::kTakeoffAborted:
+      return "takeoff_aborted";
+    case E::kRetryTakeoff:
+      return "retry_takeoff";
+    case E::kChargeNeeded:
+      return "charge_needed";
+    case E::kTakeoffFailed:
+      return "takeoff_failed";
+    case E::kMissionDone:
+      return "mission_done";
+    case E::kBatteryLow:
+      return "battery_low";
+    case E::kBatteryCritical:
+      return "battery_critical";
+    case E::kPadFound:
+      return "pad_found";
+    case E::kPadLost:
+      return "pad_lost";
+    case E::kPadNotFound:
+      return "pad_not_found";
+    case E::kApproachAborted:
+      return "approach_aborted";
+    case E::kLandingFailed:
+      return "landing_failed";
+    case E::kTouchdown:
+      return "touchdown";
+    case E::kStateEstimateLost:
+      return "state_estimate_lost";
+    case E::kChargingComplete:
+      return "charging_complete";
+    case E::kChargingFailed:
+      return "charging_failed";
+    case E::kChargeRetriesExhausted:
+      return "charge_retries_exhausted";
+    case E::kMissionEndCommand:
+      return "mission_end_command";
+    case E::kStorageFailed:
+      return "storage_failed";
   }
   return "?";
 }

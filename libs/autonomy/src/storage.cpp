@@ -2,6 +2,7 @@
 
 #include <sqlite3.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 
@@ -32,7 +33,7 @@ std::optional<std::vector<double>> parse_numbers(const std::string& s, size_t n)
 
 }  // namespace
 
-Result<std::unique_ptr<Storage>> Storage::open(const std::string& path) {
+Result<std::unique_ptr<Storage>> Storage::open(const std::string& path, int max_events) {
   sqlite3* db = nullptr;
   if (sqlite3_open_v2(path.c_str(), &db, SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE, nullptr) !=
       SQLITE_OK) {
@@ -40,15 +41,41 @@ Result<std::unique_ptr<Storage>> Storage::open(const std::string& path) {
     sqlite3_close(db);
     return Error{path + ": cannot open the storage database (" + msg + ")"};
   }
-  std::unique_ptr<Storage> s(new Storage(db, path));
+  std::unique_ptr<Storage> s(new Storage(db, path, max_events));
   sqlite3_busy_timeout(db, 2000);
-  for (const char* sql : {"PRAGMA journal_mode=WAL;", "PRAGMA synchronous=FULL;",
-                          "CREATE TABLE IF NOT EXISTS kv(key TEXT PRIMARY KEY, value TEXT NOT NULL);",
-                          "CREATE TABLE IF NOT EXISTS events(id INTEGER PRIMARY KEY, t_s REAL NOT NULL, "
-                          "event TEXT NOT NULL, from_state TEXT NOT NULL, to_state TEXT NOT NULL);"}) {
+  for (const char* sql :
+       {"PRAGMA journal_mode=WAL;", "PRAGMA synchronous=FULL;",
+        "CREATE TABLE IF NOT EXISTS kv(key TEXT PRIMARY KEY, value TEXT NOT NULL);",
+        "CREATE TABLE IF NOT EXISTS events(id INTEGER PRIMARY KEY, t_s REAL NOT NULL, "
+        "event TEXT NOT NULL, from_state TEXT NOT NULL, to_state TEXT NOT NULL, "
+        "detail TEXT NOT NULL DEFAULT '');"}) {
     if (Status st = s->exec(sql); !st) return st.error();
   }
+  // A storage written before events had a detail column gains it.
+  auto has_detail = s->has_column("events", "detail");
+  if (!has_detail) return has_detail.error();
+  if (!*has_detail) {
+    if (Status st = s->exec("ALTER TABLE events ADD COLUMN detail TEXT NOT NULL DEFAULT '';"); !st)
+      return st.error();
+  }
   return s;
+}
+
+Result<bool> Storage::has_column(const std::string& table, const std::string& column) const {
+  sqlite3_stmt* st = nullptr;
+  const std::string sql = "PRAGMA table_info(" + table + ");";
+  if (sqlite3_prepare_v2(db_, sql.c_str(), -1, &st, nullptr) != SQLITE_OK) {
+    return error("schema read");
+  }
+  bool found = false;
+  int rc;
+  while ((rc = sqlite3_step(st)) == SQLITE_ROW) {
+    const auto* name = reinterpret_cast<const char*>(sqlite3_column_text(st, 1));
+    found = found || (name && column == name);
+  }
+  sqlite3_finalize(st);
+  if (rc != SQLITE_DONE) return error("schema read");
+  return found;
 }
 
 Storage::~Storage() {
@@ -70,9 +97,11 @@ Status Storage::exec(const std::string& sql) {
 }
 
 Status Storage::put(const std::string& key, const std::string& value) {
+  if (full_) return full_error("write of " + key);
   sqlite3_stmt* st = nullptr;
-  if (sqlite3_prepare_v2(db_, "INSERT INTO kv(key, value) VALUES(?, ?) "
-                              "ON CONFLICT(key) DO UPDATE SET value = excluded.value;",
+  if (sqlite3_prepare_v2(db_,
+                         "INSERT INTO kv(key, value) VALUES(?, ?) "
+                         "ON CONFLICT(key) DO UPDATE SET value = excluded.value;",
                          -1, &st, nullptr) != SQLITE_OK) {
     return error("write of " + key);
   }
@@ -183,10 +212,12 @@ Result<std::optional<double>> Storage::state_of_charge() const {
 }
 
 Status Storage::log_event(double t_s, const std::string& event, const std::string& from,
-                          const std::string& to) {
+                          const std::string& to, const std::string& detail) {
+  if (full_) return full_error("event log write");
   sqlite3_stmt* st = nullptr;
   if (sqlite3_prepare_v2(db_,
-                         "INSERT INTO events(t_s, event, from_state, to_state) VALUES(?, ?, ?, ?);",
+                         "INSERT INTO events(t_s, event, from_state, to_state, detail) "
+                         "VALUES(?, ?, ?, ?, ?);",
                          -1, &st, nullptr) != SQLITE_OK) {
     return error("event log write");
   }
@@ -194,10 +225,37 @@ Status Storage::log_event(double t_s, const std::string& event, const std::strin
   sqlite3_bind_text(st, 2, event.c_str(), -1, SQLITE_TRANSIENT);
   sqlite3_bind_text(st, 3, from.c_str(), -1, SQLITE_TRANSIENT);
   sqlite3_bind_text(st, 4, to.c_str(), -1, SQLITE_TRANSIENT);
+  sqlite3_bind_text(st, 5, detail.c_str(), -1, SQLITE_TRANSIENT);
   const int rc = sqlite3_step(st);
   sqlite3_finalize(st);
   if (rc != SQLITE_DONE) return error("event log write");
+  // The log is bounded: the oldest events go once there are max_events more
+  // (in batches, so the delete runs once per 1 % of the bound).
+  if (max_events_ > 0 && ++since_prune_ >= std::max(1, max_events_ / 100)) {
+    since_prune_ = 0;
+    return exec("DELETE FROM events WHERE id <= (SELECT MAX(id) FROM events) - " +
+                std::to_string(max_events_) + ";");
+  }
   return {};
+}
+
+Status Storage::save_takeoff_aborts(int n) {
+  return put("takeoff_aborts", std::to_string(n));
+}
+
+Result<int> Storage::takeoff_aborts() const {
+  auto v = get_number("takeoff_aborts");
+  if (!v) return v.error();
+  return static_cast<int>(v->value_or(0.0));
+}
+
+void Storage::simulate_full_disk(bool full) {
+  full_ = full;
+}
+
+Error Storage::full_error(const std::string& what) const {
+  // The words SQLite gives for SQLITE_FULL.
+  return Error{path_ + ": storage " + what + " failed (database or disk is full)"};
 }
 
 Result<int> Storage::synchronous() const {

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "aerie/autonomy/health_monitor.hpp"
 #include "aerie/geometry/rotation.hpp"
 
 namespace aerie::autonomy {
@@ -27,6 +28,7 @@ void TakeoffAutopilot::start(const TakeoffGoal& goal, Timestamp t) {
   if (goal_.altitude_m <= 0.0) goal_.altitude_m = p_.altitude_m;
   attempts_ = 0;
   estimator_attempts_ = 0;
+  lifted_ = false;
   begin("");
   to(goal.hop ? Phase::kArm : Phase::kSpinUp, t);
 }
@@ -77,18 +79,24 @@ void TakeoffAutopilot::step(const VehicleInputs& in, VehicleCommands& cmd) {
       cmd.reinitialise_estimator(goal_.home_p_WB);
       to(Phase::kWaitEstimator, in.t);
       return;
-    case Phase::kWaitEstimator:
-      if (in.state.valid && in.health.initialised) {
+    case Phase::kWaitEstimator: {
+      // Pre-flight: an initialised, valid estimate with every health flag clear.
+      const std::string problems = preflight_problems(in.health);
+      if (in.state.valid && problems.empty()) {
         to(Phase::kArm, in.t);
       } else if (dwell > p_.estimator_timeout_s) {
         if (++estimator_attempts_ < p_.estimator_attempts) {
           to(Phase::kEstimatorPause, in.t);
         } else {
-          fail("the estimator did not initialise in " + std::to_string(estimator_attempts_) +
-               " attempts of " + std::to_string(p_.estimator_timeout_s) + " s");
+          std::ostringstream why;
+          why << "the estimator was not ready in " << estimator_attempts_ << " attempts of "
+              << p_.estimator_timeout_s << " s (" << (problems.empty() ? "invalid" : problems)
+              << ")";
+          fail(why.str());
         }
       }
       return;
+    }
     case Phase::kEstimatorPause:
       if (dwell >= p_.estimator_pause_s) to(Phase::kReinit, in.t);
       return;
@@ -107,6 +115,8 @@ void TakeoffAutopilot::step(const VehicleInputs& in, VehicleCommands& cmd) {
         return;
       }
       climb_ = cmd.fly(climb, guidance::ElementType::kSingle, "takeoff climb");
+      lifted_ = true;
+      if (!goal_.hop) emit(Event::kLiftoff);
       to(Phase::kClimb, in.t);
       return;
     }

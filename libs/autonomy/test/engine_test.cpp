@@ -2,12 +2,13 @@
 // way): no simulator, a fake vehicle that plays trajectories for their
 // duration, and sensor reports written by the test.
 
+#include "aerie/autonomy/engine.hpp"
+
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <deque>
 #include <filesystem>
-
-#include "aerie/autonomy/engine.hpp"
 
 namespace {
 
@@ -60,9 +61,9 @@ class FakeVehicle final : public VehicleCommands {
 
 EngineConfig config() {
   EngineConfig c;
-  c.params.battery.ocv_per_cell = {0.0, 3.27, 0.05, 3.61, 0.10, 3.69, 0.20, 3.73, 0.30, 3.77,
-                                   0.40, 3.79, 0.50, 3.82, 0.60, 3.87, 0.70, 3.92, 0.80, 3.97,
-                                   0.90, 4.06, 1.0,  4.20};
+  c.params.battery.ocv_per_cell = {0.0,  3.27, 0.05, 3.61, 0.10, 3.69, 0.20, 3.73,
+                                   0.30, 3.77, 0.40, 3.79, 0.50, 3.82, 0.60, 3.87,
+                                   0.70, 3.92, 0.80, 3.97, 0.90, 4.06, 1.0,  4.20};
   c.params.battery.critical_v_per_cell = 3.7;
   // The default limits and planner (those of a Pelican-class vehicle).
   // A 60 s "mission": a line out and nothing else matters here.
@@ -90,7 +91,8 @@ struct Script {
   }
   // Runs until `until_s`, or until `stop` returns true.
   template <class F = bool (*)(const Script&)>
-  void run(double until_s, F stop = [](const Script&) { return false; }) {
+  void run(
+      double until_s, F stop = [](const Script&) { return false; }) {
     while (t < until_s && !stop(*this)) {
       t += 0.05;
       in.t = Timestamp::from_seconds(t);
@@ -110,18 +112,107 @@ struct Script {
   }
 };
 
-TEST(Engine, MotorCheckFailsTenTimesThenGrounded) {
+bool in(const Script& x, MasterState s) {
+  return x.engine->state() == s;
+}
+
+// A failed motor check aborts the takeoff: the vehicle stays on the pad
+// (standby) and tries again after a back-off that doubles; the sixth abort in
+// a row is a persistent fault and grounds it, with the reason.
+TEST(Engine, AMotorCheckThatKeepsFailingIsRetriedWithBackOffThenGrounded) {
   Script s(config());
   s.in.rpm = aerie::msgs::RpmSample{};
   s.in.rpm->rpm = {1432.0, 1432.0, 900.0, 1432.0};  // motor 3 slow
-  s.run(120.0, [](const Script& x) { return x.engine->state() == MasterState::kGrounded; });
-  EXPECT_EQ(s.engine->state(), MasterState::kGrounded);
-  EXPECT_EQ(s.events(), (std::vector<std::string>{"start", "motor_check_failed"}));
+  s.run(120.0, [](const Script& x) { return in(x, MasterState::kStandby); });
+  EXPECT_EQ(s.events(),
+            (std::vector<std::string>{"start", "motor_check_failed", "takeoff_aborted"}));
   EXPECT_FALSE(s.vehicle.armed);
   EXPECT_EQ(s.vehicle.reinits, 0);  // never got as far as the estimator
   // Ten tries of 1.5 s spin-up and 1 s pause each.
   EXPECT_GT(s.t, 10 * 1.5 + 9 * 1.0 - 0.5);
   EXPECT_LT(s.t, 10 * 2.5 + 2.0);
+  std::vector<double> retries;  // when each standby ended
+  for (double from = s.t; !in(s, MasterState::kGrounded) && s.t < 5000.0;) {
+    s.run(5000.0, [](const Script& x) { return !in(x, MasterState::kStandby); });
+    retries.push_back(s.t - from);
+    s.run(5000.0, [](const Script& x) {
+      return in(x, MasterState::kStandby) || in(x, MasterState::kGrounded);
+    });
+    from = s.t;
+  }
+  ASSERT_EQ(s.engine->state(), MasterState::kGrounded);
+  ASSERT_EQ(retries.size(), 5u);
+  const double expected[] = {60, 120, 240, 480, 960};
+  for (size_t i = 0; i < 5; ++i) EXPECT_NEAR(retries[i], expected[i], 0.06) << i;
+  EXPECT_EQ(s.events().back(), "takeoff_failed");
+  ASSERT_TRUE(s.engine->grounded_reason());
+  EXPECT_NE(s.engine->grounded_reason()->find("persistent: 6 takeoffs in a row aborted"),
+            std::string::npos)
+      << *s.engine->grounded_reason();
+  EXPECT_NE(s.engine->grounded_reason()->find("motor 3 at 900 rpm"), std::string::npos);
+  EXPECT_EQ(s.engine->flight_count(), 0);  // never airborne
+}
+
+TEST(Engine, AMotorCheckThatPassesOnALaterTryFliesOn) {
+  Script s(config());
+  s.in.rpm = aerie::msgs::RpmSample{};
+  s.in.rpm->rpm = {1432.0, 1432.0, 900.0, 1432.0};
+  s.run(300.0, [](const Script& x) { return x.engine->aborted_takeoffs() == 2; });
+  ASSERT_EQ(s.engine->state(), MasterState::kStandby);
+  s.in.rpm->rpm = {1432.0, 1432.0, 1432.0, 1432.0};  // the cable reseated itself
+  s.run(600.0, [](const Script& x) { return in(x, MasterState::kMission); });
+  EXPECT_EQ(s.engine->state(), MasterState::kMission);
+  EXPECT_EQ(s.engine->aborted_takeoffs(), 0);  // a liftoff clears the count
+  EXPECT_EQ(s.engine->flight_count(), 1);
+}
+
+// Before every takeoff the charge is checked: a pack at boot below the
+// takeoff level is charged first.
+TEST(Engine, AHalfEmptyPackAtBootIsChargedBeforeTheFirstTakeoff) {
+  Script s(config());
+  s.battery(3 * 3.82, 0.0);  // 50 % by the rest-voltage table
+  s.in.rpm = aerie::msgs::RpmSample{};
+  s.in.rpm->rpm = {1432.0, 1432.0, 1432.0, 1432.0};
+  s.in.charger = aerie::msgs::ChargerStatus{};
+  s.in.charger->state = aerie::msgs::ChargerState::kConstantCurrent;
+  s.in.charger->current_a = 4.0;
+  s.run(1.0);
+  EXPECT_EQ(s.engine->state(), MasterState::kCharging);
+  EXPECT_EQ(s.events(), (std::vector<std::string>{"charge_needed"}));
+  EXPECT_NE(s.engine->events().front().detail.find("below the takeoff level"), std::string::npos);
+  s.run(4000.0, [](const Script& x) { return in(x, MasterState::kTakeoff); });
+  EXPECT_EQ(s.engine->state(), MasterState::kTakeoff);
+  // 0.45 of 6.2 Ah at 4 A is 2511 s.
+  EXPECT_NEAR(s.t, 2511.0, 10.0);
+}
+
+// A storage that takes no writes (a full disk) is a pre-flight failure: the
+// flight in the air is not affected, but no takeoff starts on it.
+TEST(Engine, AStorageThatFailsToWriteStopsTheTakeoffOnThePad) {
+  const fs::path dir = fs::temp_directory_path() / ("aerie_full_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  auto storage = Storage::open((dir / "e.sqlite").string()).value();
+  Script s(config(), storage.get());
+  s.in.rpm = aerie::msgs::RpmSample{};
+  s.in.rpm->rpm = {1432.0, 1432.0, 1432.0, 1432.0};
+  storage->simulate_full_disk(true);
+  s.run(10.0, [](const Script& x) { return in(x, MasterState::kStandby); });
+  EXPECT_EQ(s.engine->state(), MasterState::kStandby);
+  EXPECT_FALSE(s.vehicle.armed);
+  const auto& ev = s.engine->events();
+  ASSERT_GE(ev.size(), 2u);
+  EXPECT_EQ(ev.back().event, "takeoff_aborted");
+  EXPECT_NE(ev.back().detail.find("database or disk is full"), std::string::npos)
+      << ev.back().detail;
+  storage->simulate_full_disk(false);  // space freed: the retry flies
+  s.run(200.0, [](const Script& x) { return in(x, MasterState::kMission); });
+  EXPECT_EQ(s.engine->state(), MasterState::kMission);
+  EXPECT_EQ(std::count_if(ev.begin(), ev.end(),
+                          [](const auto& e) { return e.event == "storage_failed"; }),
+            1);
+  storage.reset();
+  fs::remove_all(dir);
 }
 
 TEST(Engine, HealthyMotorsThenReinitialiseClimbAndFlyTheMission) {
@@ -136,29 +227,51 @@ TEST(Engine, HealthyMotorsThenReinitialiseClimbAndFlyTheMission) {
   EXPECT_EQ(s.engine->flight_count(), 1);
 }
 
-TEST(Engine, AnEstimatorThatWillNotInitialiseIsRetriedThenTheTakeoffFails) {
+TEST(Engine, AnEstimatorThatWillNotInitialiseIsRetriedThenTheTakeoffIsAborted) {
   Script s(config());
   s.in.rpm = aerie::msgs::RpmSample{};
   s.in.rpm->rpm = {1432.0, 1432.0, 1432.0, 1432.0};
   s.in.state.valid = false;
   s.in.health.initialised = s.in.health.valid = false;
-  s.run(600.0, [](const Script& x) { return x.engine->state() != MasterState::kTakeoff && x.t > 1.0; });
-  EXPECT_EQ(s.engine->state(), MasterState::kGrounded);
+  s.run(600.0,
+        [](const Script& x) { return x.engine->state() != MasterState::kTakeoff && x.t > 1.0; });
+  EXPECT_EQ(s.engine->state(), MasterState::kStandby);
   EXPECT_EQ(s.vehicle.reinits, 6);
-  EXPECT_EQ(s.events().back(), "takeoff_failed");
-  // Six waits of 10 s, five pauses of 10 s between them, after the motor check.
-  EXPECT_NEAR(s.t, 2.5 + 6 * 10.0 + 5 * 10.0, 1.0);
+  EXPECT_EQ(s.events().back(), "takeoff_aborted");
+  EXPECT_NE(s.engine->events().back().detail.find("not_initialised"), std::string::npos)
+      << s.engine->events().back().detail;
+  // The check, the settling second, six waits of 10 s and five pauses of 10 s between them.
+  EXPECT_NEAR(s.t, 2.5 + 1.0 + 6 * 10.0 + 5 * 10.0, 1.0);
   // The second attempt succeeds: the flight goes on.
   Script ok(config());
   ok.in.rpm = s.in.rpm;
   ok.in.state.valid = false;
   ok.in.health.initialised = ok.in.health.valid = false;
-  ok.run(25.0);
+  ok.run(26.0);
   EXPECT_EQ(ok.vehicle.reinits, 2);
   ok.in.state.valid = true;
   ok.in.health.initialised = ok.in.health.valid = true;
   ok.run(60.0, [](const Script& x) { return x.engine->state() == MasterState::kMission; });
   EXPECT_EQ(ok.engine->state(), MasterState::kMission);
+}
+
+// The pre-flight check reads every health flag: an estimate that is valid
+// but whose GPS is lost does not take off.
+TEST(Engine, AnEstimatorHealthFlagKeepsTheVehicleOnThePad) {
+  Script s(config());
+  s.in.rpm = aerie::msgs::RpmSample{};
+  s.in.rpm->rpm = {1432.0, 1432.0, 1432.0, 1432.0};
+  s.in.health.gps_lost = true;
+  s.run(600.0,
+        [](const Script& x) { return x.engine->state() != MasterState::kTakeoff && x.t > 1.0; });
+  EXPECT_EQ(s.engine->state(), MasterState::kStandby);
+  EXPECT_NE(s.engine->events().back().detail.find("gps_lost"), std::string::npos);
+  EXPECT_FALSE(s.vehicle.armed);
+  s.in.health.gps_lost = false;
+  s.run(s.t + 200.0, [](const Script& x) { return x.engine->state() == MasterState::kMission; });
+  ASSERT_EQ(s.engine->state(), MasterState::kMission);
+  ASSERT_EQ(s.engine->flights().size(), 1u);
+  EXPECT_EQ(s.engine->flights()[0].takeoff_health, "");
 }
 
 // Into the mission, then the battery report the test writes decides.
@@ -225,7 +338,10 @@ TEST(Engine, NoChargeCurrentAfterTouchdownMeansAHopAndARelanding) {
   EXPECT_EQ(d.engine->state(), MasterState::kTakeoff);
   // 0.05 of 6.2 Ah at 4 A is 279 s.
   EXPECT_NEAR(d.t, 279.0, 2.0);
-  EXPECT_EQ(d.engine->flight_count(), 6);
+  d.in.rpm = aerie::msgs::RpmSample{};
+  d.in.rpm->rpm = {1432.0, 1432.0, 1432.0, 1432.0};
+  d.run(d.t + 30.0, [](const Script& x) { return x.engine->flight_count() == 6; });
+  EXPECT_EQ(d.engine->flight_count(), 6);  // counted at the liftoff
   storage.reset();
   fs::remove_all(dir);
 }

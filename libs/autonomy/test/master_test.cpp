@@ -1,14 +1,14 @@
 // The master state machine's table (paper §7.2): deterministic, complete
 // for the paper's flights, and inert for events a state does not expect.
 
+#include "aerie/autonomy/master.hpp"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
 #include <set>
 #include <string>
 #include <utility>
-
-#include "aerie/autonomy/master.hpp"
 
 namespace {
 
@@ -38,7 +38,7 @@ TEST(Master, EveryStateIsReachableFromIdle) {
     }
   }
   for (S s : {S::kTakeoff, S::kMission, S::kLanding, S::kEmergencyLanding, S::kEmergencyControl,
-              S::kCharging, S::kRelanding, S::kLandedAway, S::kGrounded, S::kDone}) {
+              S::kCharging, S::kRelanding, S::kStandby, S::kLandedAway, S::kGrounded, S::kDone}) {
     EXPECT_TRUE(reached.count(s)) << to_string(s);
   }
 }
@@ -55,8 +55,9 @@ TEST(Master, ThePapersFourFlights) {
             (std::vector<S>{S::kTakeoff, S::kMission, S::kLanding, S::kLanding, S::kCharging}));
   EXPECT_EQ(run({E::kChargingComplete, E::kTakeoffDone, E::kBatteryLow, E::kTouchdown}),
             (std::vector<S>{S::kTakeoff, S::kMission, S::kLanding, S::kCharging}));
-  EXPECT_EQ(run({E::kChargingComplete, E::kTakeoffDone, E::kMissionDone, E::kPadFound, E::kTouchdown}),
-            (std::vector<S>{S::kTakeoff, S::kMission, S::kLanding, S::kLanding, S::kCharging}));
+  EXPECT_EQ(
+      run({E::kChargingComplete, E::kTakeoffDone, E::kMissionDone, E::kPadFound, E::kTouchdown}),
+      (std::vector<S>{S::kTakeoff, S::kMission, S::kLanding, S::kLanding, S::kCharging}));
   EXPECT_EQ(run({E::kChargingComplete, E::kTakeoffDone, E::kBatteryCritical, E::kTouchdown}),
             (std::vector<S>{S::kTakeoff, S::kMission, S::kEmergencyLanding, S::kLandedAway}));
 }
@@ -75,7 +76,14 @@ TEST(Master, UnexpectedEventsChangeNothing) {
 TEST(Master, FailurePathsEndInTheSafeStates) {
   MasterStateMachine m;
   m.react(E::kStart);
-  EXPECT_EQ(m.react(E::kMotorCheckFailed), S::kGrounded);
+  // A failed motor check alone decides nothing: the engine then aborts the
+  // takeoff (transient) or fails it (persistent).
+  EXPECT_EQ(m.react(E::kMotorCheckFailed), S::kTakeoff);
+  EXPECT_EQ(m.react(E::kTakeoffAborted), S::kStandby);
+  EXPECT_EQ(m.react(E::kRetryTakeoff), S::kTakeoff);
+  EXPECT_EQ(m.react(E::kTakeoffFailed), S::kGrounded);
+  MasterStateMachine low;
+  EXPECT_EQ(low.react(E::kChargeNeeded), S::kCharging);
   MasterStateMachine c(S::kCharging);
   EXPECT_EQ(c.react(E::kChargingFailed), S::kRelanding);
   EXPECT_EQ(c.react(E::kTouchdown), S::kCharging);
@@ -93,7 +101,7 @@ TEST(Master, AirborneStates) {
               S::kRelanding}) {
     EXPECT_TRUE(MasterStateMachine::airborne(s)) << to_string(s);
   }
-  for (S s : {S::kIdle, S::kCharging, S::kLandedAway, S::kGrounded, S::kDone}) {
+  for (S s : {S::kIdle, S::kCharging, S::kStandby, S::kLandedAway, S::kGrounded, S::kDone}) {
     EXPECT_FALSE(MasterStateMachine::airborne(s)) << to_string(s);
   }
 }

@@ -331,6 +331,14 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
         sim.crash().has_value(), report);
   report.final_state = std::string(autonomy::to_string(engine->state()));
   report.engine_flight_count = engine->flight_count();
+  if (engine->state() == MasterState::kGrounded) {
+    // The reason is the grounding event's (an engine restarted on the pad
+    // after it resumes grounded and only knows it from the log).
+    for (const auto& e : report.events) {
+      if (e.to == "grounded" && e.from != "grounded")
+        report.grounded_reason = e.detail.empty() ? e.event : e.detail;
+    }
+  }
   if (!report.storage_error) report.storage_error = engine->storage_error();
   if (options.storage_path.empty()) {
     storage.reset();

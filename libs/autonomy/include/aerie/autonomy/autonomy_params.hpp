@@ -2,43 +2,49 @@
 /// Parameters of the autonomy engine: the vehicle file's `autonomy` section
 /// (documented key by key in docs/autonomy.md).
 
-#include "aerie/core/params.hpp"
 #include <vector>
 
+#include "aerie/core/params.hpp"
 #include "aerie/guidance/spiral_search.hpp"
 
 namespace aerie::autonomy {
 
 struct TakeoffParams {
-  double spin_s = 1.5;              ///< motors at idle before the RPM is read
-  double nominal_rpm = 1432.0;      ///< idle speed the check expects (the controller's idle)
-  double tolerance_rpm = 400.0;     ///< paper §7.3
-  int attempts = 10;                ///< paper §7.3
-  double settle_s = 1.0;            ///< motors off after the check, before the still period
+  double spin_s = 1.5;                ///< motors at idle before the RPM is read
+  double nominal_rpm = 1432.0;        ///< idle speed the check expects (the controller's idle)
+  double tolerance_rpm = 400.0;       ///< paper §7.3
+  int attempts = 10;                  ///< paper §7.3
+  double settle_s = 1.0;              ///< motors off after the check, before the still period
   double estimator_timeout_s = 10.0;  ///< for the re-initialised estimate to become valid
-  int estimator_attempts = 6;          ///< re-initialisations before the takeoff fails
-  double estimator_pause_s = 10.0;     ///< between them (a gust passes)
-  double altitude_m = 3.0;          ///< above home
+  int estimator_attempts = 6;         ///< re-initialisations before the takeoff fails
+  double estimator_pause_s = 10.0;    ///< between them (a gust passes)
+  double altitude_m = 3.0;            ///< above home
   double climb_speed_mps = 1.0;
+  // A takeoff stopped on the pad by a failed check is retried after a
+  // back-off that doubles from `retry_backoff_s` up to `retry_backoff_max_s`;
+  // the `max_aborted_takeoffs`-th abort in a row is a persistent fault.
+  double retry_backoff_s = 60.0;
+  double retry_backoff_max_s = 1800.0;
+  int max_aborted_takeoffs = 6;
 };
 
 struct LandingParams {
   double approach_altitude_m = 4.0;  ///< above home, where the pad is looked for
   double return_speed_mps = 2.0;
-  double look_s = 1.0;               ///< dwell with the camera on before searching
+  double look_s = 1.0;  ///< dwell with the camera on before searching
   guidance::SpiralSearchParams search;
   double converge_timeout_s = 15.0;
-  double align_height_m = 2.0;       ///< h_align above the pad (§4.1.2)
-  double align_tolerance_m = 0.08;   ///< lateral error to start the descent
+  double align_height_m = 2.0;      ///< h_align above the pad (§4.1.2)
+  double align_tolerance_m = 0.08;  ///< lateral error to start the descent
   double align_settle_s = 1.0;
   double descent_speed_mps = 0.3;
-  double touchdown_height_m = 0.3;   ///< paper §7.5
-  double touchdown_speed_mps = 0.1;  ///< paper §7.5
-  double decision_height_m = 0.8;    ///< above the pad: below it, no more corrections
-  double lateral_tolerance_m = 0.15; ///< at the decision height, else abort and retry
+  double touchdown_height_m = 0.3;    ///< paper §7.5
+  double touchdown_speed_mps = 0.1;   ///< paper §7.5
+  double decision_height_m = 0.8;     ///< above the pad: below it, no more corrections
+  double lateral_tolerance_m = 0.15;  ///< at the decision height, else abort and retry
   int max_approaches = 3;
-  double pad_lost_s = 2.0;           ///< no tag for this long while on the pad: lost
-  double centre_distance_m = 1.0;    ///< converging this far off the pad: move over it
+  double pad_lost_s = 2.0;         ///< no tag for this long while on the pad: lost
+  double centre_distance_m = 1.0;  ///< converging this far off the pad: move over it
 };
 
 struct EmergencyLanderParams {
@@ -47,25 +53,26 @@ struct EmergencyLanderParams {
 };
 
 struct BatteryPolicyParams {
-  double capacity_ah = 6.2;            ///< from the vehicle's battery section
+  double capacity_ah = 6.2;  ///< from the vehicle's battery section
   int cells = 3;
-  std::vector<double> ocv_per_cell;    ///< soc, volts pairs (the battery section's table)
+  std::vector<double> ocv_per_cell;  ///< soc, volts pairs (the battery section's table)
   // The pack's Thevenin model (battery section): R0 in series, R1 || C1.
   double series_resistance_ohm = 0.03;
   double polarization_resistance_ohm = 0.015;
   double polarization_time_constant_s = 30.0;
-  double reserve_fraction = 0.15;      ///< of the capacity, kept after landing
-  double critical_fraction = 0.08;     ///< below: land now
-  double critical_v_per_cell = 3.45;   ///< load-compensated cell voltage below: land now
+  double reserve_fraction = 0.15;     ///< of the capacity, kept after landing
+  double critical_fraction = 0.08;    ///< below: land now
+  double critical_v_per_cell = 3.45;  ///< load-compensated cell voltage below: land now
   double search_allowance_s = 90.0;
   double landing_allowance_s = 60.0;
-  double takeoff_soc = 0.95;           ///< charge level to fly again
+  double takeoff_soc = 0.95;      ///< charge level to fly again (checked before every takeoff)
+  double report_timeout_s = 2.0;  ///< at boot, for the first battery report before deciding
 };
 
 struct ChargingParams {
   double contact_timeout_s = 10.0;  ///< after touchdown, for the charger to report current
   double min_current_a = 0.5;
-  int max_retries = 3;              ///< re-landings on a pad that gives no current
+  int max_retries = 3;  ///< re-landings on a pad that gives no current
   double hop_height_m = 1.5;
 };
 

@@ -42,6 +42,7 @@ struct EventRecord {
   double t_s;
   std::string event;
   std::string from, to;
+  std::string detail;  ///< why (a failure's reason), or empty
 };
 
 /// One flight as the engine saw it (the scorer adds the truth).
@@ -53,6 +54,9 @@ struct FlightRecord {
   double min_soc = 1.0;
   int approaches = 0;
   bool searched = false;
+  /// The estimator's health flags at liftoff that forbid a takeoff ("" when
+  /// clear, as the pre-flight check requires).
+  std::string takeoff_health;
 };
 
 class Engine {
@@ -72,6 +76,12 @@ class Engine {
   [[nodiscard]] const std::vector<FlightRecord>& flights() const { return flights_; }
   [[nodiscard]] int flight_count() const { return flight_count_; }
   [[nodiscard]] const Eigen::Vector3d& home() const { return home_; }
+  /// Takeoffs aborted on the pad in a row (0 after a liftoff).
+  [[nodiscard]] int aborted_takeoffs() const { return takeoff_aborts_; }
+  /// Why the vehicle is grounded, once it is.
+  [[nodiscard]] const std::optional<std::string>& grounded_reason() const {
+    return grounded_reason_;
+  }
   /// The first storage error met (storage errors are reported, never ignored;
   /// the engine goes on flying on what it has in memory).
   [[nodiscard]] const std::optional<std::string>& storage_error() const { return storage_error_; }
@@ -79,11 +89,19 @@ class Engine {
  private:
   Engine(EngineConfig config, Storage* storage);
   Status resume();
-  void raise(Event e, const VehicleInputs& in, VehicleCommands& cmd);
-  void log(const VehicleInputs& in, const std::string& event, MasterState from, MasterState to);
+  void raise(Event e, const VehicleInputs& in, VehicleCommands& cmd, std::string detail = {});
+  void log(const VehicleInputs& in, const std::string& event, MasterState from, MasterState to,
+           std::string detail = {});
   void enter(MasterState s, const VehicleInputs& in, VehicleCommands& cmd);
   void leave(MasterState s, VehicleCommands& cmd);
   void charging_step(const VehicleInputs& in, VehicleCommands& cmd);
+  void standby_step(const VehicleInputs& in, VehicleCommands& cmd);
+  /// On the pad, ready to go: take off, or charge first when the charge is short.
+  void go(Event takeoff, const VehicleInputs& in, VehicleCommands& cmd);
+  /// A takeoff stopped on the pad: standby and a retry, or grounded when persistent.
+  void takeoff_stopped(const std::string& reason, const VehicleInputs& in, VehicleCommands& cmd);
+  void lifted_off(const VehicleInputs& in);
+  [[nodiscard]] double backoff_s(int aborts) const;
   void check(Status s);
   /// Opens the record of flight `number` (takeoff_s < 0: before a restart).
   void begin_flight(int number, double takeoff_s);
@@ -117,7 +135,14 @@ class Engine {
   double touchdown_t_ = 0.0;
   bool contact_ = false;
   int charge_retries_ = 0;
+  int takeoff_aborts_ = 0;
+  double retry_at_s_ = 0.0;
   std::optional<std::string> storage_error_;
+  /// The latest write's failure (cleared by a write that succeeds), and
+  /// whether it is still to be logged as an event.
+  std::optional<std::string> storage_failing_;
+  bool storage_failure_unlogged_ = false;
+  std::optional<std::string> grounded_reason_;
 };
 
 }  // namespace aerie::autonomy

@@ -20,6 +20,13 @@ struct HealthParams {
   double min_armed_rpm = 500.0;  ///< a rotor slower than this while armed has failed
 };
 
+/// The estimator's health flags that forbid a takeoff, by name and comma
+/// separated ("" when clear): not initialised or invalid, any sensor timed
+/// out, lost, stuck or inconsistent, a disturbed magnetometer, a diverged or
+/// uncertain filter. The pre-flight check of the takeoff (PX4 refuses to arm
+/// on the same conditions).
+[[nodiscard]] std::string preflight_problems(const estimation::EstimatorHealth& h);
+
 class HealthMonitor {
  public:
   explicit HealthMonitor(const HealthParams& p) : p_(p) {}

@@ -11,39 +11,45 @@
 namespace aerie::autonomy {
 
 enum class MasterState {
-  kIdle,               ///< on the pad, motors off, before the first flight
-  kTakeoff,            ///< takeoff autopilot
-  kMission,            ///< mission autopilot
-  kLanding,            ///< landing autopilot (return, search, align, descend)
-  kEmergencyLanding,   ///< emergency lander: critically low battery, land in place
-  kEmergencyControl,   ///< state estimate lost: the emergency landing controller (-2 m/s)
-  kCharging,           ///< on the charging surface, charging
-  kRelanding,          ///< no charge current: lift off and land again
-  kLandedAway,         ///< down away from the pad (after an emergency): waits for a human
-  kGrounded,           ///< a check failed on the pad: no flight until a human looks
-  kDone,               ///< mission-end command received on the pad (the last state)
+  kIdle,              ///< on the pad, motors off, before the first flight
+  kTakeoff,           ///< takeoff autopilot
+  kMission,           ///< mission autopilot
+  kLanding,           ///< landing autopilot (return, search, align, descend)
+  kEmergencyLanding,  ///< emergency lander: critically low battery, land in place
+  kEmergencyControl,  ///< state estimate lost: the emergency landing controller (-2 m/s)
+  kCharging,          ///< on the charging surface, charging
+  kRelanding,         ///< no charge current: lift off and land again
+  kStandby,  ///< on the pad, charging: a takeoff stopped by a transient fault waits to be retried
+  kLandedAway,  ///< down away from the pad (after an emergency): waits for a human
+  kGrounded,    ///< a check failed on the pad: no flight until a human looks
+  kDone,        ///< mission-end command received on the pad (the last state)
 };
 
 enum class Event {
-  kStart,               ///< the engine starts on the pad (or resumes)
-  kResumedInFlight,     ///< restarted while the vehicle flies: go home and land
+  kStart,            ///< the engine starts on the pad (or resumes)
+  kResumedInFlight,  ///< restarted while the vehicle flies: go home and land
   kTakeoffDone,
-  kMotorCheckFailed,    ///< ten attempts failed: the takeoff is aborted
-  kTakeoffFailed,       ///< any other takeoff failure (estimator did not initialise, ...)
+  kLiftoff,           ///< the takeoff's climb begins: a flight starts
+  kMotorCheckFailed,  ///< ten attempts failed (the takeoff is then aborted or fails)
+  kTakeoffAborted,  ///< a pre-flight check failed on the pad: stay, charge, retry after a back-off
+  kRetryTakeoff,    ///< the back-off is over
+  kChargeNeeded,    ///< too little charge to take off: charge first
+  kTakeoffFailed,   ///< the takeoff aborted so often that the fault is persistent
   kMissionDone,
-  kBatteryLow,          ///< the energy left no longer covers return + search + landing + reserve
-  kBatteryCritical,     ///< land now
-  kPadFound,            ///< a tag of the bundle is in view (landing)
-  kPadLost,             ///< no tag in view for too long while landing on it
-  kPadNotFound,         ///< the spiral search ended without a tag
-  kApproachAborted,     ///< lateral error too large below the decision height: climb, retry
-  kLandingFailed,       ///< retries exhausted
+  kBatteryLow,       ///< the energy left no longer covers return + search + landing + reserve
+  kBatteryCritical,  ///< land now
+  kPadFound,         ///< a tag of the bundle is in view (landing)
+  kPadLost,          ///< no tag in view for too long while landing on it
+  kPadNotFound,      ///< the spiral search ended without a tag
+  kApproachAborted,  ///< lateral error too large below the decision height: climb, retry
+  kLandingFailed,    ///< retries exhausted
   kTouchdown,
   kStateEstimateLost,
   kChargingComplete,
-  kChargingFailed,      ///< no charge current after touchdown
+  kChargingFailed,  ///< no charge current after touchdown
   kChargeRetriesExhausted,
   kMissionEndCommand,
+  kStorageFailed,  ///< a write to permanent storage failed (logged once per failure streak)
 };
 
 [[nodiscard]] std::string_view to_string(MasterState s);

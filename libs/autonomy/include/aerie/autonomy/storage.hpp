@@ -25,8 +25,10 @@ struct PadPrior {
 
 class Storage {
  public:
-  /// Opens (creating if needed) the database at `path`.
-  [[nodiscard]] static Result<std::unique_ptr<Storage>> open(const std::string& path);
+  /// Opens (creating if needed) the database at `path`. The event log keeps
+  /// the latest `max_events` events (0: all), so the file stays bounded.
+  [[nodiscard]] static Result<std::unique_ptr<Storage>> open(const std::string& path,
+                                                             int max_events = 0);
   ~Storage();
   Storage(const Storage&) = delete;
   Storage& operator=(const Storage&) = delete;
@@ -46,23 +48,36 @@ class Storage {
   Status save_state_of_charge(double soc);
   [[nodiscard]] Result<std::optional<double>> state_of_charge() const;
   Status log_event(double t_s, const std::string& event, const std::string& from,
-                   const std::string& to);
+                   const std::string& to, const std::string& detail = {});
+  /// Takeoffs aborted on the pad in a row (the back-off survives a restart).
+  Status save_takeoff_aborts(int n);
+  [[nodiscard]] Result<int> takeoff_aborts() const;
   [[nodiscard]] Result<int> event_count() const;
   /// The connection's PRAGMA synchronous (2 = FULL).
   [[nodiscard]] Result<int> synchronous() const;
 
+  /// Fault injection: while `full`, every write fails with the error a full
+  /// disk gives (SQLITE_FULL, "database or disk is full"); reads still work.
+  void simulate_full_disk(bool full);
+
   [[nodiscard]] const std::string& path() const { return path_; }
 
  private:
-  Storage(sqlite3* db, std::string path) : db_(db), path_(std::move(path)) {}
+  Storage(sqlite3* db, std::string path, int max_events)
+      : db_(db), path_(std::move(path)), max_events_(max_events) {}
   Status exec(const std::string& sql);
+  [[nodiscard]] Result<bool> has_column(const std::string& table, const std::string& column) const;
   Status put(const std::string& key, const std::string& value);
   [[nodiscard]] Result<std::optional<std::string>> get(const std::string& key) const;
   [[nodiscard]] Result<std::optional<double>> get_number(const std::string& key) const;
   [[nodiscard]] Error error(const std::string& what) const;
+  [[nodiscard]] Error full_error(const std::string& what) const;
 
   sqlite3* db_;
   std::string path_;
+  int max_events_ = 0;
+  int since_prune_ = 0;
+  bool full_ = false;
 };
 
 }  // namespace aerie::autonomy

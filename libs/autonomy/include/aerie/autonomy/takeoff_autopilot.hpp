@@ -36,6 +36,8 @@ class TakeoffAutopilot final : public Autopilot {
   void start(const TakeoffGoal& goal, Timestamp t);
   void step(const VehicleInputs& in, VehicleCommands& cmd) override;
   [[nodiscard]] int motor_check_attempts() const { return attempts_; }
+  /// Whether the climb has been commanded (the vehicle leaves the pad).
+  [[nodiscard]] bool lifted() const { return lifted_; }
 
  private:
   enum class Phase {
@@ -59,6 +61,7 @@ class TakeoffAutopilot final : public Autopilot {
   int attempts_ = 0;
   int estimator_attempts_ = 0;
   uint64_t climb_ = 0;
+  bool lifted_ = false;
 };
 
 }  // namespace aerie::autonomy

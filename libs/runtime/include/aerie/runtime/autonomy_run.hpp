@@ -55,6 +55,7 @@ struct AutonomyRunReport {
   std::string final_state;
   std::optional<std::string> crash_reason;
   std::optional<std::string> storage_error;
+  std::optional<std::string> grounded_reason;  ///< why, when the run ends grounded
   int engine_flight_count = 0;
 };
 
