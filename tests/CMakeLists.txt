@@ -10,6 +10,11 @@ aerie_add_test(sim_cli_test LABELS cli sitl
   DEPS nlohmann_json::nlohmann_json)
 add_dependencies(sim_cli_test aerie)
 
+aerie_add_test(sim_outputs_test LABELS cli sitl
+  SOURCES cli/sim_outputs_test.cpp
+  DEPS aerie::autonomy nlohmann_json::nlohmann_json)
+add_dependencies(sim_outputs_test aerie)
+
 aerie_add_test(sim_long_test LABELS cli sitl long
   SOURCES cli/sim_long_test.cpp
   DEPS nlohmann_json::nlohmann_json)

@@ -12,6 +12,18 @@ class CommandError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Thrown by a command that has printed what it had to and ends with a
+/// particular exit status (128 + N after signal N, by the shell's convention).
+class ExitRequest : public std::exception {
+ public:
+  explicit ExitRequest(int status) : status_(status) {}
+  [[nodiscard]] int status() const { return status_; }
+  [[nodiscard]] const char* what() const noexcept override { return "exit"; }
+
+ private:
+  int status_;
+};
+
 /// The directory default configuration files come from.
 [[nodiscard]] std::string config_dir();
 /// A file under the configuration directory, e.g. "vehicles/pelican.yaml".

@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
+  } catch (const aerie::cli::ExitRequest& e) {
+    return e.status();
   } catch (const aerie::cli::CommandError& e) {
     std::cerr << "aerie: " << e.what() << "\n";
     return 1;

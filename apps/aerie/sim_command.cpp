@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -14,6 +16,7 @@
 #include "aerie/runtime/autonomy_run.hpp"
 #include "aerie/sim/scenario.hpp"
 #include "cli_support.hpp"
+#include "run_directory.hpp"
 
 namespace aerie::cli {
 namespace {
@@ -28,14 +31,37 @@ struct SimOptions {
   std::string out;
   int flights = 0;
   bool json = false;
+  bool force = false;
 };
 
-void write_file(const fs::path& p, const std::string& text) {
-  std::ofstream f(p);
-  f << text;
-  f.close();
-  if (!f) throw CommandError(p.string() + ": cannot write the file");
+// SIGINT and SIGTERM end a run cleanly: at the next engine tick, with
+// every file written.
+volatile std::sig_atomic_t g_stop_signal = 0;
+
+extern "C" void on_stop_signal(int signo) {
+  g_stop_signal = signo;
 }
+
+// Installs the handlers for the lifetime of a run.
+class StopSignals {
+ public:
+  StopSignals() {
+    g_stop_signal = 0;
+    struct sigaction sa {};
+    sa.sa_handler = on_stop_signal;
+    sigemptyset(&sa.sa_mask);
+    for (int i = 0; i < 2; ++i) sigaction(kSignals[i], &sa, &old_[i]);
+  }
+  ~StopSignals() {
+    for (int i = 0; i < 2; ++i) sigaction(kSignals[i], &old_[i], nullptr);
+  }
+  StopSignals(const StopSignals&) = delete;
+  StopSignals& operator=(const StopSignals&) = delete;
+
+ private:
+  static constexpr int kSignals[2] = {SIGINT, SIGTERM};
+  struct sigaction old_[2]{};
+};
 
 nlohmann::json summary_json(const runtime::AutonomyRunReport& r) {
   nlohmann::json times = nlohmann::json::object();
@@ -62,47 +88,6 @@ nlohmann::json summary_json(const runtime::AutonomyRunReport& r) {
   return j;
 }
 
-std::string flights_csv(const runtime::AutonomyRunReport& r) {
-  std::string s =
-      "flight,takeoff_s,touchdown_s,outcome,touchdown_x_m,touchdown_y_m,error_m,mission_s,search_s,"
-      "min_soc,gps_error_m\n";
-  char line[256];
-  for (const auto& f : r.flights) {
-    if (f.has_touchdown) {
-      std::snprintf(line, sizeof line, "%d,%.2f,%.2f,%s,%.4f,%.4f,%.4f,%.2f,%.2f,%.4f,%.3f\n",
-                    f.engine.number, f.engine.takeoff_s, f.engine.touchdown_s, f.outcome.c_str(),
-                    f.touchdown_P.x(), f.touchdown_P.y(), f.error_m, f.engine.mission_s,
-                    f.engine.search_s, f.engine.min_soc, f.gps_error_m);
-    } else {
-      std::snprintf(line, sizeof line, "%d,%.2f,,%s,,,,%.2f,%.2f,%.4f,\n", f.engine.number,
-                    f.engine.takeoff_s, f.outcome.c_str(), f.engine.mission_s, f.engine.search_s,
-                    f.engine.min_soc);
-    }
-    s += line;
-  }
-  return s;
-}
-
-// A CSV field (RFC 4180): quoted, with quotes doubled, when it holds a
-// comma, a quote or a line break.
-std::string csv_field(const std::string& v) {
-  if (v.find_first_of(",\"\r\n") == std::string::npos) return v;
-  std::string q = "\"";
-  for (char c : v) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
-}
-
-std::string events_csv(const runtime::AutonomyRunReport& r) {
-  std::string s = "t_s,event,from_state,to_state,detail\n";
-  char line[256];
-  for (const auto& e : r.events) {
-    std::snprintf(line, sizeof line, "%.2f,%s,%s,%s,", e.t_s, e.event.c_str(), e.from.c_str(),
-                  e.to.c_str());
-    s += line + csv_field(e.detail) + "\n";
-  }
-  return s;
-}
-
 void run_sim(const SimOptions& o) {
   const std::string scenario_path =
       o.scenario.empty() ? config_path("scenarios/outdoor-4h.yaml") : o.scenario;
@@ -126,20 +111,25 @@ void run_sim(const SimOptions& o) {
   }
   if (o.flights < 0) throw CommandError("--flights: expected a number of flights >= 1");
   ro.max_flights = o.flights;
-  fs::path out;
+  std::unique_ptr<RunDirectory> out;
   if (!o.out.empty()) {
-    out = o.out;
-    std::error_code ec;
-    fs::create_directories(out, ec);
-    if (ec)
-      throw CommandError(out.string() + ": cannot create the output directory (" + ec.message() +
-                         ")");
-    ro.storage_path = (out / "engine.sqlite").string();
-    for (const char* suffix : {"", "-wal", "-shm"}) fs::remove(ro.storage_path + suffix, ec);
-    write_file(out / "scenario.yaml", scenario->effective_yaml);
+    out = std::make_unique<RunDirectory>(o.out, o.force);
+    ro.storage_path = out->storage_path();
+    out->write_scenario(scenario->effective_yaml);
+    ro.on_event = [&](const autonomy::EventRecord& e) { out->event(e); };
+    ro.on_flight = [&](const runtime::ScoredFlight& f) { out->flight(f); };
   }
+  const StopSignals signals;
+  ro.stop_requested = [] { return g_stop_signal != 0; };
   const bool tty = isatty(STDERR_FILENO) != 0;
+  const auto wall_start = std::chrono::steady_clock::now();
+  double next_resources_s = 0.0;
   ro.progress = [&](double t, int flights) {
+    if (out && t >= next_resources_s) {
+      next_resources_s = t + 3600.0;
+      const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - wall_start;
+      out->resources(t, wall.count(), flights);
+    }
     if (o.json && !tty) return;
     if (tty) {
       std::fprintf(stderr, "\r  %s simulated, %d flights ",
@@ -153,11 +143,12 @@ void run_sim(const SimOptions& o) {
   if (tty) std::fprintf(stderr, "\n");
   if (!report) throw CommandError(scenario_path + ": " + report.error().message);
   const auto& r = *report;
-  const nlohmann::json summary = summary_json(r);
-  if (!out.empty()) {
-    write_file(out / "summary.json", summary.dump(2) + "\n");
-    write_file(out / "flights.csv", flights_csv(r));
-    write_file(out / "events.csv", events_csv(r));
+  nlohmann::json summary = summary_json(r);
+  if (r.interrupted) summary["interrupted"] = g_stop_signal == SIGINT ? "SIGINT" : "SIGTERM";
+  if (out) {
+    const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - wall_start;
+    out->resources(r.sim_s, wall.count(), static_cast<int>(r.flights.size()));
+    out->summary(summary.dump(2) + "\n");
   }
   if (o.json) {
     std::cout << summary.dump() << "\n";
@@ -175,10 +166,12 @@ void run_sim(const SimOptions& o) {
                 100.0 * r.data_flight_fraction);
     std::printf("  final state %s%s\n", r.final_state.c_str(),
                 r.crash_reason ? (" (crash: " + *r.crash_reason + ")").c_str() : "");
-    if (!out.empty()) std::printf("  written to %s\n", out.string().c_str());
+    if (out) std::printf("  written to %s\n", o.out.c_str());
+    if (r.interrupted) std::printf("  stopped early by a signal\n");
   }
   // The run's files are written; a storage failure still fails the command.
   if (r.storage_error) throw CommandError("storage: " + *r.storage_error);
+  if (r.interrupted) throw ExitRequest(128 + static_cast<int>(g_stop_signal));
 }
 
 }  // namespace
@@ -196,7 +189,9 @@ void add_sim_command(CLI::App& app) {
                 "Stop after this many flights (on the pad, after the last charge), "
                 "even before the duration");
   s->add_option("--out", o->out,
-                "Directory for summary.json, flights.csv, events.csv, scenario.yaml");
+                "Directory for summary.json, flights.csv, events.csv, resources.csv, "
+                "scenario.yaml and engine.sqlite (refused when it holds files)");
+  s->add_flag("--force", o->force, "Replace the run files a previous run left in --out");
   s->add_flag("--json", o->json, "Print the summary as one JSON object");
   s->callback([o] { run_sim(*o); });
 }

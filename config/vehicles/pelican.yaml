@@ -232,6 +232,7 @@ estimator:
 # supervision. See docs/autonomy.md.
 autonomy:
   state_lost_s: 0.25            # invalid estimate this long in the air: lost
+  storage_max_events: 20000     # the storage's event log keeps the latest (about 2 MB)
   takeoff:
     motor_check_spin_s: 1.5     # at idle before the speeds are read
     motor_check_tolerance_rpm: 400   # paper §7.3

@@ -7,11 +7,12 @@ aerie_add_library(runtime
     src/bundle_study.cpp
     src/ekf_state_source.cpp
     src/autonomy_run.cpp
+    src/run_scoring.cpp
     src/pad_relocalisation.cpp
   DEPS aerie::autonomy aerie::control aerie::estimation aerie::guidance aerie::sim aerie::vision aerie::core)
 
 if(AERIE_BUILD_TESTS)
   aerie_add_test(runtime_test LABELS runtime
-    SOURCES test/vehicle_config_test.cpp
+    SOURCES test/vehicle_config_test.cpp test/run_scoring_test.cpp
     DEPS aerie::runtime)
 endif()

@@ -87,7 +87,7 @@ TEST(SimCli, FourFlightsFollowThePapersSequence) {
   ASSERT_EQ(rows.size(), 5u);
   EXPECT_EQ(rows[0],
             (V{"flight", "takeoff_s", "touchdown_s", "outcome", "touchdown_x_m", "touchdown_y_m",
-               "error_m", "mission_s", "search_s", "min_soc", "gps_error_m"}));
+               "error_m", "mission_s", "search_s", "min_soc", "gps_error_m", "takeoff_health"}));
   EXPECT_EQ(rows[1][3], "pad");
   EXPECT_EQ(rows[2][3], "pad");
   EXPECT_EQ(rows[3][3], "pad");
@@ -142,14 +142,14 @@ TEST(SimCli, BadInputFailsWithOneSentence) {
   EXPECT_NE(r.err.find("wind.speed"), std::string::npos) << r.err;
 }
 
-TEST(SimCli, StorageThatCannotBeOpenedIsAnError) {
+TEST(SimCli, AStorageThatCannotBeReplacedIsAnError) {
   TempDir out;
   // A non-empty directory where the database file should be.
   fs::create_directories(out.path / "engine.sqlite" / "x");
   const auto r = run_aerie("sim " + source_path("config/scenarios/estimator-loss.yaml") +
-                           " --out " + out.path.string());
+                           " --force --out " + out.path.string());
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("engine.sqlite: cannot open the storage database"), std::string::npos)
+  EXPECT_NE(r.err.find("engine.sqlite: cannot remove it for --force"), std::string::npos)
       << r.err;
 }
 

@@ -100,6 +100,8 @@ AutonomyParams AutonomyParams::read(const params::Reader& root) {
     c.finish();
   }
   p.state_lost_s = a.number("state_lost_s", Bounds::positive());
+  p.storage_max_events =
+      static_cast<int>(a.integer("storage_max_events", Bounds::closed(100, 10000000)));
   a.finish();
   return p;
 }

@@ -1,14 +1,14 @@
 // Permanent storage (SQLite, WAL, synchronous=FULL): what is written
 // survives a reopen, and every failure is an error naming the file.
 
+#include "aerie/autonomy/storage.hpp"
+
 #include <gtest/gtest.h>
 #include <sqlite3.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
-#include <unistd.h>
-
-#include "aerie/autonomy/storage.hpp"
 
 namespace {
 
@@ -17,8 +17,9 @@ using aerie::autonomy::PadPrior;
 using aerie::autonomy::Storage;
 
 struct TempDb {
-  fs::path dir = fs::temp_directory_path() / ("aerie_storage_" + std::to_string(::getpid()) + "_" +
-                                              ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  fs::path dir =
+      fs::temp_directory_path() / ("aerie_storage_" + std::to_string(::getpid()) + "_" +
+                                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
   TempDb() {
     fs::remove_all(dir);
     fs::create_directories(dir);
@@ -33,7 +34,8 @@ std::string pragma(const std::string& path, const char* name) {
   sqlite3_stmt* st = nullptr;
   sqlite3_prepare_v2(db, (std::string("PRAGMA ") + name + ";").c_str(), -1, &st, nullptr);
   std::string out;
-  if (sqlite3_step(st) == SQLITE_ROW) out = reinterpret_cast<const char*>(sqlite3_column_text(st, 0));
+  if (sqlite3_step(st) == SQLITE_ROW)
+    out = reinterpret_cast<const char*>(sqlite3_column_text(st, 0));
   sqlite3_finalize(st);
   sqlite3_close(db);
   return out;
@@ -125,7 +127,8 @@ TEST(Storage, MalformedValuesAreErrorsNamingTheKey) {
   ASSERT_TRUE(s);
   auto home = (*s)->home();
   ASSERT_FALSE(home);
-  EXPECT_NE(home.error().message.find("home_p_WB holds '1 2', expected 3 numbers"), std::string::npos)
+  EXPECT_NE(home.error().message.find("home_p_WB holds '1 2', expected 3 numbers"),
+            std::string::npos)
       << home.error().message;
   auto n = (*s)->flight_count();
   ASSERT_FALSE(n);
@@ -133,6 +136,70 @@ TEST(Storage, MalformedValuesAreErrorsNamingTheKey) {
   auto soc = (*s)->state_of_charge();
   ASSERT_FALSE(soc);
   EXPECT_NE(soc.error().message.find("state_of_charge holds 'full'"), std::string::npos);
+}
+
+// A week of operations logs some 20 000 events; the log keeps the latest
+// max_events, so the file stops growing.
+TEST(Storage, TheEventLogIsBoundedAndTheFileStopsGrowing) {
+  TempDb t;
+  auto s = Storage::open(t.path(), 1000);
+  ASSERT_TRUE(s);
+  auto& db = **s;
+  const auto size = [&] {
+    uintmax_t n = 0;
+    for (const char* suffix : {"", "-wal"}) {
+      std::error_code ec;
+      const auto b = fs::file_size(t.path() + suffix, ec);
+      if (!ec) n += b;
+    }
+    return n;
+  };
+  for (int i = 0; i < 3000; ++i) ASSERT_TRUE(db.log_event(i, "touchdown", "landing", "charging"));
+  const auto after_3000 = size();
+  for (int i = 3000; i < 12000; ++i) {
+    ASSERT_TRUE(db.log_event(i, "touchdown", "landing", "charging", "detail text"));
+  }
+  EXPECT_LE(db.event_count().value(), 1000 + 10);
+  EXPECT_GE(db.event_count().value(), 1000);
+  EXPECT_LT(size(), after_3000 + 200000) << "the file keeps growing";
+}
+
+TEST(Storage, EventsKeepTheirDetailAndAnOldFileGainsTheColumn) {
+  TempDb t;
+  {
+    sqlite3* db = nullptr;
+    ASSERT_EQ(sqlite3_open(t.path().c_str(), &db), SQLITE_OK);
+    sqlite3_exec(db,
+                 "CREATE TABLE events(id INTEGER PRIMARY KEY, t_s REAL NOT NULL, event TEXT NOT "
+                 "NULL, from_state TEXT NOT NULL, to_state TEXT NOT NULL);"
+                 "INSERT INTO events(t_s, event, from_state, to_state) VALUES(1, 'start', 'idle', "
+                 "'takeoff');",
+                 nullptr, nullptr, nullptr);
+    sqlite3_close(db);
+  }
+  auto s = Storage::open(t.path());
+  ASSERT_TRUE(s) << s.error().message;
+  ASSERT_TRUE((*s)->log_event(2.0, "takeoff_failed", "takeoff", "grounded", "motor 3, \"slow\""));
+  EXPECT_EQ((*s)->event_count().value(), 2);
+}
+
+TEST(Storage, AFullDiskFailsEveryWriteWithSqlitesWordsAndReadsGoOn) {
+  TempDb t;
+  auto s = Storage::open(t.path());
+  ASSERT_TRUE(s);
+  auto& db = **s;
+  ASSERT_TRUE(db.save_flight_count(3));
+  db.simulate_full_disk(true);
+  const auto w = db.save_flight_count(4);
+  ASSERT_FALSE(w);
+  EXPECT_NE(w.error().message.find("database or disk is full"), std::string::npos);
+  EXPECT_NE(w.error().message.find(t.path()), std::string::npos);
+  EXPECT_FALSE(db.log_event(1.0, "start", "idle", "takeoff"));
+  EXPECT_FALSE(db.save_state("takeoff", 0.0));
+  EXPECT_EQ(db.flight_count().value(), 3);
+  db.simulate_full_disk(false);
+  EXPECT_TRUE(db.save_flight_count(4));
+  EXPECT_EQ(db.flight_count().value(), 4);
 }
 
 }  // namespace

@@ -1,6 +1,5 @@
 #include "aerie/runtime/autonomy_run.hpp"
 
-#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -67,71 +66,21 @@ class SimVehicleIo final : public autonomy::VehicleCommands {
   bool nav_on_ = true, camera_on_ = false;
 };
 
-Vector2d in_pad_frame(const sim::PadParams& pad, const Vector3d& p_W) {
-  const Eigen::Rotation2Dd R(-pad.yaw_rad);
-  return R * Vector2d(p_W.x() - pad.x_m, p_W.y() - pad.y_m);
-}
-
-// The flights of every engine of the run (a computer reset starts a new
-// one): a resumed engine continues the flight it was charging after, or the
-// one it was restarted in (whose takeoff and mission the first engine saw).
-std::vector<autonomy::FlightRecord> merge_flights(
-    std::vector<autonomy::FlightRecord> flights, const std::vector<autonomy::FlightRecord>& later) {
-  for (const auto& f : later) {
-    if (!flights.empty() && flights.back().number == f.number) {
-      const autonomy::FlightRecord before = flights.back();
-      flights.back() = f;
-      if (f.takeoff_s < 0.0) flights.back().takeoff_s = before.takeoff_s;
-      flights.back().mission_s = std::max(f.mission_s, before.mission_s);
-      flights.back().min_soc = std::min(f.min_soc, before.min_soc);
-    } else {
-      flights.push_back(f);
-    }
-  }
-  return flights;
-}
-
-// Each flight's outcome from the truth at its touchdown, and the run's
-// counts, landing-error ellipse and data fraction.
-void score(const std::vector<autonomy::FlightRecord>& flights,
-           const std::map<int, ScoredFlight>& truth, const sim::PadParams& pad, bool crashed,
-           AutonomyRunReport& report) {
-  std::vector<Vector2d> touchdowns;
-  for (const auto& f : flights) {
-    ScoredFlight sf;
-    sf.engine = f;
-    if (auto it = truth.find(f.number); it != truth.end()) {
-      sf.has_touchdown = it->second.has_touchdown;
-      sf.touchdown_P = it->second.touchdown_P;
-      sf.error_m = it->second.error_m;
-      sf.gps_error_m = it->second.gps_error_m;
-    }
-    const bool last = &f == &flights.back();
-    if (last && crashed) {
-      sf.outcome = "crash";
-    } else if (f.outcome == "pad") {
-      const double half = pad.size_m / 2.0;
-      const bool on = std::abs(sf.touchdown_P.x()) <= half && std::abs(sf.touchdown_P.y()) <= half;
-      sf.outcome = on ? "pad" : "off_pad";
-      touchdowns.push_back(sf.touchdown_P);
-      ++(on ? report.landed_on_pad : report.landed_off_pad);
-    } else if (f.outcome == "emergency") {
-      sf.outcome = "emergency";
-      ++report.emergency_landings;
-    } else {
-      sf.outcome = "aborted";  // grounded, or still flying when the run ended
-    }
-    if (f.searched) ++report.searches;
-    report.flights.push_back(sf);
-  }
+// The run's counts: the scorer's, and those the events tell.
+void tally(const RunScorer& scorer, AutonomyRunReport& report) {
+  const RunTally t = scorer.tally();
+  report.landed_on_pad = t.landed_on_pad;
+  report.landed_off_pad = t.landed_off_pad;
+  report.emergency_landings = t.emergency_landings;
+  report.crashes = t.crashes;
+  report.searches = t.searches;
+  report.landing_error_2sigma_major_m = t.landing_error_2sigma_major_m;
+  report.landing_error_2sigma_minor_m = t.landing_error_2sigma_minor_m;
   for (const auto& e : report.events) {
     if (e.event == "charging_failed" || e.event == "charge_retries_exhausted")
       ++report.charge_failures;
     if (e.event == "approach_aborted") ++report.aborted_approaches;
   }
-  const auto [major, minor] = landing_error_2sigma(touchdowns);
-  report.landing_error_2sigma_major_m = major;
-  report.landing_error_2sigma_minor_m = minor;
   const auto mission_time = report.time_in_state_s.find("mission");
   if (mission_time != report.time_in_state_s.end() && report.sim_s > 0.0) {
     report.data_flight_fraction = mission_time->second / report.sim_s;
@@ -139,16 +88,6 @@ void score(const std::vector<autonomy::FlightRecord>& flights,
 }
 
 }  // namespace
-
-std::pair<double, double> landing_error_2sigma(const std::vector<Vector2d>& touchdowns_P) {
-  if (touchdowns_P.empty()) return {0.0, 0.0};
-  Eigen::Matrix2d M = Eigen::Matrix2d::Zero();
-  for (const auto& p : touchdowns_P) M += p * p.transpose();
-  M /= static_cast<double>(touchdowns_P.size());
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(M);
-  return {2.0 * std::sqrt(std::max(0.0, es.eigenvalues()(1))),
-          2.0 * std::sqrt(std::max(0.0, es.eigenvalues()(0)))};
-}
 
 Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::Scenario& scenario,
                                        const guidance::MissionSpec& mission,
@@ -196,7 +135,7 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
                        .string();
     for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(storage_path + suffix);
   }
-  auto opened = autonomy::Storage::open(storage_path);
+  auto opened = autonomy::Storage::open(storage_path, vehicle.autonomy.storage_max_events);
   if (!opened) return opened.error();
   storage = std::move(opened).value();
   auto created = autonomy::Engine::create(config, storage.get());
@@ -211,9 +150,31 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
   std::optional<msgs::ChargerStatus> charger;
   std::optional<msgs::RpmSample> rpm;
   MasterState last_state = engine->state();
-  std::vector<autonomy::EventRecord> earlier_events;  // of engines stopped by a restart
-  std::vector<autonomy::FlightRecord> earlier_flights;
-  std::map<int, ScoredFlight> truth;  // by flight number
+  RunScorer scorer(scenario.pad);
+  // What the engines of the run logged, as they log it (a computer reset
+  // starts a new engine: the index restarts with it).
+  size_t events_seen = 0;
+  auto pass_events = [&] {
+    const auto& ev = engine->events();
+    for (; events_seen < ev.size(); ++events_seen) {
+      report.events.push_back(ev[events_seen]);
+      if (options.on_event) options.on_event(ev[events_seen]);
+    }
+  };
+  // Flights end at their touchdown and are scored then; a flight whose
+  // engine was restarted in the air continues under the new one.
+  std::optional<autonomy::FlightRecord> continued;  // cut by a restart in the air
+  int last_scored = 0;
+  auto end_flight = [&](const autonomy::FlightRecord& rec, bool crashed) {
+    const autonomy::FlightRecord f =
+        continued && continued->number == rec.number ? merge(*continued, rec) : rec;
+    continued.reset();
+    const ScoredFlight sf = scorer.score(f, crashed);
+    scorer.count(sf);
+    report.flights.push_back(sf);
+    last_scored = f.number;
+    if (options.on_flight) options.on_flight(sf);
+  };
   // The scenario's on-board computer resets (by index in the simulator's
   // timeline, which knows the liftoffs they may count from).
   std::vector<bool> reset_done(sim.faults().faults().size(), false);
@@ -276,10 +237,11 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
     }
     if (reset) {
       // A software reset: the engine's memory is gone, the storage is not.
-      earlier_events.insert(earlier_events.end(), engine->events().begin(), engine->events().end());
-      earlier_flights.insert(earlier_flights.end(), engine->flights().begin(),
-                             engine->flights().end());
+      pass_events();
+      if (!engine->flights().empty() && engine->flights().back().number > last_scored)
+        continued = engine->flights().back();
       engine.reset();
+      events_seen = 0;
       auto again = autonomy::Engine::create(config, storage.get());
       if (!again) {
         report.storage_error = again.error().message;
@@ -289,17 +251,21 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
       engine = std::move(again).value();
     }
     engine->step(in, io);
+    pass_events();
     const MasterState s = engine->state();
     report.time_in_state_s[std::string(autonomy::to_string(s))] += 1.0 / kGuidanceRateHz;
-    if (s != last_state && (s == MasterState::kCharging || s == MasterState::kLandedAway)) {
+    const bool down = s == MasterState::kCharging || s == MasterState::kLandedAway;
+    if (s != last_state && down && !engine->flights().empty()) {
       // A touchdown: score where the vehicle really is, in the pad frame.
-      ScoredFlight& f = truth[engine->flight_count()];
-      f.has_touchdown = true;
-      f.touchdown_P = in_pad_frame(scenario.pad, sim.state().p_WB);
-      f.error_m = f.touchdown_P.norm();
-      f.gps_error_m = sim.gps().drift().head<2>().norm();
+      const autonomy::FlightRecord& f = engine->flights().back();
+      scorer.touchdown(f.number, sim.state().p_WB, sim.gps().drift().head<2>().norm());
+      if (f.number > last_scored && f.touchdown_s >= 0.0) end_flight(f, false);
     }
     last_state = s;
+    if (options.stop_requested && options.stop_requested()) {
+      report.interrupted = true;
+      scheduler.request_stop();
+    }
     if (options.progress && t.seconds() - last_progress >= 60.0) {
       last_progress = t.seconds();
       options.progress(t.seconds(), engine->flight_count());
@@ -321,14 +287,18 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
   report.sim_s = scheduler.now().seconds();
   report.wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  report.events = earlier_events;
-  report.events.insert(report.events.end(), engine->events().begin(), engine->events().end());
+  pass_events();
+  // The flight in the air when the run ended (a crash, or the end of time).
+  if (!engine->flights().empty() && engine->flights().back().number > last_scored) {
+    end_flight(engine->flights().back(), sim.crash().has_value());
+  } else if (continued) {
+    end_flight(*continued, sim.crash().has_value());
+  }
+  tally(scorer, report);
   if (sim.crash()) {
     report.crash_reason = sim.crash()->reason;
-    ++report.crashes;
+    report.crashes = 1;  // also when it came after a touchdown (a tip-over)
   }
-  score(merge_flights(earlier_flights, engine->flights()), truth, scenario.pad,
-        sim.crash().has_value(), report);
   report.final_state = std::string(autonomy::to_string(engine->state()));
   report.engine_flight_count = engine->flight_count();
   if (engine->state() == MasterState::kGrounded) {

@@ -82,7 +82,8 @@ struct AutonomyParams {
   EmergencyLanderParams emergency;
   BatteryPolicyParams battery;
   ChargingParams charging;
-  double state_lost_s = 0.25;  ///< invalid estimate this long in the air: lost
+  double state_lost_s = 0.25;      ///< invalid estimate this long in the air: lost
+  int storage_max_events = 20000;  ///< the storage's event log keeps this many (bounded file)
 
   /// Reads the vehicle file's `autonomy` section (finished) and the battery
   /// capacity and cell count from `battery`.

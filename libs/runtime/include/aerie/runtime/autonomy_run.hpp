@@ -13,6 +13,7 @@
 #include "aerie/autonomy/engine.hpp"
 #include "aerie/core/result.hpp"
 #include "aerie/guidance/mission.hpp"
+#include "aerie/runtime/run_scoring.hpp"
 #include "aerie/runtime/vehicle_config.hpp"
 #include "aerie/sim/scenario.hpp"
 
@@ -29,18 +30,13 @@ struct AutonomyRunOptions {
   int max_flights = 0;
   /// Called about once per simulated minute with the time [s] (progress).
   std::function<void(double sim_s, int flights)> progress;
-};
-
-/// One flight with the truth added.
-struct ScoredFlight {
-  autonomy::FlightRecord engine;
-  std::string outcome;  ///< pad, off_pad, emergency, crash, aborted
-  Eigen::Vector2d touchdown_P = Eigen::Vector2d::Zero();  ///< B's rest position in the pad frame
-  double error_m = 0.0;
-  /// How far the GPS receiver was off horizontally at the touchdown (the
-  /// simulator's drift): what the pad re-localisation had to correct.
-  double gps_error_m = 0.0;
-  bool has_touchdown = false;
+  /// Called with each event as an engine logs it.
+  std::function<void(const autonomy::EventRecord&)> on_event;
+  /// Called with each flight once it has ended (at its touchdown; a flight
+  /// still in the air at the end of the run, at the end), in order.
+  std::function<void(const ScoredFlight&)> on_flight;
+  /// Polled at every engine tick: true ends the run there (a signal).
+  std::function<bool()> stop_requested;
 };
 
 struct AutonomyRunReport {
@@ -57,16 +53,12 @@ struct AutonomyRunReport {
   std::optional<std::string> storage_error;
   std::optional<std::string> grounded_reason;  ///< why, when the run ends grounded
   int engine_flight_count = 0;
+  bool interrupted = false;  ///< ended by stop_requested before its time
 };
 
 [[nodiscard]] Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle,
                                                      const sim::Scenario& scenario,
                                                      const guidance::MissionSpec& mission,
                                                      const AutonomyRunOptions& options);
-
-/// The 2-sigma half-axes of the touchdown positions about the landing point
-/// (2 sqrt of the eigenvalues of their second-moment matrix, so a bias counts).
-[[nodiscard]] std::pair<double, double> landing_error_2sigma(
-    const std::vector<Eigen::Vector2d>& touchdowns_P);
 
 }  // namespace aerie::runtime

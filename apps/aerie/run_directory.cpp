@@ -1,0 +1,158 @@
+#include "run_directory.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <fstream>
+
+#include "cli_support.hpp"
+
+namespace aerie::cli {
+
+namespace fs = std::filesystem;
+
+const char* const kFlightsHeader =
+    "flight,takeoff_s,touchdown_s,outcome,touchdown_x_m,touchdown_y_m,error_m,mission_s,search_s,"
+    "min_soc,gps_error_m,takeoff_health";
+
+const std::vector<std::string>& RunDirectory::run_files() {
+  static const std::vector<std::string> kFiles{
+      "events.csv",       "flights.csv",      "resources.csv",     "summary.json",
+      "scenario.yaml",    "engine.sqlite",    "engine.sqlite-wal", "engine.sqlite-shm",
+      "summary.json.tmp", "scenario.yaml.tmp"};
+  return kFiles;
+}
+
+RunDirectory::RunDirectory(const fs::path& dir, bool force) : dir_(dir) {
+  std::error_code ec;
+  fs::create_directories(dir_, ec);
+  if (ec) {
+    throw CommandError(dir_.string() + ": cannot create the output directory (" + ec.message() +
+                       ")");
+  }
+  if (force) {
+    for (const auto& name : run_files()) {
+      fs::remove(dir_ / name, ec);
+      if (ec) {
+        throw CommandError((dir_ / name).string() + ": cannot remove it for --force (" +
+                           ec.message() + ")");
+      }
+    }
+  }
+  for (const auto& entry : fs::directory_iterator(dir_, ec)) {
+    throw CommandError(dir_.string() + ": the output directory is not empty (it holds " +
+                       entry.path().filename().string() +
+                       "); give --force to replace a run's files, or another --out");
+  }
+  if (ec) throw CommandError(dir_.string() + ": cannot list the directory (" + ec.message() + ")");
+  events_ = open_csv("events.csv", "t_s,event,from_state,to_state,detail");
+  flights_ = open_csv("flights.csv", kFlightsHeader);
+  resources_ = open_csv("resources.csv", "sim_s,wall_s,flights,rss_mb,storage_bytes");
+}
+
+std::string RunDirectory::storage_path() const {
+  return (dir_ / "engine.sqlite").string();
+}
+
+RunDirectory::File& RunDirectory::File::operator=(File&& o) noexcept {
+  if (this != &o) {
+    if (fd_ >= 0) ::close(fd_);
+    fd_ = o.fd_;
+    o.fd_ = -1;
+  }
+  return *this;
+}
+
+RunDirectory::File::~File() {
+  if (fd_ >= 0) ::close(fd_);
+}
+
+RunDirectory::File RunDirectory::open_csv(const std::string& name, const char* header) {
+  const int fd = ::open((dir_ / name).string().c_str(),
+                        O_WRONLY | O_CREAT | O_TRUNC | O_APPEND | O_CLOEXEC, 0644);
+  if (fd < 0) throw CommandError((dir_ / name).string() + ": cannot create the file");
+  File f(fd);
+  append(f, name, std::string(header) + "\n");
+  return f;
+}
+
+void RunDirectory::append(File& f, const std::string& name, const std::string& row) {
+  // One write per row, straight to the kernel: a killed run leaves every row
+  // written before it, and no part of a row.
+  size_t done = 0;
+  while (done < row.size()) {
+    const ssize_t n = ::write(f.fd(), row.data() + done, row.size() - done);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) throw CommandError((dir_ / name).string() + ": cannot write the file");
+    done += static_cast<size_t>(n);
+  }
+}
+
+void RunDirectory::write_scenario(const std::string& effective_yaml) {
+  write_file_atomically((dir_ / "scenario.yaml").string(), effective_yaml);
+}
+
+void RunDirectory::event(const autonomy::EventRecord& e) {
+  char head[160];
+  std::snprintf(head, sizeof head, "%.2f,%s,%s,%s,", e.t_s, e.event.c_str(), e.from.c_str(),
+                e.to.c_str());
+  append(events_, "events.csv", head + csv_field(e.detail) + "\n");
+}
+
+void RunDirectory::flight(const runtime::ScoredFlight& f) {
+  append(flights_, "flights.csv", flight_row(f));
+}
+
+namespace {
+
+double rss_mb() {
+  std::ifstream statm("/proc/self/statm");
+  long pages_total = 0, pages_resident = 0;
+  if (!(statm >> pages_total >> pages_resident)) return 0.0;
+  return static_cast<double>(pages_resident) * static_cast<double>(::sysconf(_SC_PAGESIZE)) / 1e6;
+}
+
+}  // namespace
+
+void RunDirectory::resources(double sim_s, double wall_s, int flights) {
+  uintmax_t bytes = 0;
+  std::error_code ec;
+  for (const char* suffix : {"", "-wal", "-shm"}) {
+    const auto n = fs::file_size(storage_path() + suffix, ec);
+    if (!ec) bytes += n;
+  }
+  char row[160];
+  std::snprintf(row, sizeof row, "%.1f,%.2f,%d,%.1f,%ju\n", sim_s, wall_s, flights, rss_mb(),
+                bytes);
+  append(resources_, "resources.csv", row);
+}
+
+void RunDirectory::summary(const std::string& json_text) {
+  write_file_atomically((dir_ / "summary.json").string(), json_text);
+}
+
+std::string csv_field(const std::string& v) {
+  if (v.find_first_of(",\"\r\n") == std::string::npos) return v;
+  std::string q = "\"";
+  for (char c : v) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+std::string flight_row(const runtime::ScoredFlight& f) {
+  char line[256];
+  if (f.has_touchdown) {
+    std::snprintf(line, sizeof line, "%d,%.2f,%.2f,%s,%.4f,%.4f,%.4f,%.2f,%.2f,%.4f,%.3f,",
+                  f.engine.number, f.engine.takeoff_s, f.engine.touchdown_s, f.outcome.c_str(),
+                  f.touchdown_P.x(), f.touchdown_P.y(), f.error_m, f.engine.mission_s,
+                  f.engine.search_s, f.engine.min_soc, f.gps_error_m);
+  } else {
+    std::snprintf(line, sizeof line, "%d,%.2f,,%s,,,,%.2f,%.2f,%.4f,,", f.engine.number,
+                  f.engine.takeoff_s, f.outcome.c_str(), f.engine.mission_s, f.engine.search_s,
+                  f.engine.min_soc);
+  }
+  return line + csv_field(f.engine.takeoff_health) + "\n";
+}
+
+}  // namespace aerie::cli

@@ -1,0 +1,66 @@
+#pragma once
+/// The files of an `aerie sim` run in its --out directory, written as the run
+/// goes so that a run stopped at any moment -- a signal, a crash of the
+/// machine, SIGKILL -- leaves what it had done readable:
+///   events.csv     one row per engine event, appended and flushed as it happens
+///   flights.csv    one row per flight, appended and flushed at its end
+///   resources.csv  every simulated hour: wall time, memory, storage size
+///   summary.json   at the end, written atomically (a temporary file renamed)
+///   scenario.yaml  the effective scenario, at the start
+///   engine.sqlite  the engine's permanent storage (its own WAL journal)
+/// A directory that already holds files is refused unless `--force` (its run
+/// files are removed first) is given.
+
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "aerie/runtime/autonomy_run.hpp"
+
+namespace aerie::cli {
+
+class RunDirectory {
+ public:
+  /// Creates or checks `dir` (throws CommandError naming it on failure).
+  RunDirectory(const std::filesystem::path& dir, bool force);
+
+  [[nodiscard]] std::string storage_path() const;
+  void write_scenario(const std::string& effective_yaml);
+  void event(const autonomy::EventRecord& e);
+  void flight(const runtime::ScoredFlight& f);
+  void resources(double sim_s, double wall_s, int flights);
+  void summary(const std::string& json_text);
+
+  /// The names of the files a run writes (what --force removes).
+  static const std::vector<std::string>& run_files();
+
+ private:
+  /// An append-only file descriptor: each row goes out in one write(2), so a
+  /// killed process leaves whole rows only.
+  class File {
+   public:
+    File() = default;
+    explicit File(int fd) : fd_(fd) {}
+    File(File&& o) noexcept : fd_(o.fd_) { o.fd_ = -1; }
+    File& operator=(File&& o) noexcept;
+    ~File();
+    [[nodiscard]] int fd() const { return fd_; }
+
+   private:
+    int fd_ = -1;
+  };
+  File open_csv(const std::string& name, const char* header);
+  void append(File& f, const std::string& name, const std::string& row);
+
+  std::filesystem::path dir_;
+  File events_, flights_, resources_;
+};
+
+/// One CSV field (RFC 4180): quoted, quotes doubled, when it holds a comma,
+/// a quote or a line break.
+[[nodiscard]] std::string csv_field(const std::string& v);
+/// A flights.csv row (with its line end) and the header it goes under.
+[[nodiscard]] std::string flight_row(const runtime::ScoredFlight& f);
+extern const char* const kFlightsHeader;
+
+}  // namespace aerie::cli
