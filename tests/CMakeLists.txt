@@ -35,3 +35,17 @@ aerie_add_test(estimation_sitl_test LABELS estimation sitl
 aerie_add_test(autonomy_sitl_test LABELS autonomy sitl
   SOURCES sitl/autonomy_sitl_test.cpp
   DEPS aerie::runtime)
+
+# The seed sweep of scripts/seed-sweep.sh (the outdoor scenario, wind 0-30 km/h
+# drawn per seed, every flight checked): 20 seeds of 30 min in the default
+# suite, on seeds no tuning used; 200 seeds of 2 h as a long test.
+add_test(NAME seed_sweep.TwentySeedsOfHalfAnHour
+  COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/seed-sweep.sh --seeds 1001:1020 --duration 30m
+    --jobs 2 --out ${PROJECT_BINARY_DIR}/test-seed-sweep-20 --aerie $<TARGET_FILE:aerie>)
+set_tests_properties(seed_sweep.TwentySeedsOfHalfAnHour PROPERTIES
+  LABELS "runtime;sitl" PROCESSORS 2 TIMEOUT 900)
+add_test(NAME seed_sweep.TwoHundredSeedsOfTwoHours
+  COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/seed-sweep.sh --seeds 1:200 --duration 2h
+    --out ${PROJECT_BINARY_DIR}/test-seed-sweep-200 --aerie $<TARGET_FILE:aerie>)
+set_tests_properties(seed_sweep.TwoHundredSeedsOfTwoHours PROPERTIES
+  LABELS "runtime;sitl;long" PROCESSORS 2 TIMEOUT 10800)

@@ -153,4 +153,22 @@ TEST(SimCli, AStorageThatCannotBeReplacedIsAnError) {
       << r.err;
 }
 
+// Seeds that were grounded for good with nothing injected (the at-rest test
+// of the estimator's initialisation rejected a healthy, large accelerometer
+// bias): each flies its whole duration with every flight on the pad.
+TEST(SimCli, TheSeedsThatWereGroundedFlyTheirWholeDuration) {
+  for (const auto& [seed, duration] : std::vector<std::pair<int, std::string>>{
+           {105, "1h"}, {107, "1h"}, {16, "10m"}, {4711, "10m"}}) {
+    const auto r = run_aerie("sim --duration " + duration + " --seed " + std::to_string(seed) +
+                             " --json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    EXPECT_NE(j["final_state"], "grounded");
+    EXPECT_EQ(j["crashes"], 0);
+    EXPECT_GE(j["flights"].get<int>(), duration == "1h" ? 6 : 2);
+    EXPECT_EQ(j["landed_on_pad"], j["flights"]);
+  }
+}
+
 }  // namespace
