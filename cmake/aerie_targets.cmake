@@ -44,9 +44,14 @@ function(aerie_add_test name)
   # leaves in ${name}_TESTS: passed through gtest_discover_tests' PROPERTIES,
   # a list of labels is split into separate key/value pairs, and every label
   # after the first is lost.
+  # Long tests (a week of simulated operations) get hours, not ctest's default 25 min.
+  set(timeout "")
+  if("long" IN_LIST ARG_LABELS)
+    set(timeout " TIMEOUT 14400")
+  endif()
   set(label_file "${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake")
   file(WRITE "${label_file}"
-       "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${ARG_LABELS}\")\nendif()\n")
+       "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${ARG_LABELS}\"${timeout})\nendif()\n")
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${label_file}")
 endfunction()
 

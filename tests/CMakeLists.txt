@@ -17,7 +17,7 @@ add_dependencies(sim_outputs_test aerie)
 
 aerie_add_test(sim_long_test LABELS cli sitl long
   SOURCES cli/sim_long_test.cpp
-  DEPS nlohmann_json::nlohmann_json)
+  DEPS aerie::autonomy nlohmann_json::nlohmann_json)
 add_dependencies(sim_long_test aerie)
 
 aerie_add_test(control_sitl_test LABELS control sitl

@@ -119,6 +119,7 @@ void run_sim(const SimOptions& o) {
     ro.on_event = [&](const autonomy::EventRecord& e) { out->event(e); };
     ro.on_flight = [&](const runtime::ScoredFlight& f) { out->flight(f); };
   }
+  ro.keep_events = false;  // streamed to events.csv; the summary needs only counts
   const StopSignals signals;
   ro.stop_requested = [] { return g_stop_signal != 0; };
   const bool tty = isatty(STDERR_FILENO) != 0;

@@ -71,6 +71,12 @@ Status Engine::resume() {
   return {};
 }
 
+std::vector<EventRecord> Engine::take_events() {
+  std::vector<EventRecord> out;
+  out.swap(events_);
+  return out;
+}
+
 void Engine::check(Status s) {
   if (s) {
     storage_failing_.reset();

@@ -76,11 +76,6 @@ void tally(const RunScorer& scorer, AutonomyRunReport& report) {
   report.searches = t.searches;
   report.landing_error_2sigma_major_m = t.landing_error_2sigma_major_m;
   report.landing_error_2sigma_minor_m = t.landing_error_2sigma_minor_m;
-  for (const auto& e : report.events) {
-    if (e.event == "charging_failed" || e.event == "charge_retries_exhausted")
-      ++report.charge_failures;
-    if (e.event == "approach_aborted") ++report.aborted_approaches;
-  }
   const auto mission_time = report.time_in_state_s.find("mission");
   if (mission_time != report.time_in_state_s.end() && report.sim_s > 0.0) {
     report.data_flight_fraction = mission_time->second / report.sim_s;
@@ -151,14 +146,17 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
   std::optional<msgs::RpmSample> rpm;
   MasterState last_state = engine->state();
   RunScorer scorer(scenario.pad);
-  // What the engines of the run logged, as they log it (a computer reset
-  // starts a new engine: the index restarts with it).
-  size_t events_seen = 0;
+  // What the engines of the run logged, as they log it, counted here (a
+  // long run need not keep them all in memory).
   auto pass_events = [&] {
-    const auto& ev = engine->events();
-    for (; events_seen < ev.size(); ++events_seen) {
-      report.events.push_back(ev[events_seen]);
-      if (options.on_event) options.on_event(ev[events_seen]);
+    for (autonomy::EventRecord& e : engine->take_events()) {
+      if (e.event == "charging_failed" || e.event == "charge_retries_exhausted")
+        ++report.charge_failures;
+      if (e.event == "approach_aborted") ++report.aborted_approaches;
+      if (e.to == "grounded" && e.from != "grounded")
+        report.grounded_reason = e.detail.empty() ? e.event : e.detail;
+      if (options.on_event) options.on_event(e);
+      if (options.keep_events) report.events.push_back(std::move(e));
     }
   };
   // Flights end at their touchdown and are scored then; a flight whose
@@ -241,7 +239,6 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
       if (!engine->flights().empty() && engine->flights().back().number > last_scored)
         continued = engine->flights().back();
       engine.reset();
-      events_seen = 0;
       auto again = autonomy::Engine::create(config, storage.get());
       if (!again) {
         report.storage_error = again.error().message;
@@ -301,14 +298,7 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
   }
   report.final_state = std::string(autonomy::to_string(engine->state()));
   report.engine_flight_count = engine->flight_count();
-  if (engine->state() == MasterState::kGrounded) {
-    // The reason is the grounding event's (an engine restarted on the pad
-    // after it resumes grounded and only knows it from the log).
-    for (const auto& e : report.events) {
-      if (e.to == "grounded" && e.from != "grounded")
-        report.grounded_reason = e.detail.empty() ? e.event : e.detail;
-    }
-  }
+  if (engine->state() != MasterState::kGrounded) report.grounded_reason.reset();
   if (!report.storage_error) report.storage_error = engine->storage_error();
   if (options.storage_path.empty()) {
     storage.reset();

@@ -84,6 +84,17 @@ Scenario read_scenario(const params::Reader& r, const std::string& base_dir) {
         deg_to_rad(w.number_or("direction_deg", 0.0, Bounds::closed(-360, 360)));
     sc.wind.direction_walk_radps =
         deg_to_rad(w.number_or("direction_walk_deg_per_sqrt_s", 3.0, Bounds::non_negative()));
+    for (const auto& point : w.optional_list("schedule")) {
+      WindSchedulePoint p;
+      const double after = sc.wind.schedule.empty() ? 0.0 : sc.wind.schedule.back().at_s / 3600.0;
+      p.at_s = 3600.0 * point.number("at_h", sc.wind.schedule.empty()
+                                                 ? Bounds::non_negative()
+                                                 : Bounds{after, Bounds::kInf, true, false});
+      p.mean_speed_mps = point.number("mean_kmh", Bounds::closed(0, 150)) / 3.6;
+      p.turbulence = point.number_or("turbulence", sc.wind.turbulence, Bounds::closed(0, 5));
+      point.finish();
+      sc.wind.schedule.push_back(p);
+    }
     w.finish();
   }
   sc.imu_noise_scale = noise_scale(r, "imu");

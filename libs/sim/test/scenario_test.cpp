@@ -56,7 +56,7 @@ TEST(Scenario, BadOverridesAreCheckedAsStrictlyAsTheFile) {
   const std::string d = config("scenarios/default.yaml");
   EXPECT_EQ(error_of(d, {"wind.mean_kph=30"}),
             "--set wind.mean_kph: unknown key (expected one of: direction_deg, "
-            "direction_walk_deg_per_sqrt_s, mean_kmh, turbulence)");
+            "direction_walk_deg_per_sqrt_s, mean_kmh, schedule, turbulence)");
   EXPECT_EQ(error_of(d, {"wind.mean_kmh=-3"}),
             "--set wind.mean_kmh: expected a number in [0, 150], got '-3'");
   EXPECT_EQ(error_of(d, {"seed=abc"}), "--set seed: expected an integer, got 'abc'");

@@ -58,4 +58,27 @@ TEST(Wind, TurbulenceFollowsTheDrydenIntensitiesAndScalesWithTheKnob) {
   EXPECT_NEAR(calm.velocity_W().y(), 3.0, 1e-12);
 }
 
+// The weather of a long run: the mean speed and turbulence follow the
+// schedule, linearly between its points, the last one held.
+TEST(Wind, TheScheduleSetsTheMeanSpeedAndTurbulenceOverTheRun) {
+  WindParams p;
+  p.mean_speed_mps = 2.0;
+  p.turbulence = 0.0;
+  p.direction_walk_radps = 0.0;
+  p.schedule = {{3600.0, 4.0, 0.0}, {7200.0, 8.0, 1.0}};
+  WindField w(p, Rng(1));
+  double t = 0.0;
+  const auto run_to = [&](double until) {
+    for (; t < until - 1e-9; t += 1.0) w.step(1.0);
+  };
+  run_to(1800.0);
+  EXPECT_DOUBLE_EQ(w.mean_speed_mps(), 2.0);  // before the first point
+  run_to(5400.0);
+  EXPECT_NEAR(w.mean_speed_mps(), 6.0, 1e-9);  // halfway between the points
+  EXPECT_NEAR(w.sigma_uvw().z(), 0.1 * 6.0 * 0.5, 1e-9);
+  run_to(20000.0);
+  EXPECT_DOUBLE_EQ(w.mean_speed_mps(), 8.0);  // the last point held
+  EXPECT_NEAR(w.sigma_uvw().z(), 0.8, 1e-9);
+}
+
 }  // namespace

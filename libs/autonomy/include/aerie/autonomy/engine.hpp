@@ -72,7 +72,11 @@ class Engine {
   void command_mission_end() { end_requested_ = true; }
 
   [[nodiscard]] MasterState state() const { return master_.state(); }
+  /// The events logged and not yet taken (all of them, if none were taken).
   [[nodiscard]] const std::vector<EventRecord>& events() const { return events_; }
+  /// Moves out the events logged since the last call: a long run keeps
+  /// them elsewhere (a file, the storage), not in the engine's memory.
+  [[nodiscard]] std::vector<EventRecord> take_events();
   [[nodiscard]] const std::vector<FlightRecord>& flights() const { return flights_; }
   [[nodiscard]] int flight_count() const { return flight_count_; }
   [[nodiscard]] const Eigen::Vector3d& home() const { return home_; }

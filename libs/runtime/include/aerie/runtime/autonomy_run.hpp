@@ -35,6 +35,8 @@ struct AutonomyRunOptions {
   /// Called with each flight once it has ended (at its touchdown; a flight
   /// still in the air at the end of the run, at the end), in order.
   std::function<void(const ScoredFlight&)> on_flight;
+  /// Keep every event in the report (a long run that streams them out need not).
+  bool keep_events = true;
   /// Polled at every engine tick: true ends the run there (a signal).
   std::function<bool()> stop_requested;
 };

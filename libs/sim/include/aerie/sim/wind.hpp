@@ -16,17 +16,28 @@
 /// is stepped with its exact discretisation, so any step length is valid.
 
 #include <Eigen/Core>
+#include <vector>
 
 #include "aerie/core/random.hpp"
 
 namespace aerie::sim {
 
-struct WindParams {
+/// A point of the weather over a long run: from `at_s` on (linearly towards
+/// the next point) the mean wind speed and turbulence scale.
+struct WindSchedulePoint {
+  double at_s = 0.0;
   double mean_speed_mps = 0.0;
+  double turbulence = 0.0;
+};
+
+struct WindParams {
+  double mean_speed_mps = 0.0;         ///< before the schedule's first point, or always without one
   double initial_direction_rad = 0.0;  ///< direction the wind blows towards, from east, CCW
   double direction_walk_radps = 0.05;  ///< random-walk intensity of the direction [rad/sqrt(s)]
   double turbulence = 0.0;             ///< intensity scale
   double reference_height_m = 10.0;    ///< height for the Dryden scales
+  /// The weather changing over the run (times increasing); empty: constant.
+  std::vector<WindSchedulePoint> schedule;
 };
 
 class WindField {
@@ -46,12 +57,19 @@ class WindField {
   /// Standard deviations and correlation times of the turbulence.
   [[nodiscard]] Eigen::Vector3d sigma_uvw() const { return sigma_; }
   [[nodiscard]] Eigen::Vector3d tau_uvw() const { return tau_; }
+  /// The mean speed now (the schedule's, when there is one) [m/s].
+  [[nodiscard]] double mean_speed_mps() const { return mean_speed_; }
 
  private:
+  /// Sets the mean speed and turbulence scale, and the Dryden scales they give.
+  void set_weather(double mean_speed_mps, double turbulence);
+
   WindParams p_;
   Rng rng_;
   double direction_;
-  Eigen::Vector3d turbulence_uvw_ = Eigen::Vector3d::Zero();
+  double t_s_ = 0.0;
+  double mean_speed_ = 0.0;
+  Eigen::Vector3d turbulence_n_ = Eigen::Vector3d::Zero();  ///< unit-variance processes
   Eigen::Vector3d sigma_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d tau_ = Eigen::Vector3d::Ones();
   Eigen::Vector3d gust_W_ = Eigen::Vector3d::Zero();
