@@ -74,7 +74,7 @@ fly_seed() {
       if ($4 == "pad") on++
       else if ($4 == "off_pad") off++
       else bad = bad sprintf(" flight %s %s;", $1, $4)
-      if ($12 != "") bad = bad sprintf(" flight %s took off with %s;", $1, $12)
+      if ($13 != "") bad = bad sprintf(" flight %s took off with %s;", $1, $13)
       if ($7 > worst) worst = $7
     }
     END {

@@ -49,3 +49,11 @@ add_test(NAME seed_sweep.TwoHundredSeedsOfTwoHours
     --out ${PROJECT_BINARY_DIR}/test-seed-sweep-200 --aerie $<TARGET_FILE:aerie>)
 set_tests_properties(seed_sweep.TwoHundredSeedsOfTwoHours PROPERTIES
   LABELS "runtime;sitl;long" PROCESSORS 2 TIMEOUT 10800)
+
+aerie_add_test(fault_matrix_test LABELS autonomy sitl
+  SOURCES sitl/fault_matrix_test.cpp
+  DEPS aerie::runtime)
+
+aerie_add_test(fault_matrix_long_test LABELS autonomy sitl long
+  SOURCES sitl/fault_matrix_long_test.cpp
+  DEPS aerie::runtime)

@@ -44,6 +44,7 @@ void run_fly(const FlyOptions& o) {
                         {"touchdown_error_m", r.touchdown_error_m},
                         {"crashed", r.crashed},
                         {"landed", r.landed},
+                        {"position_held", r.position_held},
                         {"state", o.state}};
     if (fo.state == runtime::StateSourceKind::kEkf) {
       j["estimate_rms_m"] = r.estimate_rms_m;

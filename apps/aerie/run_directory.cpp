@@ -15,7 +15,7 @@ namespace fs = std::filesystem;
 
 const char* const kFlightsHeader =
     "flight,takeoff_s,touchdown_s,outcome,touchdown_x_m,touchdown_y_m,error_m,mission_s,search_s,"
-    "min_soc,gps_error_m,takeoff_health";
+    "min_soc,gps_error_m,max_distance_m,takeoff_health";
 
 const std::vector<std::string>& RunDirectory::run_files() {
   static const std::vector<std::string> kFiles{
@@ -143,14 +143,14 @@ std::string csv_field(const std::string& v) {
 std::string flight_row(const runtime::ScoredFlight& f) {
   char line[256];
   if (f.has_touchdown) {
-    std::snprintf(line, sizeof line, "%d,%.2f,%.2f,%s,%.4f,%.4f,%.4f,%.2f,%.2f,%.4f,%.3f,",
+    std::snprintf(line, sizeof line, "%d,%.2f,%.2f,%s,%.4f,%.4f,%.4f,%.2f,%.2f,%.4f,%.3f,%.2f,",
                   f.engine.number, f.engine.takeoff_s, f.engine.touchdown_s, f.outcome.c_str(),
                   f.touchdown_P.x(), f.touchdown_P.y(), f.error_m, f.engine.mission_s,
-                  f.engine.search_s, f.engine.min_soc, f.gps_error_m);
+                  f.engine.search_s, f.engine.min_soc, f.gps_error_m, f.max_distance_m);
   } else {
-    std::snprintf(line, sizeof line, "%d,%.2f,,%s,,,,%.2f,%.2f,%.4f,,", f.engine.number,
+    std::snprintf(line, sizeof line, "%d,%.2f,,%s,,,,%.2f,%.2f,%.4f,,%.2f,", f.engine.number,
                   f.engine.takeoff_s, f.outcome.c_str(), f.engine.mission_s, f.engine.search_s,
-                  f.engine.min_soc);
+                  f.engine.min_soc, f.max_distance_m);
   }
   return line + csv_field(f.engine.takeoff_health) + "\n";
 }

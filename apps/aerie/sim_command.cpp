@@ -1,5 +1,6 @@
 #include "sim_command.hpp"
 
+#include <malloc.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -128,6 +129,10 @@ void run_sim(const SimOptions& o) {
   ro.progress = [&](double t, int flights) {
     if (out && t >= next_resources_s) {
       next_resources_s = t + 3600.0;
+      // glibc keeps freed heap pages; a run of days fragments the heap into
+      // many, and its RSS creeps up though the live heap does not grow
+      // (measured: heaptrack's peak heap is flat). Hand them back hourly.
+      malloc_trim(0);
       const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - wall_start;
       out->resources(t, wall.count(), flights);
     }

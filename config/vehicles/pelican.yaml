@@ -225,6 +225,7 @@ estimator:
     max_position_sigma_m: 10.0
     stuck_imu_samples: 20        # identical IMU samples: a stuck sensor (0: no test)
     divergence_nis: 6.0          # mean NIS of accepted GPS fixes (3 expected)
+    gps_reset_s: 2.0             # every fix rejected this long: reset to the receiver (0: never)
   history_s: 0.5
   output_smoothing_s: 0.3       # corrections reach the controllers over this time constant
 
@@ -232,6 +233,12 @@ estimator:
 # supervision. See docs/autonomy.md.
 autonomy:
   state_lost_s: 0.25            # invalid estimate this long in the air: lost
+  # The vehicle cannot hold its position (a wind beyond its limit, about
+  # 35 km/h: docs/reliability.md) when the horizontal tracking error stays
+  # above max_error_m without closing in at closing_mps for time_s (longer
+  # than a gust: after one the vehicle flies back): it
+  # returns (from the mission) or lands in place.
+  position_hold: {max_error_m: 4.0, time_s: 5.0, closing_mps: 0.5}
   storage_max_events: 20000     # the storage's event log keeps the latest (about 2 MB)
   takeoff:
     motor_check_spin_s: 1.5     # at idle before the speeds are read
@@ -269,6 +276,7 @@ autonomy:
   emergency_lander:
     descent_speed_mps: 0.3      # paper §7.6
     touchdown_speed_mps: 0.1    # paper §7.6
+    wind_descent_speed_mps: 1.5 # when the position cannot be held: less drift
   battery_policy:
     reserve_fraction: 0.15
     critical_fraction: 0.08

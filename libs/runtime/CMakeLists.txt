@@ -8,6 +8,7 @@ aerie_add_library(runtime
     src/ekf_state_source.cpp
     src/autonomy_run.cpp
     src/run_scoring.cpp
+    src/fault_matrix.cpp
     src/pad_relocalisation.cpp
   DEPS aerie::autonomy aerie::control aerie::estimation aerie::guidance aerie::sim aerie::vision aerie::core)
 

@@ -10,7 +10,8 @@ using aerie::testing::source_path;
 namespace {
 
 TEST(FlyCli, FliesTheMissionAndReportsJson) {
-  const auto r = run_aerie("fly " + source_path("config/missions/field-survey.yaml") + " --state truth --json");
+  const auto r = run_aerie("fly " + source_path("config/missions/field-survey.yaml") +
+                           " --state truth --json");
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   for (const char* key : {"sim_s", "wall_s", "tracking_rms_m", "tracking_max_m", "max_tilt_deg",
@@ -54,6 +55,31 @@ TEST(FlyCli, BadOverridesAndFilesFailWithOneSentence) {
   r = run_aerie("fly /nonexistent/m.yaml");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
+// A wind beyond what the vehicle can hold (about 35 km/h, docs/reliability.md):
+// it lands where it is and says so, instead of drifting and calling it a
+// landing (it touched down 48 m from home at 50 km/h, 512 m at 70).
+TEST(FlyCli, AWindBeyondTheVehiclesLimitIsLandedInAndReported) {
+  const std::string m = source_path("config/missions/field-survey.yaml");
+  for (const int kmh : {50, 70}) {
+    const auto r =
+        run_aerie("fly " + m + " --set wind.mean_kmh=" + std::to_string(kmh) + " --json");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    SCOPED_TRACE(std::to_string(kmh) + " km/h");
+    EXPECT_FALSE(j["position_held"].get<bool>());
+    EXPECT_NE(j["failure"].get<std::string>().find("could not hold its position"),
+              std::string::npos);
+    EXPECT_FALSE(j["crashed"].get<bool>());
+    EXPECT_LT(j["touchdown_error_m"].get<double>(), 60.0);
+  }
+  const auto calm =
+      run_aerie("fly " + m + " --set wind.mean_kmh=30 --set wind.turbulence=1 --json");
+  ASSERT_EQ(calm.exit_code, 0) << calm.err;
+  const auto c = nlohmann::json::parse(calm.out);
+  EXPECT_TRUE(c["position_held"].get<bool>());
+  EXPECT_FALSE(c.contains("failure"));
 }
 
 }  // namespace

@@ -85,9 +85,9 @@ TEST(SimCli, FourFlightsFollowThePapersSequence) {
 
   const auto rows = csv(slurp(out.path / "flights.csv"));
   ASSERT_EQ(rows.size(), 5u);
-  EXPECT_EQ(rows[0],
-            (V{"flight", "takeoff_s", "touchdown_s", "outcome", "touchdown_x_m", "touchdown_y_m",
-               "error_m", "mission_s", "search_s", "min_soc", "gps_error_m", "takeoff_health"}));
+  EXPECT_EQ(rows[0], (V{"flight", "takeoff_s", "touchdown_s", "outcome", "touchdown_x_m",
+                        "touchdown_y_m", "error_m", "mission_s", "search_s", "min_soc",
+                        "gps_error_m", "max_distance_m", "takeoff_health"}));
   EXPECT_EQ(rows[1][3], "pad");
   EXPECT_EQ(rows[2][3], "pad");
   EXPECT_EQ(rows[3][3], "pad");
@@ -149,8 +149,7 @@ TEST(SimCli, AStorageThatCannotBeReplacedIsAnError) {
   const auto r = run_aerie("sim " + source_path("config/scenarios/estimator-loss.yaml") +
                            " --force --out " + out.path.string());
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("engine.sqlite: cannot remove it for --force"), std::string::npos)
-      << r.err;
+  EXPECT_NE(r.err.find("engine.sqlite: cannot remove it for --force"), std::string::npos) << r.err;
 }
 
 // Seeds that were grounded for good with nothing injected (the at-rest test
@@ -159,8 +158,8 @@ TEST(SimCli, AStorageThatCannotBeReplacedIsAnError) {
 TEST(SimCli, TheSeedsThatWereGroundedFlyTheirWholeDuration) {
   for (const auto& [seed, duration] : std::vector<std::pair<int, std::string>>{
            {105, "1h"}, {107, "1h"}, {16, "10m"}, {4711, "10m"}}) {
-    const auto r = run_aerie("sim --duration " + duration + " --seed " + std::to_string(seed) +
-                             " --json");
+    const auto r =
+        run_aerie("sim --duration " + duration + " --seed " + std::to_string(seed) + " --json");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     const auto j = nlohmann::json::parse(r.out);
     SCOPED_TRACE("seed " + std::to_string(seed));
@@ -168,6 +167,27 @@ TEST(SimCli, TheSeedsThatWereGroundedFlyTheirWholeDuration) {
     EXPECT_EQ(j["crashes"], 0);
     EXPECT_GE(j["flights"].get<int>(), duration == "1h" ? 6 : 2);
     EXPECT_EQ(j["landed_on_pad"], j["flights"]);
+  }
+}
+
+// The charge is checked before every takeoff, at boot too: a half-empty or
+// flat pack is charged first, and every flight ends on the pad.
+TEST(SimCli, APackShortOfChargeIsChargedBeforeTheFirstTakeoff) {
+  for (const char* soc : {"0.5", "0.05", "0"}) {
+    TempDir out;
+    SCOPED_TRACE(std::string("initial_soc ") + soc);
+    const auto r = run_aerie("sim --duration 2h --set initial_soc=" + std::string(soc) +
+                             " --json --out " + out.path.string());
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["crashes"], 0);
+    EXPECT_EQ(j["emergency_landings"], 0);
+    EXPECT_GE(j["flights"].get<int>(), 1);
+    EXPECT_EQ(j["landed_on_pad"], j["flights"]);
+    const auto events = csv(slurp(out.path / "events.csv"));
+    ASSERT_GE(events.size(), 2u);
+    EXPECT_EQ(events[1][1], "charge_needed");  // the first event, before any takeoff
+    EXPECT_EQ(events[1][3], "charging");
   }
 }
 

@@ -74,6 +74,8 @@ AutonomyParams AutonomyParams::read(const params::Reader& root) {
     const params::Reader e = a.section("emergency_lander");
     p.emergency.descent_speed_mps = e.number("descent_speed_mps", Bounds::positive());
     p.emergency.touchdown_speed_mps = e.number("touchdown_speed_mps", Bounds::positive());
+    p.emergency.wind_descent_speed_mps =
+        e.number("wind_descent_speed_mps", Bounds::closed(0.1, 2.5));
     e.finish();
   }
   {
@@ -100,6 +102,13 @@ AutonomyParams AutonomyParams::read(const params::Reader& root) {
     c.finish();
   }
   p.state_lost_s = a.number("state_lost_s", Bounds::positive());
+  {
+    const params::Reader h = a.section("position_hold");
+    p.hold.max_error_m = h.number("max_error_m", Bounds::positive());
+    p.hold.time_s = h.number("time_s", Bounds::positive());
+    p.hold.closing_mps = h.number("closing_mps", Bounds::non_negative());
+    h.finish();
+  }
   p.storage_max_events =
       static_cast<int>(a.integer("storage_max_events", Bounds::closed(100, 10000000)));
   a.finish();

@@ -20,7 +20,7 @@ Engine::Engine(EngineConfig config, Storage* storage)
       battery_(c_.params.battery),
       policy_(c_.params.battery, c_.params.landing.return_speed_mps,
               c_.params.landing.approach_altitude_m),
-      health_(HealthParams{c_.params.state_lost_s, 3.0, 500.0}),
+      health_(HealthParams{c_.params.state_lost_s, 3.0, 500.0, c_.params.hold}),
       home_(c_.surveyed_home_p_WB),
       pad_(c_.surveyed_pad) {}
 
@@ -92,6 +92,7 @@ void Engine::begin_flight(int number, double takeoff_s) {
   flights_.back().number = number;
   flights_.back().takeoff_s = takeoff_s;
   battery_.reset_min_soc();
+  position_lost_ = false;
 }
 
 void Engine::end_flight(const VehicleInputs& in, const char* outcome) {
@@ -114,6 +115,17 @@ void Engine::log(const VehicleInputs& in, const std::string& event, MasterState 
 
 void Engine::raise(Event e, const VehicleInputs& in, VehicleCommands& cmd, std::string detail) {
   const S from = state();
+  if (e == E::kPositionNotHeld) {
+    position_lost_ = true;
+    if (detail.empty()) {
+      char why[128];
+      std::snprintf(why, sizeof why,
+                    "tracking error above %.1f m for %.1f s, not closing (up to %.1f m): a "
+                    "wind beyond the vehicle's limit?",
+                    c_.params.hold.max_error_m, c_.params.hold.time_s, health_.worst_tracking_m());
+      detail = why;
+    }
+  }
   const S to = master_.react(e);
   if (to == S::kGrounded && from != S::kGrounded) {
     grounded_reason_ = detail.empty() ? std::string(to_string(e)) : detail;
@@ -121,6 +133,7 @@ void Engine::raise(Event e, const VehicleInputs& in, VehicleCommands& cmd, std::
   log(in, std::string(to_string(e)), from, to, std::move(detail));
   if (to == from) return;
   leave(from, cmd);
+  health_.rearm_position_hold();
   enter(to, in, cmd);
   if (storage_) check(storage_->save_state(std::string(to_string(to)), mission_.mission_s()));
 }
@@ -184,7 +197,7 @@ void Engine::enter(MasterState s, const VehicleInputs& in, VehicleCommands& cmd)
       landing_.start(landing_goal(0.0), in.t);
       break;
     case S::kEmergencyLanding:
-      emergency_.start(in.t);
+      emergency_.start(in.t, position_lost_);
       break;
     case S::kEmergencyControl:
       cmd.set_camera(false);

@@ -48,6 +48,15 @@ std::vector<Event> HealthMonitor::update(const VehicleInputs& in, bool airborne)
     events.push_back(Event::kStateEstimateLost);
     lost_reported_ = true;
   }
+  // Holding position, in the air on a valid estimate (the emergency
+  // controller flies without a reference).
+  const bool tracking =
+      airborne && in.armed && !in.motors_idle && in.state.valid && !in.emergency_controller;
+  if (hold_.update(kDt, in.reference.p_WB.head<2>(), in.state.p_WB.head<2>(), tracking) &&
+      !hold_reported_) {
+    events.push_back(Event::kPositionNotHeld);
+    hold_reported_ = true;
+  }
   const auto& h = in.health;
   // On the pad the navigation sensors are off while charging: only in the air.
   warn("imu_timeout", airborne && h.imu_timeout);

@@ -97,6 +97,7 @@ EstimatorParams EstimatorParams::read(const params::Reader& root, double gravity
     p.max_position_sigma_m = h.number("max_position_sigma_m", Bounds::positive());
     p.stuck_samples = static_cast<int>(h.integer("stuck_imu_samples", Bounds::closed(0, 10000)));
     p.divergence_nis = h.number("divergence_nis", Bounds::positive());
+    p.gps_reset_s = h.number("gps_reset_s", Bounds::closed(0, 600));
     h.finish();
   }
   p.history_s = e.number("history_s", Bounds::closed(0.01, 5));
@@ -206,7 +207,7 @@ void Estimator::try_initialise() {
   history_.clear();
   output_offset_p_.setZero();
   output_offset_v_.setZero();
-  last_gps_accepted_t_ = x.t;
+  last_gps_accepted_t_ = last_gps_velocity_accepted_t_ = x.t;
   initialised_ = true;
   still_.clear();
   still_gps_.clear();
@@ -321,15 +322,28 @@ void Estimator::add_gps(const msgs::GpsFix& s) {
   // vertical velocity glitches on its own (a climb rate the barometer does
   // not see) and must not take the horizontal aiding with it. One fusion
   // (one re-run of the filter from the fix's time) for all three.
-  auto vel_ok = std::make_shared<bool>(false);
-  const UpdateResult pos = fuse_at(s.t, [p, Rp, v = s.v_W, Rv, w_B, g3 = p_.gate_3dof,
-                                         g2 = p_.gate_2dof, g1 = p_.gate_1dof, vel_ok](Ekf& f) {
-    const UpdateResult r = f.update_gps_position(p, Rp, g3);
-    const bool h = f.update_gps_velocity(v, Rv, w_B, g2, VelocityAxes::kHorizontal).accepted;
-    const bool z = f.update_gps_velocity(v, Rv, w_B, g1, VelocityAxes::kVertical).accepted;
-    *vel_ok = h && z;
-    return r;
-  });
+  auto vel_ok = std::make_shared<bool>(false), vel_h_ok = std::make_shared<bool>(false);
+  const UpdateResult pos =
+      fuse_at(s.t, [p, Rp, v = s.v_W, Rv, w_B, g3 = p_.gate_3dof, g2 = p_.gate_2dof,
+                    g1 = p_.gate_1dof, vel_ok, vel_h_ok](Ekf& f) {
+        const UpdateResult r = f.update_gps_position(p, Rp, g3);
+        const bool h = f.update_gps_velocity(v, Rv, w_B, g2, VelocityAxes::kHorizontal).accepted;
+        const bool z = f.update_gps_velocity(v, Rv, w_B, g1, VelocityAxes::kVertical).accepted;
+        *vel_ok = h && z;
+        *vel_h_ok = h;
+        return r;
+      });
+  if (*vel_h_ok) last_gps_velocity_accepted_t_ = s.t;
+  // Position and velocity both rejected for gps_reset_s: the filter has gone
+  // wrong, not the receiver. (A position glitch -- multipath, a jump of the
+  // solution -- leaves the Doppler velocity consistent, and is rejected.)
+  const auto rejected_for = [&](Timestamp since) { return (s.t - since).seconds(); };
+  if (!pos.accepted && p_.gps_reset_s > 0.0 &&
+      rejected_for(last_gps_accepted_t_) > p_.gps_reset_s &&
+      rejected_for(last_gps_velocity_accepted_t_) > p_.gps_reset_s) {
+    reset_to_gps(s.t, p);
+    return;
+  }
   if (pos.accepted) {
     last_gps_accepted_t_ = s.t;
     // Divergence shows in the fixes the gate lets through: a consistent
@@ -343,6 +357,41 @@ void Estimator::add_gps(const msgs::GpsFix& s) {
   // for a fix within the history is the one at its own time.)
   const UpdateResult vel{*vel_ok, 0.0};
   if (!vel.accepted) ++health_.gps_velocity_rejected;
+}
+
+void Estimator::reset_to_gps(Timestamp t, const Vector3d& antenna_W) {
+  // Every fix rejected for gps_reset_s while they keep coming, position and
+  // velocity: the filter, not the receiver, has gone wrong (an IMU bias that
+  // jumped beyond what the model lets it wander, say). As PX4's EKF2 does, the position and
+  // velocity are reset to the receiver's, and their covariances -- and the accelerometer bias's,
+  // the usual culprit -- opened to their priors.
+  NavState x = ekf_.state();
+  Covariance P = ekf_.covariance();
+  x.p_WB = antenna_W - x.q_WB * x.p_BG - x.b_G;
+  if (last_gps_) x.v_WB = last_gps_->v_W;
+  const double sh = std::hypot(p_.gps_noise_h_m, p_.process.gps_bias_sigma.x());
+  const double sv = std::hypot(p_.gps_noise_v_m, p_.process.gps_bias_sigma.z());
+  P.block<3, 31>(idx::kP, 0).setZero();
+  P.block<31, 3>(0, idx::kP).setZero();
+  P.block<3, 31>(idx::kV, 0).setZero();
+  P.block<31, 3>(0, idx::kV).setZero();
+  P.block<3, 31>(idx::kBa, 0).setZero();
+  P.block<31, 3>(0, idx::kBa).setZero();
+  P.block<3, 3>(idx::kP, idx::kP) = Vector3d(sh * sh, sh * sh, sv * sv).asDiagonal();
+  const double sv2 = p_.gps_velocity_noise_mps * p_.gps_velocity_noise_mps;
+  P.block<3, 3>(idx::kV, idx::kV) = Matrix3d::Identity() * (sv2 + 0.25);
+  P.block<3, 3>(idx::kBa, idx::kBa) =
+      Matrix3d::Identity() * p_.init_accel_bias_sigma * p_.init_accel_bias_sigma;
+  const Vector3d p0 = ekf_.state().p_WB, v0 = ekf_.state().v_WB;
+  ekf_.reset(x, P);
+  history_.clear();
+  if (p_.output_smoothing_s > 0.0) {
+    output_offset_p_ -= x.p_WB - p0;
+    output_offset_v_ -= x.v_WB - v0;
+  }
+  gps_nis_.clear();
+  last_gps_accepted_t_ = last_gps_velocity_accepted_t_ = t;
+  ++health_.gps_resets;
 }
 
 void Estimator::add_baro(const msgs::BaroSample& s) {

@@ -66,6 +66,34 @@ class SimVehicleIo final : public autonomy::VehicleCommands {
   bool nav_on_ = true, camera_on_ = false;
 };
 
+// Tells the simulator when each flight enters the phases faults can be aimed
+// at (sim::FaultPhase): the master's states; the landing approach from the
+// moment the pad is first seen (the vision in use); and the final descent
+// read from the truth (B below 1 m above its rest height while landing).
+class FaultPhases {
+ public:
+  void update(MasterState s, int flights, double height_m, sim::Simulator& sim) {
+    if (s != last_) {
+      if (s == MasterState::kTakeoff) sim.phase_started(sim::FaultPhase::kTakeoff, flights + 1);
+      if (s == MasterState::kMission) sim.phase_started(sim::FaultPhase::kMission, flights);
+      if (s == MasterState::kCharging) sim.phase_started(sim::FaultPhase::kCharging, flights);
+      last_ = s;
+    }
+    if (s == MasterState::kLanding && height_m < kFinalDescentHeight_m && descended_ < flights) {
+      descended_ = flights;
+      sim.phase_started(sim::FaultPhase::kFinalDescent, flights);
+    }
+  }
+  void pad_found(int flights, sim::Simulator& sim) {
+    sim.phase_started(sim::FaultPhase::kApproach, flights);
+  }
+
+ private:
+  static constexpr double kFinalDescentHeight_m = 1.0;  // "final descent below 1 m"
+  MasterState last_ = MasterState::kIdle;
+  int descended_ = 0;
+};
+
 // The run's counts: the scorer's, and those the events tell.
 void tally(const RunScorer& scorer, AutonomyRunReport& report) {
   const RunTally t = scorer.tally();
@@ -146,10 +174,12 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
   std::optional<msgs::RpmSample> rpm;
   MasterState last_state = engine->state();
   RunScorer scorer(scenario.pad);
+  FaultPhases phases;
   // What the engines of the run logged, as they log it, counted here (a
   // long run need not keep them all in memory).
   auto pass_events = [&] {
     for (autonomy::EventRecord& e : engine->take_events()) {
+      if (e.event == "pad_found") phases.pad_found(engine->flight_count(), sim);
       if (e.event == "charging_failed" || e.event == "charge_retries_exhausted")
         ++report.charge_failures;
       if (e.event == "approach_aborted") ++report.aborted_approaches;
@@ -233,6 +263,8 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
         reset = true;
       }
     }
+    // A full disk: the storage takes no writes while the fault lasts.
+    storage->simulate_full_disk(sim.faults().active(sim::FaultType::kStorageFull, t) != nullptr);
     if (reset) {
       // A software reset: the engine's memory is gone, the storage is not.
       pass_events();
@@ -250,6 +282,10 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
     engine->step(in, io);
     pass_events();
     const MasterState s = engine->state();
+    phases.update(s, engine->flight_count(), sim.state().p_WB.z() - rest_height, sim);
+    if (autonomy::MasterStateMachine::airborne(s)) {
+      scorer.track(engine->flight_count() + (s == MasterState::kTakeoff ? 1 : 0), sim.state().p_WB);
+    }
     report.time_in_state_s[std::string(autonomy::to_string(s))] += 1.0 / kGuidanceRateHz;
     const bool down = s == MasterState::kCharging || s == MasterState::kLandedAway;
     if (s != last_state && down && !engine->flights().empty()) {

@@ -45,7 +45,7 @@ void EkfStateSource::pump(Timestamp t) {
   }
   for (const auto& g : sim_.take_gps(t)) {
     estimator_.add_gps(g);
-    if (g.fix == msgs::GpsFixType::kFix3d) gps_.emplace_back(g.t, estimator_.to_local(g));
+    if (g.fix == msgs::GpsFixType::kFix3d) gps_.emplace(g.t, estimator_.to_local(g));
   }
   for (const auto& b : sim_.take_baro(t)) estimator_.add_baro(b);
   for (const auto& m : sim_.take_mag(t)) estimator_.add_mag(m);

@@ -53,8 +53,8 @@ Result<FlightReport> fly(const VehicleConfig& vehicle, const sim::Scenario& scen
           est_sq += (est.p_WB - s.p_WB).squaredNorm();
           est_vel_sq += (est.v_WB - s.v_WB).squaredNorm();
           // The raw GPS error at the latest fix (against the true antenna position then).
-          if (options.state == StateSourceKind::kEkf && !ekf.gps_history().empty()) {
-            const auto& [tg, pg] = ekf.gps_history().back();
+          if (options.state == StateSourceKind::kEkf && ekf.last_gps()) {
+            const auto& [tg, pg] = *ekf.last_gps();
             if (tg != last_gps_t) {
               last_gps_t = tg;
               const Eigen::Vector3d antenna = s.p_WB + s.q_WB * vehicle.sim.sensors.gps.antenna_B;
@@ -87,6 +87,7 @@ Result<FlightReport> fly(const VehicleConfig& vehicle, const sim::Scenario& scen
   if (report.crashed) report.crash_reason = sim.crash()->reason;
   report.landed = pilot.done() && sim.resting() && !report.crashed;
   report.failure = pilot.failure();
+  report.position_held = pilot.position_held();
   if (!report.landed && report.failure.empty() && !report.crashed) {
     report.failure = "not landed after " + std::to_string(options.timeout_s) + " s";
   }

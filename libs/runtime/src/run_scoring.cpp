@@ -14,9 +14,17 @@ void RunScorer::touchdown(int number, const Eigen::Vector3d& p_WB, double gps_er
   truth_[number] = {R * Vector2d(p_WB.x() - pad_.x_m, p_WB.y() - pad_.y_m), gps_error_m};
 }
 
+void RunScorer::track(int number, const Eigen::Vector3d& p_WB) {
+  double& d = max_distance_m_[number];
+  d = std::max(d, std::hypot(p_WB.x() - pad_.x_m, p_WB.y() - pad_.y_m));
+}
+
 ScoredFlight RunScorer::score(const autonomy::FlightRecord& f, bool crashed) const {
   ScoredFlight sf;
   sf.engine = f;
+  if (auto it = max_distance_m_.find(f.number); it != max_distance_m_.end()) {
+    sf.max_distance_m = it->second;
+  }
   if (auto it = truth_.find(f.number); it != truth_.end()) {
     sf.has_touchdown = true;
     sf.touchdown_P = it->second.touchdown_P;

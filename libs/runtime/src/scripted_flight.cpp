@@ -1,6 +1,7 @@
 #include "aerie/runtime/scripted_flight.hpp"
 
 #include <cmath>
+#include <cstdio>
 
 #include "aerie/geometry/rotation.hpp"
 #include "aerie/guidance/mission.hpp"
@@ -34,7 +35,30 @@ const char* to_string(FlightPhase p) {
 
 ScriptedFlight::ScriptedFlight(FlightStack& stack, guidance::Trajectory mission,
                                ScriptedFlightParams params)
-    : stack_(stack), mission_(std::move(mission)), p_(params) {}
+    : stack_(stack),
+      mission_(std::move(mission)),
+      p_(params),
+      hold_(stack.vehicle().autonomy.hold) {}
+
+void ScriptedFlight::land_in_place(const msgs::StateEstimate& s) {
+  position_held_ = false;
+  char why[160];
+  std::snprintf(why, sizeof why,
+                "could not hold its position (tracking error up to %.1f m, not closing): a wind "
+                "beyond the vehicle's limit? Landed where it was.",
+                hold_.worst_m());
+  failure_ = why;
+  stack_.sequencer().clear();
+  const Vector3d from = stack_.reference().p_WB;
+  auto down =
+      guidance::build_straight_line(from, Vector3d(from.x(), from.y(), home_.z() - 0.5),
+                                    stack_.vehicle().autonomy.emergency.wind_descent_speed_mps,
+                                    yaw_, stack_.vehicle().limits, stack_.vehicle().planner);
+  (void)s;
+  if (!down) return fail("could not hold its position, and the descent cannot be planned");
+  start_segment(std::make_shared<const guidance::Trajectory>(std::move(down).value()),
+                FlightPhase::kDescent);
+}
 
 void ScriptedFlight::start_segment(std::shared_ptr<const guidance::Trajectory> t,
                                    FlightPhase next) {
@@ -61,6 +85,14 @@ void ScriptedFlight::step(Timestamp t) {
       phase_ != FlightPhase::kEmergency && !s.valid) {
     stack_.controller().engage_emergency_landing(t, stack_.state(), home_.z());
     phase_ = FlightPhase::kEmergency;
+  }
+  const bool tracking = phase_ == FlightPhase::kClimb || phase_ == FlightPhase::kToMission ||
+                        phase_ == FlightPhase::kMission || phase_ == FlightPhase::kReturn;
+  if (hold_.update(1.0 / kGuidanceRateHz, stack_.reference().p_WB.head<2>(), s.p_WB.head<2>(),
+                   tracking && s.valid) &&
+      position_held_) {
+    land_in_place(s);
+    return;
   }
   auto line_to = [&](const Vector3d& from, const Vector3d& to,
                      double speed) -> std::shared_ptr<const guidance::Trajectory> {

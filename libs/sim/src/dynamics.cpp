@@ -55,7 +55,7 @@ BodyRates Dynamics::rates(const BodyState& s, const DynamicsInput& in) const {
     const double tau = target > speed ? m.time_constant_up_s : m.time_constant_down_s;
     out.rotor_accel[i] = (target - speed) / tau;
 
-    const double thrust = m.thrust_coefficient * speed * speed;
+    const double thrust = m.thrust_coefficient * speed * speed * in.thrust_scale[i];
     const Vector3d v_rotor = v_air_B + w.cross(rotor.p_B);
     const Vector3d f(-m.rotor_drag_coefficient * speed * v_rotor.x(),
                      -m.rotor_drag_coefficient * speed * v_rotor.y(), thrust);

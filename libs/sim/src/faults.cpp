@@ -43,9 +43,21 @@ Fault read_fault(const params::Reader& r) {
   const std::string type = r.choice(
       "type", {"gps_outage", "gps_glitch", "sensor_dropout", "sensor_stuck", "mag_disturbance",
                "motor_degradation", "battery_capacity_loss", "wind_gust", "power_drain",
-               "battery_resistance", "computer_reset"});
+               "battery_resistance", "computer_reset", "motor_thrust_loss", "camera_exposure",
+               "imu_bias_jump", "imu_vibration", "baro_drift", "gps_multipath", "storage_full"});
   f.at_s = r.number("at_s", Bounds::non_negative());
   f.after_liftoff = static_cast<int>(r.integer_or("after_liftoff", 0, Bounds::closed(0, 1000000)));
+  if (r.optional_text("phase")) {
+    const std::string p =
+        r.choice("phase", {"takeoff", "mission", "approach", "final_descent", "charging"});
+    f.phase = p == "takeoff"    ? FaultPhase::kTakeoff
+              : p == "mission"  ? FaultPhase::kMission
+              : p == "approach" ? FaultPhase::kApproach
+              : p == "charging" ? FaultPhase::kCharging
+                                : FaultPhase::kFinalDescent;
+    f.flight = static_cast<int>(r.integer_or("flight", 1, Bounds::closed(1, 1000000)));
+    if (f.after_liftoff != 0) r.fail("phase", "give phase or after_liftoff, not both");
+  }
   if (type != "battery_capacity_loss" && type != "computer_reset") {
     f.duration_s = r.number_or("duration_s", f.duration_s, Bounds::positive());
   }
@@ -75,12 +87,55 @@ Fault read_fault(const params::Reader& r) {
     f.value = r.number("resistance_ohm", Bounds::positive());
   } else if (type == "computer_reset") {
     f.type = FaultType::kComputerReset;
+  } else if (type == "motor_thrust_loss") {
+    f.type = FaultType::kMotorThrustLoss;
+    f.motor = static_cast<int>(r.integer("motor", Bounds::closed(0, 3)));
+    f.value = r.number("fraction", Bounds::closed(0, 1));
+  } else if (type == "camera_exposure") {
+    f.type = FaultType::kCameraExposure;
+    f.value = r.number("gain", Bounds::closed(1e-3, 1e3));
+  } else if (type == "imu_bias_jump") {
+    f.type = FaultType::kImuBiasJump;
+    f.vector = vec3(r, "accel_mps2");
+    f.gyro_jump_radps = vec3(r, "gyro_radps");
+  } else if (type == "imu_vibration") {
+    f.type = FaultType::kImuVibration;
+    f.value = r.number("accel_rms_mps2", Bounds::closed(0, 100));
+    f.gyro_rms_radps = r.number("gyro_rms_radps", Bounds::closed(0, 10));
+  } else if (type == "baro_drift") {
+    f.type = FaultType::kBaroDrift;
+    f.value = r.number("rate_mps", Bounds::closed(-10, 10));
+  } else if (type == "gps_multipath") {
+    f.type = FaultType::kGpsMultipath;
+    f.value = r.number("jump_m", Bounds::closed(0, 1000));
+    f.interval_s = r.number("interval_s", Bounds::positive());
+    f.length_s = r.number("length_s", Bounds::positive());
+  } else if (type == "storage_full") {
+    f.type = FaultType::kStorageFull;
   } else {
     f.type = FaultType::kWindGust;
     f.vector = vec3(r, "velocity_mps");
   }
   r.finish();
   return f;
+}
+
+std::string_view to_string(FaultPhase p) {
+  switch (p) {
+    case FaultPhase::kNone:
+      return "none";
+    case FaultPhase::kTakeoff:
+      return "takeoff";
+    case FaultPhase::kMission:
+      return "mission";
+    case FaultPhase::kApproach:
+      return "approach";
+    case FaultPhase::kFinalDescent:
+      return "final_descent";
+    case FaultPhase::kCharging:
+      return "charging";
+  }
+  return "?";
 }
 
 }  // namespace aerie::sim

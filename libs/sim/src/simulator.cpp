@@ -88,6 +88,7 @@ Simulator::Simulator(const SimVehicle& vehicle, const Scenario& scenario, Schedu
       field_W_(scenario.magnetic_field.field_W()),
       state_(resting_on_pad(vehicle.model, scenario.pad, kGravity)),
       one_shot_done_(scenario.faults.size(), false) {
+  fault_rng_ = rng_.derive("faults");
   const Timestamp start = scheduler.now();
   last_physics_ = start;
   // The vehicle starts at rest on the pad; contact is established as on any landing.
@@ -151,7 +152,8 @@ void Simulator::camera_tick(Timestamp t) {
   // Passing clouds: a random walk of the log illumination.
   log_illumination_ += scenario_.illumination_walk * std::sqrt(period) * illumination_rng_.normal();
   log_illumination_ = std::clamp(log_illumination_, -3.0, 1.0);
-  const double illumination = scenario_.illumination * std::exp(log_illumination_);
+  double illumination = scenario_.illumination * std::exp(log_illumination_);
+  if (const Fault* f = faults_.active(FaultType::kCameraExposure, t)) illumination *= f->value;
   // Camera poses at shutter open and close, from the body's motion.
   const double half = 0.5 * renderer_->exposure_s();
   auto at = [&](double dt) {
@@ -180,11 +182,12 @@ DynamicsInput Simulator::input() const {
   // Open-loop ESCs: the achievable speed scales with the battery voltage.
   const double max_speed = m.max_speed_radps * battery_.terminal_voltage() / m.nominal_voltage_v;
   for (int i = 0; i < 4; ++i) {
-    double target = std::clamp(command_.rotor_speed_radps[i], 0.0, max_speed);
+    // A flat pack: the ESCs' low-voltage cut stops every motor.
+    double target = battery_cut_ ? 0.0 : std::clamp(command_.rotor_speed_radps[i], 0.0, max_speed);
     for (const Fault& f : faults_.faults()) {
-      if (f.type == FaultType::kMotorDegradation && f.motor == i && f.active(last_physics_)) {
-        target *= f.value;
-      }
+      if (f.motor != i || !f.active(last_physics_)) continue;
+      if (f.type == FaultType::kMotorDegradation) target *= f.value;
+      if (f.type == FaultType::kMotorThrustLoss) in.thrust_scale[i] *= 1.0 - f.value;
     }
     in.rotor_target_radps[i] = target;
   }
@@ -205,7 +208,8 @@ BodyRates Simulator::rates() const {
 void Simulator::apply_faults(Timestamp t) {
   for (size_t i = 0; i < faults_.faults().size(); ++i) {
     const Fault& f = faults_.faults()[i];
-    if (f.type == FaultType::kBatteryCapacityLoss && !one_shot_done_[i] && t.seconds() >= f.start_s()) {
+    if (f.type == FaultType::kBatteryCapacityLoss && !one_shot_done_[i] &&
+        t.seconds() >= f.start_s()) {
       battery_.lose_capacity(f.value);
       one_shot_done_[i] = true;
     }
@@ -252,6 +256,10 @@ void Simulator::flight_update(Timestamp t, double dt) {
   const double power = dynamics_.rotor_power_w(state_, r) / vehicle_.model.motor_efficiency +
                        vehicle_.avionics_power_w + drain_w_;
   battery_.discharge(power, dt);
+  // A flat pack stops the motors. (Multirotor ESCs run with their
+  // low-voltage cut off -- a sagging pack must not drop the vehicle -- so it
+  // is the charge, not the terminal voltage under load, that ends flight.)
+  if (battery_.state_of_charge() <= 0.0) battery_cut_ = true;
   if (!lifted_off_ && state_.p_WB.z() > kLiftoffHeight) {
     lifted_off_ = true;
     faults_.on_liftoff(++liftoffs_, t);
@@ -300,6 +308,7 @@ void Simulator::check_contact(Timestamp t) {
 
 void Simulator::enter_rest(Timestamp t) {
   resting_ = true;
+  battery_cut_ = false;
   lifted_off_ = false;
   rest_count_ += t > Timestamp{} ? 1 : 0;
   state_.v_WB.setZero();
@@ -340,10 +349,19 @@ void Simulator::deliver(SensorId id, T sample, std::optional<T>& last, Outbox<T>
 
 void Simulator::imu_tick(Timestamp t) {
   const BodyRates r = rates();
-  const msgs::ImuSample s =
+  msgs::ImuSample s =
       imu_.sample(t, state_.w_WB_B,
                   resting_ || crash_ ? Vector3d(state_.q_WB.conjugate() * Vector3d(0, 0, kGravity))
                                      : dynamics_.specific_force_B(state_, r));
+  if (const Fault* f = faults_.active(FaultType::kImuBiasJump, t)) {
+    s.f_B += f->vector;
+    s.w_B += f->gyro_jump_radps;
+  }
+  if (const Fault* f = faults_.active(FaultType::kImuVibration, t)) {
+    s.f_B += f->value * Vector3d(fault_rng_.normal(), fault_rng_.normal(), fault_rng_.normal());
+    s.w_B +=
+        f->gyro_rms_radps * Vector3d(fault_rng_.normal(), fault_rng_.normal(), fault_rng_.normal());
+  }
   deliver(SensorId::kImu, s, last_imu_, imu_out_, vehicle_.sensors.imu.latency_s);
 }
 
@@ -356,6 +374,19 @@ void Simulator::gps_tick(Timestamp t) {
   msgs::GpsFix fix;
   fix.t = t;
   if (const Fault* glitch = faults_.active(FaultType::kGpsGlitch, t)) p_ant += glitch->vector;
+  if (const Fault* f = faults_.active(FaultType::kGpsMultipath, t)) {
+    // Jumps start as a Poisson process and last an exponential time.
+    const double dt = 1.0 / p.rate_hz;
+    if (t.seconds() >= multipath_until_s_) {
+      multipath_W_.setZero();
+      if (fault_rng_.bernoulli(dt / f->interval_s)) {
+        const double a = fault_rng_.uniform(0.0, 2.0 * geometry::kPi);
+        multipath_W_ = f->value * Vector3d(std::cos(a), std::sin(a), 0.0);
+        multipath_until_s_ = t.seconds() - f->length_s * std::log(1.0 - fault_rng_.uniform());
+      }
+    }
+    p_ant += multipath_W_;
+  }
   if (faults_.active(FaultType::kGpsOutage, t) == nullptr) {
     fix.fix = msgs::GpsFixType::kFix3d;
     local_.Reverse(p_ant.x(), p_ant.y(), p_ant.z(), fix.lat_deg, fix.lon_deg, fix.alt_m);
@@ -370,8 +401,12 @@ void Simulator::gps_tick(Timestamp t) {
 
 void Simulator::baro_tick(Timestamp t) {
   const BaroParams& p = vehicle_.sensors.baro;
+  double drift_m = 0.0;
+  if (const Fault* f = faults_.active(FaultType::kBaroDrift, t)) {
+    drift_m = f->value * (t.seconds() - f->start_s());
+  }
   const msgs::BaroSample s =
-      baro_.sample(t, scenario_.origin.alt_m + state_.p_WB.z(), 1.0 / p.rate_hz);
+      baro_.sample(t, scenario_.origin.alt_m + state_.p_WB.z() + drift_m, 1.0 / p.rate_hz);
   deliver(SensorId::kBaro, s, last_baro_, baro_out_, p.latency_s);
 }
 

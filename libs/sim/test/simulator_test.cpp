@@ -230,6 +230,48 @@ TEST(Simulator, EveryFaultHookChangesWhatItShould) {
   // Wind gust pushes the vehicle.
   const auto gust = with("{type: wind_gust, at_s: 1.5, duration_s: 3, velocity_mps: [10, 0, 0]}");
   EXPECT_GT(gust.final_state.p_WB.x() - nominal.final_state.p_WB.x(), 0.3);
+  // IMU bias jump: every sample in the window offset by the jump.
+  const auto jump = with(
+      "{type: imu_bias_jump, at_s: 2, duration_s: 1, accel_mps2: [0, 0, 0.8], "
+      "gyro_radps: [0.02, 0, 0]}");
+  EXPECT_NEAR(jump.imu[500].f_B.z() - nominal.imu[500].f_B.z(), 0.8, 1e-9);
+  EXPECT_NEAR(jump.imu[500].w_B.x() - nominal.imu[500].w_B.x(), 0.02, 1e-9);
+  EXPECT_NEAR(jump.imu[700].f_B.z() - nominal.imu[700].f_B.z(), 0.0, 1e-9);
+  // Vibration: extra noise of the given rms in the window only.
+  const auto shake = with(
+      "{type: imu_vibration, at_s: 2, duration_s: 1, accel_rms_mps2: 2.0, gyro_rms_radps: 0.1}");
+  double ss = 0.0;
+  for (int i = 401; i < 600; ++i) ss += (shake.imu[i].f_B - nominal.imu[i].f_B).squaredNorm();
+  EXPECT_NEAR(std::sqrt(ss / (3 * 199)), 2.0, 0.2);
+  EXPECT_EQ(shake.imu[700].f_B, nominal.imu[700].f_B);
+  // Baro drift: the altitude drifts at the rate from the fault's start.
+  const auto drift = with("{type: baro_drift, at_s: 2, duration_s: 4, rate_mps: 1.0}");
+  const auto baro_alt = [](const aerie::msgs::BaroSample& b) {
+    return aerie::sim::isa_altitude_m(b.pressure_pa);
+  };
+  EXPECT_NEAR(baro_alt(drift.baro[250]) - baro_alt(nominal.baro[250]), 3.0, 0.05);
+  // Multipath: horizontal jumps of jump_m, some of the time only.
+  const auto mp = with(
+      "{type: gps_multipath, at_s: 0, duration_s: 6, jump_m: 6, interval_s: 1, length_s: 0.5}");
+  int jumped = 0;
+  for (size_t i = 0; i < mp.gps.size(); ++i) {
+    const double d = std::hypot(mp.gps[i].lat_deg - nominal.gps[i].lat_deg,
+                                mp.gps[i].lon_deg - nominal.gps[i].lon_deg);
+    jumped += d > 1e-5;  // about a metre
+  }
+  EXPECT_GT(jumped, 3);
+  EXPECT_LT(jumped, static_cast<int>(mp.gps.size()) - 3);
+  // Thrust loss: the same speeds, less lift.
+  const auto chipped = with("{type: motor_thrust_loss, at_s: 0, motor: 1, fraction: 0.5}");
+  EXPECT_LT(chipped.max_height, nominal.max_height - 0.1);
+}
+
+// A flat pack stops the motors: nothing flies on no charge.
+TEST(Simulator, AFlatPackStopsTheMotors) {
+  const auto flat = record({"seed=5", "initial_soc=0"});
+  EXPECT_LT(flat.max_height, 0.15);
+  const auto full = record({"seed=5"});
+  EXPECT_GT(full.max_height, 0.5);
 }
 
 TEST(Simulator, NavigationSensorsCanBeSwitchedOff) {

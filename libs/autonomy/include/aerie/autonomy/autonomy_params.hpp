@@ -48,8 +48,17 @@ struct LandingParams {
 };
 
 struct EmergencyLanderParams {
-  double descent_speed_mps = 0.3;    ///< paper §7.6
-  double touchdown_speed_mps = 0.1;  ///< paper §7.6
+  double descent_speed_mps = 0.3;       ///< paper §7.6
+  double touchdown_speed_mps = 0.1;     ///< paper §7.6
+  double wind_descent_speed_mps = 1.5;  ///< when the position cannot be held
+};
+
+/// Holding position: the tracking error that says the vehicle cannot (a
+/// wind beyond its limit, a failing motor).
+struct PositionHoldParams {
+  double max_error_m = 4.0;  ///< horizontal, reference to estimate
+  double time_s = 3.0;       ///< beyond it this long ...
+  double closing_mps = 0.5;  ///< ... closing in on the reference slower: position_not_held
 };
 
 struct BatteryPolicyParams {
@@ -80,6 +89,7 @@ struct AutonomyParams {
   TakeoffParams takeoff;
   LandingParams landing;
   EmergencyLanderParams emergency;
+  PositionHoldParams hold;
   BatteryPolicyParams battery;
   ChargingParams charging;
   double state_lost_s = 0.25;      ///< invalid estimate this long in the air: lost

@@ -140,6 +140,7 @@ class Engine {
   bool contact_ = false;
   int charge_retries_ = 0;
   int takeoff_aborts_ = 0;
+  bool position_lost_ = false;  ///< this flight could not hold its position
   double retry_at_s_ = 0.0;
   std::optional<std::string> storage_error_;
   /// The latest write's failure (cleared by a write that succeeds), and

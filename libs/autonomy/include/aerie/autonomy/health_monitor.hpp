@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "aerie/autonomy/master.hpp"
+#include "aerie/autonomy/position_hold.hpp"
 #include "aerie/autonomy/vehicle_io.hpp"
 
 namespace aerie::autonomy {
@@ -18,6 +19,7 @@ struct HealthParams {
   double state_lost_s = 0.25;
   double min_camera_rate_hz = 3.0;
   double min_armed_rpm = 500.0;  ///< a rotor slower than this while armed has failed
+  PositionHoldParams hold;
 };
 
 /// The estimator's health flags that forbid a takeoff, by name and comma
@@ -29,7 +31,7 @@ struct HealthParams {
 
 class HealthMonitor {
  public:
-  explicit HealthMonitor(const HealthParams& p) : p_(p) {}
+  explicit HealthMonitor(const HealthParams& p) : p_(p), hold_(p.hold) {}
 
   /// One 20 Hz tick; `airborne` whether the master means the vehicle to fly.
   /// Returns the events raised.
@@ -38,6 +40,14 @@ class HealthMonitor {
   /// Warnings that began (name) or ended ("~name") at the last update.
   [[nodiscard]] const std::vector<std::string>& warnings_changed() const { return changed_; }
   [[nodiscard]] bool state_lost() const { return lost_reported_; }
+  /// The position-hold test starts over (the master changed state: a new
+  /// state gets its own chance, and its own event).
+  void rearm_position_hold() {
+    hold_.rearm();
+    hold_reported_ = false;
+  }
+  /// The largest horizontal tracking error so far [m].
+  [[nodiscard]] double worst_tracking_m() const { return hold_.worst_m(); }
 
  private:
   void warn(const std::string& name, bool on);
@@ -47,6 +57,8 @@ class HealthMonitor {
   double camera_on_s_ = 0.0;
   double slow_s_ = 0.0;
   bool lost_reported_ = false;
+  PositionHoldMonitor hold_;
+  bool hold_reported_ = false;
   std::vector<std::string> active_, changed_;
 };
 

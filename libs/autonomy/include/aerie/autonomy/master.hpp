@@ -45,6 +45,7 @@ enum class Event {
   kLandingFailed,    ///< retries exhausted
   kTouchdown,
   kStateEstimateLost,
+  kPositionNotHeld,  ///< the tracking error stays large: a wind beyond the vehicle's limit
   kChargingComplete,
   kChargingFailed,  ///< no charge current after touchdown
   kChargeRetriesExhausted,

@@ -80,6 +80,9 @@ struct EstimatorParams {
   double max_position_sigma_m = 10.0;
   int stuck_samples = 20;       ///< identical IMU samples that flag a stuck IMU; 0: no test
   double divergence_nis = 6.0;  ///< mean NIS of accepted GPS fixes (3 dof: 3 expected)
+  /// Every fix rejected this long, position and velocity, while they keep
+  /// coming: position and velocity reset to the receiver's (0: never).
+  double gps_reset_s = 2.0;
   double history_s = 0.5;
   /// Corrections reach the output estimate with this time constant [s] (0: at once).
   double output_smoothing_s = 0.3;
@@ -98,6 +101,7 @@ struct EstimatorHealth {
   bool baro_timeout = false, mag_timeout = false, mag_disturbed = false;
   bool diverged = false, uncertain = false;
   int gps_rejected = 0, gps_velocity_rejected = 0, baro_rejected = 0, mag_rejected = 0;
+  int gps_resets = 0;  ///< resets to the receiver after a run of rejected fixes
   double position_sigma_m = 0.0;
   double gps_nis_mean = 0.0;
 };
@@ -149,6 +153,7 @@ class Estimator {
   UpdateResult fuse_at(Timestamp t, Update update);
   UpdateResult refilter(Timestamp t, Update update);
   void try_initialise();
+  void reset_to_gps(Timestamp t, const Eigen::Vector3d& antenna_W);
   void update_health(Timestamp now);
 
   EstimatorParams p_;
@@ -165,6 +170,7 @@ class Estimator {
   std::optional<msgs::ImuSample> last_imu_;
   int identical_imu_ = 0;
   Timestamp last_imu_t_, last_gps_t_, last_baro_t_, last_mag_t_, last_gps_accepted_t_;
+  Timestamp last_gps_velocity_accepted_t_;
   Eigen::Vector3d output_offset_p_ = Eigen::Vector3d::Zero(),
                   output_offset_v_ = Eigen::Vector3d::Zero();
   std::deque<double> gps_nis_;

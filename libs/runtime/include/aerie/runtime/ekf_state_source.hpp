@@ -2,6 +2,9 @@
 /// The vehicle's own state estimate as the state source: the simulator's
 /// sensor samples, as they are delivered, go into the estimator.
 
+#include <optional>
+#include <utility>
+
 #include "aerie/estimation/estimator.hpp"
 #include "aerie/runtime/state_source.hpp"
 
@@ -17,8 +20,9 @@ class EkfStateSource final : public StateSource {
 
   [[nodiscard]] estimation::Estimator& estimator() { return estimator_; }
   [[nodiscard]] const estimation::Estimator& estimator() const { return estimator_; }
-  /// The raw GPS fixes seen so far, in W (for comparisons).
-  [[nodiscard]] const std::vector<std::pair<Timestamp, Eigen::Vector3d>>& gps_history() const {
+  /// The latest raw GPS fix, in W (for comparisons). Only the latest: a run
+  /// of days must not keep every fix (it did, 0.3 MB an hour).
+  [[nodiscard]] const std::optional<std::pair<Timestamp, Eigen::Vector3d>>& last_gps() const {
     return gps_;
   }
 
@@ -29,7 +33,7 @@ class EkfStateSource final : public StateSource {
   estimation::Estimator estimator_;
   msgs::ImuSample imu_;
   Timestamp pumped_;
-  std::vector<std::pair<Timestamp, Eigen::Vector3d>> gps_;
+  std::optional<std::pair<Timestamp, Eigen::Vector3d>> gps_;
 };
 
 /// The site the simulated vehicle is told about: the scenario's datum and

@@ -70,6 +70,7 @@ struct FlightReport {
   bool crashed = false;
   std::string crash_reason;
   bool landed = false;
+  bool position_held = true;  ///< false: it could not, and landed where it was
   std::string failure;
   std::vector<TraceSample> trace;
 };

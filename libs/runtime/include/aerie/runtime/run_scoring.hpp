@@ -29,6 +29,9 @@ struct ScoredFlight {
   /// simulator's drift): what the pad re-localisation had to correct.
   double gps_error_m = 0.0;
   bool has_touchdown = false;
+  /// The farthest B got from the pad horizontally in the flight [m] (truth):
+  /// a fly-away shows here.
+  double max_distance_m = 0.0;
 };
 
 /// The run's counts and landing statistics.
@@ -46,6 +49,8 @@ class RunScorer {
   /// `gps_error_m` off. Only a flight's first touchdown counts: a hop and
   /// re-landing on a pad that gave no current is not a new landing.
   void touchdown(int number, const Eigen::Vector3d& p_WB, double gps_error_m);
+  /// Flight `number` has B at `p_WB` (truth) now.
+  void track(int number, const Eigen::Vector3d& p_WB);
   /// The engine's record of a flight, scored against its truth; `crashed`
   /// when the run ended in a crash during it.
   [[nodiscard]] ScoredFlight score(const autonomy::FlightRecord& f, bool crashed) const;
@@ -61,6 +66,7 @@ class RunScorer {
   };
   sim::PadParams pad_;
   std::map<int, Truth> truth_;  // by flight number
+  std::map<int, double> max_distance_m_;
   std::vector<Eigen::Vector2d> touchdowns_;
   RunTally tally_;
 };

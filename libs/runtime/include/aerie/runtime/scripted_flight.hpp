@@ -8,9 +8,13 @@
 ///   descent onto home -> touchdown (control::LandDetector: the paper's
 ///   height and speed rule, or stopped with low thrust) -> motors off.
 /// An invalid state estimate hands over to the emergency landing controller.
+/// A position it cannot hold (autonomy::PositionHoldMonitor: a wind beyond
+/// the vehicle's limit) ends the flight where it is: straight down at the
+/// emergency lander's wind descent speed, and the flight says so.
 
 #include <string>
 
+#include "aerie/autonomy/position_hold.hpp"
 #include "aerie/control/land_detector.hpp"
 #include "aerie/guidance/trajectory.hpp"
 #include "aerie/runtime/flight_stack.hpp"
@@ -51,11 +55,15 @@ class ScriptedFlight {
   [[nodiscard]] const Eigen::Vector3d& home() const { return home_; }
   /// Why the flight stopped early ("" when it went as planned).
   [[nodiscard]] const std::string& failure() const { return failure_; }
+  /// False once the vehicle could not hold its position.
+  [[nodiscard]] bool position_held() const { return position_held_; }
 
  private:
   void start_segment(std::shared_ptr<const guidance::Trajectory> t, FlightPhase next);
   [[nodiscard]] bool segment_done() const;
   void fail(const std::string& why);
+  /// The position cannot be held: down where it is.
+  void land_in_place(const msgs::StateEstimate& s);
 
   FlightStack& stack_;
   guidance::Trajectory mission_;
@@ -67,6 +75,8 @@ class ScriptedFlight {
   std::optional<Timestamp> armed_at_;
   std::string failure_;
   control::LandDetector land_detector_;  // against home_, B's rest position on the pad
+  autonomy::PositionHoldMonitor hold_;
+  bool position_held_ = true;
 };
 
 }  // namespace aerie::runtime

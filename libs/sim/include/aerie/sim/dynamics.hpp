@@ -30,6 +30,8 @@ struct BodyState {
 struct DynamicsInput {
   /// Speed each motor drives its rotor towards (already saturated) [rad/s].
   std::array<double, 4> rotor_target_radps{};
+  /// Each rotor's thrust (and drag torque) relative to a sound propeller.
+  std::array<double, 4> thrust_scale{1.0, 1.0, 1.0, 1.0};
   Eigen::Vector3d wind_W = Eigen::Vector3d::Zero();
   double ground_z_m = 0.0;
 };

@@ -109,6 +109,10 @@ class Simulator {
   [[nodiscard]] const std::optional<CrashReport>& crash() const { return crash_; }
   /// The fault timeline (with the liftoff times it counts from).
   [[nodiscard]] const FaultTimeline& faults() const { return faults_; }
+  /// Flight `flight` entered `phase` now: faults aimed at it start counting.
+  void phase_started(FaultPhase phase, int flight) {
+    faults_.on_phase(phase, flight, scheduler_.now());
+  }
   /// How many times the vehicle has come to rest (landings) since the start.
   [[nodiscard]] int rest_count() const { return rest_count_; }
   [[nodiscard]] const ImuModel& imu() const { return imu_; }
@@ -175,7 +179,7 @@ class Simulator {
   std::array<double, 4> revolutions_at_rpm_{};
   std::vector<bool> one_shot_done_;
   double drain_w_ = 0.0;  ///< load of an active power_drain fault [W]
-  int liftoffs_ = 0;         ///< times B rose 1 m above the ground after a rest
+  int liftoffs_ = 0;      ///< times B rose 1 m above the ground after a rest
   bool lifted_off_ = false;
   std::optional<CrashReport> crash_;
   bool nav_sensors_on_ = true;
@@ -198,6 +202,11 @@ class Simulator {
   std::optional<Scheduler::TaskId> camera_task_;
   Rng illumination_rng_{0};
   double log_illumination_ = 0.0;
+  Rng fault_rng_{0};  ///< draws of the random faults (vibration, multipath)
+  // The gps_multipath fault: the current jump and when it ends [s].
+  Eigen::Vector3d multipath_W_ = Eigen::Vector3d::Zero();
+  double multipath_until_s_ = -1.0;
+  bool battery_cut_ = false;  ///< the pack went flat in the air: the ESCs stop
   std::optional<msgs::ImuSample> last_imu_;
   std::optional<msgs::GpsFix> last_gps_;
   std::optional<msgs::BaroSample> last_baro_;
