@@ -6,7 +6,8 @@ add_executable(aerie
   vision_commands.cpp
   estimate_command.cpp
   sim_command.cpp
-  run_directory.cpp)
+  run_directory.cpp
+  run_checkpoint.cpp)
 target_link_libraries(aerie PRIVATE aerie::runtime aerie::vision opencv_imgcodecs aerie::guidance aerie::core CLI11::CLI11
                       nlohmann_json::nlohmann_json)
 # Default configuration files are looked up in AERIE_CONFIG_DIR, else in the

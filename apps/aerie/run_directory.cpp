@@ -1,6 +1,7 @@
 #include "run_directory.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -19,9 +20,10 @@ const char* const kFlightsHeader =
 
 const std::vector<std::string>& RunDirectory::run_files() {
   static const std::vector<std::string> kFiles{
-      "events.csv",       "flights.csv",      "resources.csv",     "summary.json",
-      "scenario.yaml",    "engine.sqlite",    "engine.sqlite-wal", "engine.sqlite-shm",
-      "summary.json.tmp", "scenario.yaml.tmp"};
+      "events.csv",           "flights.csv",      "resources.csv",     "summary.json",
+      "scenario.yaml",        "engine.sqlite",    "engine.sqlite-wal", "engine.sqlite-shm",
+      "engine.sqlite.tmp",    "summary.json.tmp", "scenario.yaml.tmp", "checkpoint.sqlite",
+      "checkpoint.sqlite.tmp"};
   return kFiles;
 }
 
@@ -42,9 +44,10 @@ RunDirectory::RunDirectory(const fs::path& dir, bool force) : dir_(dir) {
     }
   }
   for (const auto& entry : fs::directory_iterator(dir_, ec)) {
-    throw CommandError(dir_.string() + ": the output directory is not empty (it holds " +
-                       entry.path().filename().string() +
-                       "); give --force to replace a run's files, or another --out");
+    throw CommandError(
+        dir_.string() + ": the output directory is not empty (it holds " +
+        entry.path().filename().string() +
+        "); give --resume to continue its run, --force to replace its files, or another --out");
   }
   if (ec) throw CommandError(dir_.string() + ": cannot list the directory (" + ec.message() + ")");
   events_ = open_csv("events.csv", "t_s,event,from_state,to_state,detail");
@@ -52,14 +55,58 @@ RunDirectory::RunDirectory(const fs::path& dir, bool force) : dir_(dir) {
   resources_ = open_csv("resources.csv", "sim_s,wall_s,flights,rss_mb,storage_bytes");
 }
 
+RunDirectory::RunDirectory(const fs::path& dir, const CsvSizes& sizes) : dir_(dir) {
+  events_ = reopen_csv("events.csv", sizes.events);
+  flights_ = reopen_csv("flights.csv", sizes.flights);
+  resources_ = reopen_csv("resources.csv", sizes.resources);
+  restore_storage();
+}
+
 std::string RunDirectory::storage_path() const {
   return (dir_ / "engine.sqlite").string();
+}
+
+std::string RunDirectory::checkpoint_path() const {
+  return (dir_ / "checkpoint.sqlite").string();
+}
+
+RunDirectory::File RunDirectory::reopen_csv(const std::string& name, uint64_t size) {
+  const std::string path = (dir_ / name).string();
+  const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+  if (fd < 0) throw CommandError(path + ": cannot open the run's file to resume it");
+  File f(fd, size);
+  struct stat st {};
+  if (::fstat(fd, &st) != 0 || static_cast<uint64_t>(st.st_size) < size) {
+    throw CommandError(path + ": shorter than at the checkpoint (" + std::to_string(size) +
+                       " bytes); the run directory was changed since, and cannot be resumed");
+  }
+  // Rows written after the checkpoint belong to the part of the run that is
+  // flown again.
+  if (::ftruncate(fd, static_cast<off_t>(size)) != 0)
+    throw CommandError(path + ": cannot cut the file back to the checkpoint");
+  return f;
+}
+
+void RunDirectory::restore_storage() {
+  // The engine restarts from the checkpoint's storage, as a vehicle restarts
+  // from its permanent memory; what it wrote after the checkpoint is redone.
+  const fs::path tmp = dir_ / "engine.sqlite.tmp";
+  std::error_code ec;
+  fs::copy_file(checkpoint_path(), tmp, fs::copy_options::overwrite_existing, ec);
+  if (ec) throw CommandError(tmp.string() + ": cannot copy the checkpoint (" + ec.message() + ")");
+  for (const char* suffix : {"-wal", "-shm"}) fs::remove(storage_path() + suffix, ec);
+  fs::rename(tmp, storage_path(), ec);
+  if (ec) {
+    throw CommandError(storage_path() + ": cannot restore it from the checkpoint (" + ec.message() +
+                       ")");
+  }
 }
 
 RunDirectory::File& RunDirectory::File::operator=(File&& o) noexcept {
   if (this != &o) {
     if (fd_ >= 0) ::close(fd_);
     fd_ = o.fd_;
+    size_ = o.size_;
     o.fd_ = -1;
   }
   return *this;
@@ -73,7 +120,7 @@ RunDirectory::File RunDirectory::open_csv(const std::string& name, const char* h
   const int fd = ::open((dir_ / name).string().c_str(),
                         O_WRONLY | O_CREAT | O_TRUNC | O_APPEND | O_CLOEXEC, 0644);
   if (fd < 0) throw CommandError((dir_ / name).string() + ": cannot create the file");
-  File f(fd);
+  File f(fd, 0);
   append(f, name, std::string(header) + "\n");
   return f;
 }
@@ -88,6 +135,7 @@ void RunDirectory::append(File& f, const std::string& name, const std::string& r
     if (n <= 0) throw CommandError((dir_ / name).string() + ": cannot write the file");
     done += static_cast<size_t>(n);
   }
+  f.grew(row.size());
 }
 
 void RunDirectory::write_scenario(const std::string& effective_yaml) {

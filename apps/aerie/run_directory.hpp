@@ -8,14 +8,18 @@
 ///   summary.json   at the end, written atomically (a temporary file renamed)
 ///   scenario.yaml  the effective scenario, at the start
 ///   engine.sqlite  the engine's permanent storage (its own WAL journal)
+///   checkpoint.sqlite  the latest checkpoint (run_checkpoint.hpp)
 /// A directory that already holds files is refused unless `--force` (its run
-/// files are removed first) is given.
+/// files are removed first) or `--resume` (the run is continued from its
+/// checkpoint: the CSV files cut back to it and appended to, the storage
+/// restored from it) is given.
 
 #include <filesystem>
 #include <memory>
 #include <string>
 
 #include "aerie/runtime/autonomy_run.hpp"
+#include "run_checkpoint.hpp"
 
 namespace aerie::cli {
 
@@ -23,7 +27,14 @@ class RunDirectory {
  public:
   /// Creates or checks `dir` (throws CommandError naming it on failure).
   RunDirectory(const std::filesystem::path& dir, bool force);
+  /// Reopens the run in `dir` at its checkpoint, whose files had `sizes`.
+  RunDirectory(const std::filesystem::path& dir, const CsvSizes& sizes);
 
+  [[nodiscard]] std::string checkpoint_path() const;
+  /// How far the CSV files have been written.
+  [[nodiscard]] CsvSizes sizes() const {
+    return {events_.size(), flights_.size(), resources_.size()};
+  }
   [[nodiscard]] std::string storage_path() const;
   void write_scenario(const std::string& effective_yaml);
   void event(const autonomy::EventRecord& e);
@@ -40,16 +51,22 @@ class RunDirectory {
   class File {
    public:
     File() = default;
-    explicit File(int fd) : fd_(fd) {}
-    File(File&& o) noexcept : fd_(o.fd_) { o.fd_ = -1; }
+    File(int fd, uint64_t size) : fd_(fd), size_(size) {}
+    File(File&& o) noexcept : fd_(o.fd_), size_(o.size_) { o.fd_ = -1; }
     File& operator=(File&& o) noexcept;
     ~File();
     [[nodiscard]] int fd() const { return fd_; }
+    [[nodiscard]] uint64_t size() const { return size_; }
+    void grew(uint64_t n) { size_ += n; }
 
    private:
     int fd_ = -1;
+    uint64_t size_ = 0;
   };
   File open_csv(const std::string& name, const char* header);
+  /// Opens a run's CSV file cut back to `size` bytes, for appending.
+  File reopen_csv(const std::string& name, uint64_t size);
+  void restore_storage();
   void append(File& f, const std::string& name, const std::string& row);
 
   std::filesystem::path dir_;

@@ -17,6 +17,7 @@
 #include "aerie/runtime/autonomy_run.hpp"
 #include "aerie/sim/scenario.hpp"
 #include "cli_support.hpp"
+#include "run_checkpoint.hpp"
 #include "run_directory.hpp"
 
 namespace aerie::cli {
@@ -33,6 +34,7 @@ struct SimOptions {
   int flights = 0;
   bool json = false;
   bool force = false;
+  bool resume = false;
 };
 
 // SIGINT and SIGTERM end a run cleanly: at the next engine tick, with
@@ -64,13 +66,14 @@ class StopSignals {
   struct sigaction old_[2]{};
 };
 
-nlohmann::json summary_json(const runtime::AutonomyRunReport& r) {
+// `start_s`: where this process's part of the run began (a resumed run's checkpoint).
+nlohmann::json summary_json(const runtime::AutonomyRunReport& r, double start_s) {
   nlohmann::json times = nlohmann::json::object();
   for (const auto& [state, s] : r.time_in_state_s) times[state] = s;
   nlohmann::json j = {{"sim_s", r.sim_s},
                       {"wall_s", r.wall_s},
-                      {"real_time_factor", r.sim_s / std::max(r.wall_s, 1e-9)},
-                      {"flights", static_cast<int>(r.flights.size())},
+                      {"real_time_factor", (r.sim_s - start_s) / std::max(r.wall_s, 1e-9)},
+                      {"flights", r.total_flights()},
                       {"landed_on_pad", r.landed_on_pad},
                       {"landed_off_pad", r.landed_off_pad},
                       {"emergency_landings", r.emergency_landings},
@@ -86,16 +89,60 @@ nlohmann::json summary_json(const runtime::AutonomyRunReport& r) {
   if (r.crash_reason) j["crash_reason"] = *r.crash_reason;
   if (r.storage_error) j["storage_error"] = *r.storage_error;
   if (r.grounded_reason) j["grounded_reason"] = *r.grounded_reason;
+  if (r.checkpoint_error) j["checkpoint_error"] = *r.checkpoint_error;
+  if (start_s > 0.0) j["resumed_from_s"] = start_s;
   return j;
 }
 
+// The checkpoint of the run in --out that --resume continues, checked
+// against the options (a resumed run is the run as it was started).
+ResumePoint resume_point(const SimOptions& o) {
+  if (o.out.empty()) throw CommandError("--resume: give the run's directory with --out");
+  if (o.force) throw CommandError("--resume and --force: give one of them, not both");
+  if (!o.scenario.empty() || o.seed || !o.overrides.empty()) {
+    throw CommandError("--resume continues the run in " + o.out +
+                       " as it was started; give no SCENARIO, --seed or --set with it");
+  }
+  const fs::path file = fs::path(o.out) / "checkpoint.sqlite";
+  if (!fs::exists(file)) {
+    throw CommandError(file.string() +
+                       ": no checkpoint to resume from (the run stopped before the vehicle first "
+                       "came to rest on the ground, or " +
+                       o.out + " holds no run of aerie sim)");
+  }
+  return read_checkpoint(file);
+}
+
+// The effective scenario of a resumed run must be the one the run wrote.
+void check_same_scenario(const std::string& out, const sim::Scenario& scenario) {
+  const fs::path written = fs::path(out) / "scenario.yaml";
+  std::ifstream in(written, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (!in.good() && !in.eof()) throw CommandError(written.string() + ": cannot read it");
+  if (text != scenario.effective_yaml) {
+    throw CommandError(written.string() +
+                       ": the run's scenario files have changed since it started (its scenario "
+                       "no longer loads to this file); it cannot be resumed");
+  }
+}
+
 void run_sim(const SimOptions& o) {
-  const std::string scenario_path =
-      o.scenario.empty() ? config_path("scenarios/outdoor-4h.yaml") : o.scenario;
-  std::vector<std::string> overrides = o.overrides;
-  if (o.seed) overrides.push_back("seed=" + std::to_string(*o.seed));
+  std::optional<ResumePoint> resume;
+  std::string scenario_path;
+  std::vector<std::string> overrides;
+  if (o.resume) {
+    resume = resume_point(o);
+    scenario_path = resume->scenario_path;
+    overrides = resume->overrides;
+  } else {
+    scenario_path = o.scenario.empty() ? config_path("scenarios/outdoor-4h.yaml") : o.scenario;
+    overrides = o.overrides;
+    if (o.seed) overrides.push_back("seed=" + std::to_string(*o.seed));
+  }
   auto scenario = sim::load_scenario(scenario_path, overrides);
   if (!scenario) throw CommandError(scenario.error().message);
+  if (resume) check_same_scenario(o.out, *scenario);
+  const double start_s = resume ? resume->checkpoint.t.seconds() : 0.0;
   auto vehicle = runtime::load_vehicle_config(scenario->vehicle_path);
   if (!vehicle) throw CommandError(vehicle.error().message);
   auto mission = guidance::load_mission_file(scenario->mission_path);
@@ -105,27 +152,42 @@ void run_sim(const SimOptions& o) {
     auto d = parse_duration(o.duration);
     if (!d) throw CommandError("--duration: " + d.error().message);
     ro.duration_s = d->seconds();
+  } else if (resume) {
+    ro.duration_s = resume->duration_s;
   } else if (scenario->duration) {
     ro.duration_s = scenario->duration->seconds();
   } else {
     throw CommandError(scenario_path + ": the scenario has no duration; give --duration");
   }
+  if (resume && ro.duration_s <= start_s) {
+    throw CommandError(o.out + ": the run has already reached " +
+                       format_duration(Duration::seconds(ro.duration_s)) +
+                       "; give a longer --duration to continue it");
+  }
   if (o.flights < 0) throw CommandError("--flights: expected a number of flights >= 1");
-  ro.max_flights = o.flights;
+  ro.max_flights = o.flights > 0 || !resume ? o.flights : resume->max_flights;
   std::unique_ptr<RunDirectory> out;
   if (!o.out.empty()) {
-    out = std::make_unique<RunDirectory>(o.out, o.force);
+    out = resume ? std::make_unique<RunDirectory>(o.out, resume->sizes)
+                 : std::make_unique<RunDirectory>(o.out, o.force);
     ro.storage_path = out->storage_path();
-    out->write_scenario(scenario->effective_yaml);
+    if (!resume) out->write_scenario(scenario->effective_yaml);
     ro.on_event = [&](const autonomy::EventRecord& e) { out->event(e); };
     ro.on_flight = [&](const runtime::ScoredFlight& f) { out->flight(f); };
+    ro.checkpoint_path = out->checkpoint_path();
+    ro.checkpoint_note = [&](const runtime::RunCheckpoint& cp) {
+      // The scenario by its absolute path: a resume may start from elsewhere.
+      return checkpoint_note(ResumePoint{cp, fs::absolute(scenario_path).string(), overrides,
+                                         ro.duration_s, ro.max_flights, out->sizes()});
+    };
   }
+  if (resume) ro.resume = resume->checkpoint;
   ro.keep_events = false;  // streamed to events.csv; the summary needs only counts
   const StopSignals signals;
   ro.stop_requested = [] { return g_stop_signal != 0; };
   const bool tty = isatty(STDERR_FILENO) != 0;
   const auto wall_start = std::chrono::steady_clock::now();
-  double next_resources_s = 0.0;
+  double next_resources_s = start_s;
   ro.progress = [&](double t, int flights) {
     if (out && t >= next_resources_s) {
       next_resources_s = t + 3600.0;
@@ -149,11 +211,11 @@ void run_sim(const SimOptions& o) {
   if (tty) std::fprintf(stderr, "\n");
   if (!report) throw CommandError(scenario_path + ": " + report.error().message);
   const auto& r = *report;
-  nlohmann::json summary = summary_json(r);
+  nlohmann::json summary = summary_json(r, start_s);
   if (r.interrupted) summary["interrupted"] = g_stop_signal == SIGINT ? "SIGINT" : "SIGTERM";
   if (out) {
     const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - wall_start;
-    out->resources(r.sim_s, wall.count(), static_cast<int>(r.flights.size()));
+    out->resources(r.sim_s, wall.count(), r.total_flights());
     out->summary(summary.dump(2) + "\n");
   }
   if (o.json) {
@@ -162,8 +224,8 @@ void run_sim(const SimOptions& o) {
     std::printf("%s: %s simulated in %.1f s (%.0fx real time)\n", scenario->name.c_str(),
                 format_duration(Duration::seconds(r.sim_s)).c_str(), r.wall_s,
                 r.sim_s / std::max(r.wall_s, 1e-9));
-    std::printf("  flights %zu: %d on the pad, %d off it, %d emergency landings, %d crashes\n",
-                r.flights.size(), r.landed_on_pad, r.landed_off_pad, r.emergency_landings,
+    std::printf("  flights %d: %d on the pad, %d off it, %d emergency landings, %d crashes\n",
+                r.total_flights(), r.landed_on_pad, r.landed_off_pad, r.emergency_landings,
                 r.crashes);
     std::printf("  searches %d, aborted approaches %d, charge failures %d\n", r.searches,
                 r.aborted_approaches, r.charge_failures);
@@ -172,7 +234,12 @@ void run_sim(const SimOptions& o) {
                 100.0 * r.data_flight_fraction);
     std::printf("  final state %s%s\n", r.final_state.c_str(),
                 r.crash_reason ? (" (crash: " + *r.crash_reason + ")").c_str() : "");
+    if (resume)
+      std::printf("  resumed from its checkpoint at %s\n",
+                  format_duration(Duration::seconds(start_s)).c_str());
     if (out) std::printf("  written to %s\n", o.out.c_str());
+    if (r.checkpoint_error)
+      std::printf("  last checkpoint not written: %s\n", r.checkpoint_error->c_str());
     if (r.interrupted) std::printf("  stopped early by a signal\n");
   }
   // The run's files are written; a storage failure still fails the command.
@@ -196,8 +263,12 @@ void add_sim_command(CLI::App& app) {
                 "even before the duration");
   s->add_option("--out", o->out,
                 "Directory for summary.json, flights.csv, events.csv, resources.csv, "
-                "scenario.yaml and engine.sqlite (refused when it holds files)");
+                "scenario.yaml, engine.sqlite and checkpoint.sqlite (refused when it holds "
+                "files)");
   s->add_flag("--force", o->force, "Replace the run files a previous run left in --out");
+  s->add_flag("--resume", o->resume,
+              "Continue the run in --out from its last checkpoint (the vehicle at rest on the "
+              "ground), up to --duration");
   s->add_flag("--json", o->json, "Print the summary as one JSON object");
   s->callback([o] { run_sim(*o); });
 }

@@ -10,6 +10,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <thread>
 
@@ -120,7 +121,7 @@ TEST(SimOutputs, ANonEmptyDirectoryIsRefusedUnlessForced) {
   ASSERT_EQ(run_aerie("sim --duration 2m --out " + d.path.string()).exit_code, 0);
   const auto again = run_aerie("sim --duration 2m --out " + d.path.string());
   EXPECT_EQ(again.exit_code, 1);
-  EXPECT_NE(again.err.find("give --force"), std::string::npos);
+  EXPECT_NE(again.err.find("--force to replace its files"), std::string::npos) << again.err;
   ASSERT_EQ(run_aerie("sim --duration 2m --force --out " + d.path.string()).exit_code, 0);
   expect_valid(d.path / "events.csv", "t_s");
 }
@@ -191,6 +192,99 @@ TEST(SimOutputs, SigkillAtAnyMomentLeavesValidFilesAndAReadableStorage) {
     ASSERT_TRUE(count);
     EXPECT_GE(*count, static_cast<int>(flights.rows.size()) - 1);
   }
+}
+
+// Flights numbered 1, 2, ... with no gap, and events in time order.
+void expect_one_run(const fs::path& dir) {
+  const Csv flights = read_csv(dir / "flights.csv");
+  for (size_t i = 1; i < flights.rows.size(); ++i) EXPECT_EQ(flights.rows[i][0], std::to_string(i));
+  const Csv events = read_csv(dir / "events.csv");
+  for (size_t i = 2; i < events.rows.size(); ++i)
+    EXPECT_LE(std::stod(events.rows[i - 1][0]), std::stod(events.rows[i][0])) << "row " << i;
+}
+
+// Killed while it flies, a run resumes from its last checkpoint (the
+// vehicle at rest on the pad) and runs to its own end; resuming the same
+// checkpoint twice gives the same flights and events, byte for byte.
+TEST(SimOutputs, AKilledRunResumesFromItsCheckpointToItsEnd) {
+  TempDir d;
+  const fs::path copy = d.path.string() + "_copy";
+  fs::remove_all(copy);
+  const pid_t pid = spawn_aerie({"sim", "--duration", "1h", "--out", d.path.string()});
+  // Killed once two flights are written, wherever the third one is then.
+  for (int i = 0; i < 600 && read_csv(d.path / "flights.csv").rows.size() < 3; ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  ASSERT_EQ(::kill(pid, SIGKILL), 0);
+  int status = 0;
+  ASSERT_EQ(::waitpid(pid, &status, 0), pid);
+  ASSERT_TRUE(fs::exists(d.path / "checkpoint.sqlite"));
+  fs::copy(d.path, copy);
+  const auto r = run_aerie("sim --resume --json --out " + d.path.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  ASSERT_EQ(run_aerie("sim --resume --json --out " + copy.string()).exit_code, 0);
+  for (const char* f : {"events.csv", "flights.csv"})
+    EXPECT_EQ(slurp(d.path / f), slurp(copy / f)) << f;
+  fs::remove_all(copy);
+  const auto j = nlohmann::json::parse(r.out);
+  // The run's own duration (not the scenario's 4 h), a flight in the air
+  // then flown to its end.
+  EXPECT_GE(j["sim_s"].get<double>(), 3600.0);
+  EXPECT_LT(j["sim_s"].get<double>(), 3600.0 + 900.0);
+  EXPECT_GT(j["resumed_from_s"].get<double>(), 0.0);
+  EXPECT_EQ(j["landed_on_pad"], j["flights"]);
+  EXPECT_EQ(j["crashes"], 0);
+  expect_valid(d.path / "events.csv", "t_s");
+  expect_valid(d.path / "flights.csv", "flight");
+  expect_one_run(d.path);
+  const Csv flights = read_csv(d.path / "flights.csv");
+  EXPECT_EQ(static_cast<int>(flights.rows.size()) - 1, j["flights"].get<int>());
+  EXPECT_GE(j["flights"].get<int>(), 5);
+  auto storage = aerie::autonomy::Storage::open((d.path / "engine.sqlite").string());
+  ASSERT_TRUE(storage) << storage.error().message;
+  EXPECT_EQ((*storage)->flight_count().value(), j["flights"].get<int>());
+}
+
+// A run that reached its duration goes on with a longer one, from its end.
+TEST(SimOutputs, AFinishedRunIsExtendedByALongerDuration) {
+  TempDir d;
+  ASSERT_EQ(run_aerie("sim --duration 30m --out " + d.path.string()).exit_code, 0);
+  const auto first = nlohmann::json::parse(slurp(d.path / "summary.json"));
+  const auto same = run_aerie("sim --resume --out " + d.path.string());
+  EXPECT_EQ(same.exit_code, 1);
+  EXPECT_NE(same.err.find("already reached 30m"), std::string::npos) << same.err;
+  const auto r = run_aerie("sim --resume --duration 60m --json --out " + d.path.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["sim_s"].get<double>(), 3600.0);
+  EXPECT_GT(j["flights"].get<int>(), first["flights"].get<int>());
+  EXPECT_EQ(j["landed_on_pad"], j["flights"]);
+  expect_one_run(d.path);
+}
+
+TEST(SimOutputs, ResumeIsRefusedWithAReasonWhenItCannotContinue) {
+  TempDir d;
+  const std::string out = " --out " + d.path.string();
+  auto nothing = run_aerie("sim --resume" + out);
+  EXPECT_EQ(nothing.exit_code, 1);
+  EXPECT_NE(nothing.err.find("no checkpoint to resume from"), std::string::npos) << nothing.err;
+  ASSERT_EQ(run_aerie("sim --duration 10m" + out).exit_code, 0);
+  for (const std::string& bad :
+       {std::string("sim --resume --force"), std::string("sim --resume --seed 3"),
+        std::string("sim --resume --set wind.mean_kmh=5")}) {
+    const auto r = run_aerie(bad + " --duration 20m" + out);
+    EXPECT_EQ(r.exit_code, 1) << bad;
+    EXPECT_NE(r.err.find("--resume"), std::string::npos) << r.err;
+  }
+  EXPECT_EQ(run_aerie("sim --resume --duration 20m").exit_code, 1);  // no --out
+  // The run's scenario is not the one its files were written from.
+  { std::ofstream(d.path / "scenario.yaml", std::ios::app) << "# edited\n"; }
+  const auto changed = run_aerie("sim --resume --duration 20m" + out);
+  EXPECT_EQ(changed.exit_code, 1);
+  EXPECT_NE(changed.err.find("cannot be resumed"), std::string::npos) << changed.err;
+  // A CSV file cut shorter than its checkpoint.
+  fs::resize_file(d.path / "flights.csv", 10);
+  const auto cut = run_aerie("sim --resume --duration 20m" + out);
+  EXPECT_EQ(cut.exit_code, 1);
 }
 
 }  // namespace

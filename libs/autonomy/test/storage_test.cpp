@@ -203,3 +203,43 @@ TEST(Storage, AFullDiskFailsEveryWriteWithSqlitesWordsAndReadsGoOn) {
 }
 
 }  // namespace
+
+namespace {
+
+// A snapshot is the storage as it was, with its note, and a later write
+// to the storage does not reach it; a full disk fails it and leaves the
+// previous snapshot whole.
+TEST(Storage, ASnapshotHoldsTheStorageAsItWasAndItsNote) {
+  TempDb db;
+  const std::string snap = (db.dir / "checkpoint.sqlite").string();
+  auto s = Storage::open(db.path());
+  ASSERT_TRUE(s) << s.error().message;
+  ASSERT_TRUE((*s)->save_flight_count(7));
+  ASSERT_TRUE((*s)->log_event(12.5, "touchdown", "landing", "charging"));
+  ASSERT_TRUE((*s)->snapshot(snap, "{\"t_ns\": 1}"));
+  ASSERT_TRUE((*s)->save_flight_count(8));
+  EXPECT_FALSE(fs::exists(snap + ".tmp"));
+  EXPECT_EQ(Storage::snapshot_note(snap).value(), "{\"t_ns\": 1}");
+  {
+    auto copy = Storage::open(snap);
+    ASSERT_TRUE(copy) << copy.error().message;
+    EXPECT_EQ((*copy)->flight_count().value(), 7);
+    EXPECT_EQ((*copy)->event_count().value(), 1);
+  }
+  (*s)->simulate_full_disk(true);
+  const aerie::Status full = (*s)->snapshot(snap, "{\"t_ns\": 2}");
+  ASSERT_FALSE(full);
+  EXPECT_NE(full.error().message.find("database or disk is full"), std::string::npos);
+  EXPECT_EQ(Storage::snapshot_note(snap).value(), "{\"t_ns\": 1}");
+}
+
+TEST(Storage, AFileThatIsNoSnapshotHasNoNote) {
+  TempDb db;
+  { auto s = Storage::open(db.path()); }
+  const auto note = Storage::snapshot_note(db.path());
+  ASSERT_FALSE(note);
+  EXPECT_NE(note.error().message.find("not a checkpoint"), std::string::npos);
+  EXPECT_FALSE(Storage::snapshot_note((db.dir / "missing.sqlite").string()));
+}
+
+}  // namespace

@@ -56,4 +56,16 @@ TEST(Scheduler, StopRequestEndsTheRun) {
   EXPECT_EQ(s.now(), Timestamp::from_ns(4'000'000));
 }
 
+// A resumed run's clock goes on from where it stopped: tasks added without a
+// start are first due then, never at zero.
+TEST(Scheduler, AClockStartedLaterRunsTasksFromItsStart) {
+  const Timestamp start = Timestamp::from_seconds(3600.0);
+  Scheduler s(start);
+  std::vector<double> at;
+  s.add("a", Duration::seconds(1.0), [&](Timestamp t) { at.push_back(t.seconds()); });
+  s.run_until(start + Duration::seconds(2.0));
+  EXPECT_EQ(at, (std::vector<double>{3600.0, 3601.0, 3602.0}));
+  EXPECT_EQ(s.now(), start + Duration::seconds(2.0));
+}
+
 }  // namespace

@@ -110,6 +110,23 @@ void tally(const RunScorer& scorer, AutonomyRunReport& report) {
   }
 }
 
+// The simulator's starting point for a resumed run: at rest where the
+// checkpoint left the vehicle, the clock and the wind's direction as they were.
+std::optional<sim::SimRestart> restart_of(const std::optional<RunCheckpoint>& cp) {
+  if (!cp) return std::nullopt;
+  sim::SimRestart r;
+  r.rest.p_WB = cp->p_WB;
+  r.rest.q_WB = cp->q_WB;
+  r.wind_direction_rad = cp->wind_direction_rad;
+  r.stream_salt = static_cast<uint64_t>(cp->t.ns());
+  return r;
+}
+
+bool on_the_ground(MasterState s) {
+  return s == MasterState::kIdle || s == MasterState::kCharging || s == MasterState::kStandby ||
+         s == MasterState::kGrounded || s == MasterState::kLandedAway || s == MasterState::kDone;
+}
+
 }  // namespace
 
 Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::Scenario& scenario,
@@ -121,8 +138,11 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
   if (!bundle) return bundle.error();
 
   const auto wall_start = std::chrono::steady_clock::now();
-  Scheduler scheduler;
-  sim::Simulator sim(vehicle.sim, scenario, scheduler);
+  const std::optional<RunCheckpoint>& resume = options.resume;
+  Scheduler scheduler(resume ? resume->t : Timestamp{});
+  sim::Scenario world = scenario;
+  if (resume) world.initial_soc = resume->soc;
+  sim::Simulator sim(vehicle.sim, world, scheduler, {}, restart_of(resume));
   sim.attach_camera(vehicle.camera, *bundle);
   const estimation::Site site = site_of(scenario, vehicle.sim.model);
   EkfStateSource ekf(sim, vehicle.estimator, site);
@@ -173,7 +193,14 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
   std::optional<msgs::ChargerStatus> charger;
   std::optional<msgs::RpmSample> rpm;
   MasterState last_state = engine->state();
-  RunScorer scorer(scenario.pad);
+  RunScorer scorer = resume ? RunScorer(scenario.pad, resume->tally, resume->touchdowns_P)
+                            : RunScorer(scenario.pad);
+  if (resume) {
+    report.flights_before = resume->last_flight;
+    report.time_in_state_s = resume->time_in_state_s;
+    report.charge_failures = resume->charge_failures;
+    report.aborted_approaches = resume->aborted_approaches;
+  }
   FaultPhases phases;
   // What the engines of the run logged, as they log it, counted here (a
   // long run need not keep them all in memory).
@@ -192,7 +219,7 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
   // Flights end at their touchdown and are scored then; a flight whose
   // engine was restarted in the air continues under the new one.
   std::optional<autonomy::FlightRecord> continued;  // cut by a restart in the air
-  int last_scored = 0;
+  int last_scored = resume ? resume->last_flight : 0;
   auto end_flight = [&](const autonomy::FlightRecord& rec, bool crashed) {
     const autonomy::FlightRecord f =
         continued && continued->number == rec.number ? merge(*continued, rec) : rec;
@@ -206,6 +233,35 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
   // The scenario's on-board computer resets (by index in the simulator's
   // timeline, which knows the liftoffs they may count from).
   std::vector<bool> reset_done(sim.faults().faults().size(), false);
+  for (size_t i = 0; resume && i < reset_done.size(); ++i)
+    reset_done[i] = sim.faults().faults()[i].start_s() < resume->t.seconds();
+  // Checkpoints: at every flight's end once at rest, and every interval on the ground.
+  int checkpointed_flight = last_scored;
+  double checkpoint_due_s = resume ? resume->t.seconds() + options.checkpoint_interval_s : 0.0;
+  auto checkpoint = [&](Timestamp t) {
+    RunCheckpoint cp;
+    cp.t = t;
+    cp.soc = sim.battery().state_of_charge();
+    cp.p_WB = sim.state().p_WB;
+    cp.q_WB = sim.state().q_WB;
+    cp.wind_direction_rad = sim.wind_direction_rad();
+    cp.last_flight = last_scored;
+    cp.tally = scorer.tally();
+    cp.touchdowns_P = scorer.touchdowns_P();
+    cp.time_in_state_s = report.time_in_state_s;
+    cp.charge_failures = report.charge_failures;
+    cp.aborted_approaches = report.aborted_approaches;
+    const std::string note = options.checkpoint_note ? options.checkpoint_note(cp) : "";
+    if (Status st = storage->snapshot(options.checkpoint_path, note); !st)
+      report.checkpoint_error = st.error().message;
+    checkpointed_flight = last_scored;
+    checkpoint_due_s = t.seconds() + options.checkpoint_interval_s;
+  };
+  auto checkpoint_now = [&](MasterState s, Timestamp t) {
+    if (options.checkpoint_path.empty() || !on_the_ground(s) || !sim.resting() || sim.crash())
+      return false;
+    return last_scored > checkpointed_flight || t.seconds() >= checkpoint_due_s;
+  };
   double last_progress = 0.0;
   std::optional<double> terminal_since;
   const double end_s = options.duration_s;
@@ -295,6 +351,7 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
       if (f.number > last_scored && f.touchdown_s >= 0.0) end_flight(f, false);
     }
     last_state = s;
+    if (checkpoint_now(s, t)) checkpoint(t);
     if (options.stop_requested && options.stop_requested()) {
       report.interrupted = true;
       scheduler.request_stop();
@@ -327,6 +384,11 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
   } else if (continued) {
     end_flight(*continued, sim.crash().has_value());
   }
+  // The end of a run on the ground is a checkpoint too: a longer --duration
+  // resumes from exactly there.
+  if (!options.checkpoint_path.empty() && on_the_ground(engine->state()) && sim.resting() &&
+      !sim.crash())
+    checkpoint(scheduler.now());
   tally(scorer, report);
   if (sim.crash()) {
     report.crash_reason = sim.crash()->reason;

@@ -67,15 +67,29 @@ BodyState Simulator::resting_on_pad(const VehicleModel& m, const PadParams& pad,
   return s;
 }
 
+namespace {
+
+// The seed of a resumed run's random streams: the scenario's, mixed with the
+// resume's salt (splitmix64's finaliser) so nearby salts give unrelated streams.
+uint64_t stream_seed(uint64_t seed, const std::optional<SimRestart>& restart) {
+  if (!restart) return seed;
+  uint64_t z = seed ^ (restart->stream_salt + 0x9e3779b97f4a7c15ULL);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebULL;
+  return z ^ (z >> 31);
+}
+
+}  // namespace
+
 Simulator::Simulator(const SimVehicle& vehicle, const Scenario& scenario, Scheduler& scheduler,
-                     SimTiming timing)
+                     SimTiming timing, const std::optional<SimRestart>& restart)
     : vehicle_(vehicle),
       scenario_(scenario),
       scheduler_(scheduler),
       timing_(timing),
       dynamics_(vehicle.model, kGravity),
       faults_(scenario.faults),
-      rng_(scenario.seed),
+      rng_(stream_seed(scenario.seed, restart)),
       wind_(scenario.wind, rng_.derive("wind")),
       battery_(vehicle.battery, scenario.initial_soc),
       imu_(scaled(vehicle.sensors.imu, scenario.imu_noise_scale), rng_.derive("imu")),
@@ -86,10 +100,11 @@ Simulator::Simulator(const SimVehicle& vehicle, const Scenario& scenario, Schedu
       power_rng_(rng_.derive("power")),
       local_(scenario.origin.lat_deg, scenario.origin.lon_deg, scenario.origin.alt_m),
       field_W_(scenario.magnetic_field.field_W()),
-      state_(resting_on_pad(vehicle.model, scenario.pad, kGravity)),
+      state_(restart ? restart->rest : resting_on_pad(vehicle.model, scenario.pad, kGravity)),
       one_shot_done_(scenario.faults.size(), false) {
   fault_rng_ = rng_.derive("faults");
   const Timestamp start = scheduler.now();
+  if (restart) wind_.resume_at(start.seconds(), restart->wind_direction_rad);
   last_physics_ = start;
   // The vehicle starts at rest on the pad; contact is established as on any landing.
   enter_rest(start);

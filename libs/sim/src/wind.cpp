@@ -26,6 +26,12 @@ void WindField::set_weather(double mean_speed_mps, double turbulence) {
   tau_ = Eigen::Vector3d(l_uv / v, l_uv / v, l_w / v);
 }
 
+void WindField::resume_at(double t_s, double direction_rad) {
+  t_s_ = t_s;
+  direction_ = direction_rad;
+  step(0.0);  // the schedule's weather at t_s; a zero step draws nothing that matters
+}
+
 void WindField::step(double dt) {
   t_s_ += dt;
   const auto& sch = p_.schedule;

@@ -56,6 +56,14 @@ class Storage {
   /// The connection's PRAGMA synchronous (2 = FULL).
   [[nodiscard]] Result<int> synchronous() const;
 
+  /// Writes a consistent copy of the database to `path` (SQLite's VACUUM
+  /// INTO), with `note` stored in it, and puts it in place atomically: a
+  /// killed process leaves the previous copy or the new one, whole. A run
+  /// resumed from the copy (`aerie sim --resume`) starts from its note.
+  Status snapshot(const std::string& path, const std::string& note) const;
+  /// The note of a snapshot written by `snapshot`.
+  [[nodiscard]] static Result<std::string> snapshot_note(const std::string& path);
+
   /// Fault injection: while `full`, every write fails with the error a full
   /// disk gives (SQLITE_FULL, "database or disk is full"); reads still work.
   void simulate_full_disk(bool full);

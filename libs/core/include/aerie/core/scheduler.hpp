@@ -20,8 +20,16 @@ class Scheduler {
   using Task = std::function<void(Timestamp)>;
   using TaskId = size_t;
 
+  /// A scheduler whose clock starts at `start` (a run resumed from a
+  /// checkpoint continues the clock it stopped at).
+  explicit Scheduler(Timestamp start = Timestamp{}) : now_(start) {}
+
   /// Adds a task first due at `start` and then every `period` (> 0).
-  TaskId add(std::string name, Duration period, Task task, Timestamp start = Timestamp{});
+  TaskId add(std::string name, Duration period, Task task, Timestamp start);
+  /// Adds a task first due now and then every `period` (> 0).
+  TaskId add(std::string name, Duration period, Task task) {
+    return add(std::move(name), period, std::move(task), now_);
+  }
 
   /// Changes the period; the next run is one new period after the last one.
   void set_period(TaskId id, Duration period);

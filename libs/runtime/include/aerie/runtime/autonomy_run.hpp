@@ -4,6 +4,7 @@
 /// engine, for a scenario's duration, scored against the simulator's truth.
 /// Nothing in the loop reads the truth; only the scoring does.
 
+#include <Eigen/Geometry>
 #include <functional>
 #include <map>
 #include <optional>
@@ -12,12 +13,29 @@
 
 #include "aerie/autonomy/engine.hpp"
 #include "aerie/core/result.hpp"
+#include "aerie/core/timestamp.hpp"
 #include "aerie/guidance/mission.hpp"
 #include "aerie/runtime/run_scoring.hpp"
 #include "aerie/runtime/vehicle_config.hpp"
 #include "aerie/sim/scenario.hpp"
 
 namespace aerie::runtime {
+
+/// Where a run stood at a moment the vehicle was at rest on the ground, with
+/// the engine's storage snapshotted beside it: what `aerie sim --resume`
+/// continues from (docs/reliability.md, "Resuming a run").
+struct RunCheckpoint {
+  Timestamp t;
+  double soc = 1.0;  ///< the pack's true state of charge
+  Eigen::Vector3d p_WB = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond q_WB = Eigen::Quaterniond::Identity();
+  double wind_direction_rad = 0.0;
+  int last_flight = 0;  ///< the last flight scored (and written out)
+  RunTally tally;       ///< the run's counts so far
+  std::vector<Eigen::Vector2d> touchdowns_P;
+  std::map<std::string, double> time_in_state_s;
+  int charge_failures = 0, aborted_approaches = 0;
+};
 
 struct AutonomyRunOptions {
   double duration_s = 3600.0;
@@ -39,11 +57,25 @@ struct AutonomyRunOptions {
   bool keep_events = true;
   /// Polled at every engine tick: true ends the run there (a signal).
   std::function<bool()> stop_requested;
+  /// Continue the run from this checkpoint (the storage at `storage_path`
+  /// must be the checkpoint's snapshot).
+  std::optional<RunCheckpoint> resume;
+  /// Keep the latest checkpoint here (empty: none): a snapshot of the storage
+  /// holding `checkpoint_note` of the checkpoint, taken at every flight's end
+  /// once the vehicle is at rest and every `checkpoint_interval_s` on the
+  /// ground.
+  std::string checkpoint_path;
+  double checkpoint_interval_s = 600.0;
+  std::function<std::string(const RunCheckpoint&)> checkpoint_note;
 };
 
 struct AutonomyRunReport {
   double sim_s = 0.0, wall_s = 0.0;
-  std::vector<ScoredFlight> flights;
+  std::vector<ScoredFlight> flights;  ///< those ended in this run (after a resume's checkpoint)
+  int flights_before = 0;             ///< flights ended before a resume's checkpoint
+  [[nodiscard]] int total_flights() const {
+    return flights_before + static_cast<int>(flights.size());
+  }
   std::vector<autonomy::EventRecord> events;
   std::map<std::string, double> time_in_state_s;
   int landed_on_pad = 0, landed_off_pad = 0, emergency_landings = 0, crashes = 0;
@@ -56,6 +88,8 @@ struct AutonomyRunReport {
   std::optional<std::string> grounded_reason;  ///< why, when the run ends grounded
   int engine_flight_count = 0;
   bool interrupted = false;  ///< ended by stop_requested before its time
+  /// The last checkpoint that could not be written (the run went on).
+  std::optional<std::string> checkpoint_error;
 };
 
 [[nodiscard]] Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle,

@@ -44,6 +44,10 @@ struct RunTally {
 class RunScorer {
  public:
   explicit RunScorer(const sim::PadParams& pad) : pad_(pad) {}
+  /// A scorer that continues the tally of a run resumed from a checkpoint.
+  RunScorer(const sim::PadParams& pad, const RunTally& prior,
+            std::vector<Eigen::Vector2d> prior_touchdowns_P)
+      : pad_(pad), touchdowns_(std::move(prior_touchdowns_P)), tally_(prior) {}
 
   /// Flight `number` came down with B at `p_WB` (truth), the receiver
   /// `gps_error_m` off. Only a flight's first touchdown counts: a hop and
@@ -58,6 +62,8 @@ class RunScorer {
   void count(const ScoredFlight& f);
   /// The tally so far, with the 2-sigma ellipse of the touchdowns on the pad.
   [[nodiscard]] RunTally tally() const;
+  /// The touchdowns counted so far, in the pad frame.
+  [[nodiscard]] const std::vector<Eigen::Vector2d>& touchdowns_P() const { return touchdowns_; }
 
  private:
   struct Truth {

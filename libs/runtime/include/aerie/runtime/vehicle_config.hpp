@@ -5,12 +5,12 @@
 
 #include <string>
 
+#include "aerie/autonomy/autonomy_params.hpp"
 #include "aerie/control/control_params.hpp"
 #include "aerie/core/result.hpp"
 #include "aerie/estimation/estimator.hpp"
 #include "aerie/guidance/limits.hpp"
 #include "aerie/sim/simulator.hpp"
-#include "aerie/autonomy/autonomy_params.hpp"
 #include "aerie/vision/camera_file.hpp"
 
 namespace aerie::runtime {

@@ -60,10 +60,20 @@ struct SimTiming {
   Duration charger = Duration::milliseconds(500);
 };
 
+/// What a run resumed from a checkpoint restores (`aerie sim --resume`,
+/// docs/reliability.md): the clock is the scheduler's, the charge the
+/// scenario's `initial_soc`. The random streams are not checkpointed: they
+/// start afresh from the scenario's seed mixed with `stream_salt`.
+struct SimRestart {
+  BodyState rest;  ///< where the vehicle was at rest (on the pad or away)
+  double wind_direction_rad = 0.0;
+  uint64_t stream_salt = 0;
+};
+
 class Simulator {
  public:
   Simulator(const SimVehicle& vehicle, const Scenario& scenario, Scheduler& scheduler,
-            SimTiming timing = {});
+            SimTiming timing = {}, const std::optional<SimRestart>& restart = std::nullopt);
 
   /// The latest motor command; a non-zero command wakes a resting vehicle.
   void command(const msgs::MotorCommand& cmd);
@@ -101,6 +111,7 @@ class Simulator {
   [[nodiscard]] const BodyState& state() const { return state_; }
   [[nodiscard]] BodyRates rates() const;
   [[nodiscard]] Eigen::Vector3d wind_W() const { return wind_.velocity_W(); }
+  [[nodiscard]] double wind_direction_rad() const { return wind_.direction_rad(); }
   [[nodiscard]] const Battery& battery() const { return battery_; }
   [[nodiscard]] msgs::ChargerState charger_state() const { return charger_state_; }
   [[nodiscard]] bool resting() const { return resting_; }

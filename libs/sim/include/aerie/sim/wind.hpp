@@ -46,6 +46,9 @@ class WindField {
 
   /// Advances the random processes by dt [s].
   void step(double dt);
+  /// Continues a field stopped at `t_s` with the mean direction it had then
+  /// (a resumed run); the turbulence starts afresh from this generator.
+  void resume_at(double t_s, double direction_rad);
   /// Adds a gust to the wind (until it is set again to zero).
   void set_gust(const Eigen::Vector3d& gust_W) { gust_W_ = gust_W; }
 
