@@ -57,7 +57,7 @@ struct EmergencyLanderParams {
 /// wind beyond its limit, a failing motor).
 struct PositionHoldParams {
   double max_error_m = 4.0;  ///< horizontal, reference to estimate
-  double time_s = 3.0;       ///< beyond it this long ...
+  double time_s = 5.0;       ///< beyond it this long ...
   double closing_mps = 0.5;  ///< ... closing in on the reference slower: position_not_held
 };
 
