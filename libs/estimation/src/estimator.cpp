@@ -378,8 +378,11 @@ void Estimator::reset_to_gps(Timestamp t, const Vector3d& antenna_W) {
   P.block<3, 31>(idx::kBa, 0).setZero();
   P.block<31, 3>(0, idx::kBa).setZero();
   P.block<3, 3>(idx::kP, idx::kP) = Vector3d(sh * sh, sh * sh, sv * sv).asDiagonal();
+  // The velocity comes from the last fix, up to a GPS period old: its noise
+  // plus (0.5 m/s)^2 for what the vehicle did since.
+  constexpr double kStaleVelocityVariance = 0.5 * 0.5;
   const double sv2 = p_.gps_velocity_noise_mps * p_.gps_velocity_noise_mps;
-  P.block<3, 3>(idx::kV, idx::kV) = Matrix3d::Identity() * (sv2 + 0.25);
+  P.block<3, 3>(idx::kV, idx::kV) = Matrix3d::Identity() * (sv2 + kStaleVelocityVariance);
   P.block<3, 3>(idx::kBa, idx::kBa) =
       Matrix3d::Identity() * p_.init_accel_bias_sigma * p_.init_accel_bias_sigma;
   const Vector3d p0 = ekf_.state().p_WB, v0 = ekf_.state().v_WB;

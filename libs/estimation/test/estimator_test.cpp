@@ -22,6 +22,7 @@ struct StillVehicle {
   e::Site site;
   Vector3d p_WB = Vector3d(0, 0, 0.1);
   Vector3d gps_error_W = Vector3d::Zero();
+  Vector3d accel_jump_B = Vector3d::Zero();  ///< a step of the accelerometer's bias
   double gps_noise_scale = 1.0, gps_reported_scale = 0.0;
   aerie::Rng rng{7};
   Timestamp t;
@@ -70,7 +71,7 @@ struct StillVehicle {
       aerie::msgs::ImuSample s;
       s.t = t;
       s.w_B = 3e-4 * Vector3d(rng.normal(), rng.normal(), rng.normal());
-      s.f_B = Vector3d(0, 0, p.gravity_mps2) +
+      s.f_B = Vector3d(0, 0, p.gravity_mps2) + accel_jump_B +
               4e-3 * std::sqrt(200.0) * Vector3d(rng.normal(), rng.normal(), rng.normal());
       est.add_imu(s);
     }
@@ -102,6 +103,23 @@ TEST(Estimator, PadRelocalisationCorrectsTheGpsDrift) {
   // The biased fixes go on; the estimate stays on the pad.
   v.run(est, 20.0);
   EXPECT_LT((est.ekf().state().p_WB - v.p_WB).head<2>().norm(), 0.2);
+}
+
+// An accelerometer bias that jumps far beyond what the model lets it wander:
+// the estimate runs away, every fix is rejected, position and velocity, and
+// after gps_reset_s the filter is reset to the receiver (as PX4's EKF2 does)
+// and holds there. Without the jump nothing is reset.
+TEST(Estimator, AFilterThatRejectsEveryFixIsResetToTheReceiver) {
+  StillVehicle v;
+  e::Estimator est(v.p, v.site);
+  v.run(est, 5.0);
+  ASSERT_TRUE(est.initialised());
+  v.run(est, 10.0);
+  EXPECT_EQ(est.health().gps_resets, 0);
+  v.accel_jump_B = Vector3d(4.0, 0.0, 0.0);
+  v.run(est, 30.0);
+  EXPECT_GE(est.health().gps_resets, 1);
+  EXPECT_LT((est.ekf().state().p_WB - v.p_WB).head<2>().norm(), 2.0);
 }
 
 // A receiver three times noisier than the model: when it says so (its

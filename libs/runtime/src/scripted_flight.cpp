@@ -40,7 +40,7 @@ ScriptedFlight::ScriptedFlight(FlightStack& stack, guidance::Trajectory mission,
       p_(params),
       hold_(stack.vehicle().autonomy.hold) {}
 
-void ScriptedFlight::land_in_place(const msgs::StateEstimate& s) {
+void ScriptedFlight::land_in_place() {
   position_held_ = false;
   char why[160];
   std::snprintf(why, sizeof why,
@@ -54,7 +54,6 @@ void ScriptedFlight::land_in_place(const msgs::StateEstimate& s) {
       guidance::build_straight_line(from, Vector3d(from.x(), from.y(), home_.z() - 0.5),
                                     stack_.vehicle().autonomy.emergency.wind_descent_speed_mps,
                                     yaw_, stack_.vehicle().limits, stack_.vehicle().planner);
-  (void)s;
   if (!down) return fail("could not hold its position, and the descent cannot be planned");
   start_segment(std::make_shared<const guidance::Trajectory>(std::move(down).value()),
                 FlightPhase::kDescent);
@@ -91,7 +90,7 @@ void ScriptedFlight::step(Timestamp t) {
   if (hold_.update(1.0 / kGuidanceRateHz, stack_.reference().p_WB.head<2>(), s.p_WB.head<2>(),
                    tracking && s.valid) &&
       position_held_) {
-    land_in_place(s);
+    land_in_place();
     return;
   }
   auto line_to = [&](const Vector3d& from, const Vector3d& to,

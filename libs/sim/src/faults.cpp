@@ -50,11 +50,9 @@ Fault read_fault(const params::Reader& r) {
   if (r.optional_text("phase")) {
     const std::string p =
         r.choice("phase", {"takeoff", "mission", "approach", "final_descent", "charging"});
-    f.phase = p == "takeoff"    ? FaultPhase::kTakeoff
-              : p == "mission"  ? FaultPhase::kMission
-              : p == "approach" ? FaultPhase::kApproach
-              : p == "charging" ? FaultPhase::kCharging
-                                : FaultPhase::kFinalDescent;
+    for (FaultPhase q : kFaultPhases) {
+      if (to_string(q) == p) f.phase = q;
+    }
     f.flight = static_cast<int>(r.integer_or("flight", 1, Bounds::closed(1, 1000000)));
     if (f.after_liftoff != 0) r.fail("phase", "give phase or after_liftoff, not both");
   }

@@ -31,9 +31,7 @@ enum class SafeOutcome { kContinue, kReturn, kSearch, kLandInPlace, kEmergencyCo
 [[nodiscard]] std::string_view to_string(SafeOutcome o);
 
 /// The phases of the matrix's columns, in order.
-inline constexpr std::array<sim::FaultPhase, 5> kMatrixPhases{
-    sim::FaultPhase::kTakeoff, sim::FaultPhase::kMission, sim::FaultPhase::kApproach,
-    sim::FaultPhase::kFinalDescent, sim::FaultPhase::kCharging};
+inline constexpr const auto& kMatrixPhases = sim::kFaultPhases;
 
 struct FaultMatrixRow {
   std::string name;                     ///< the row's name (a fault kind, or a kind with a setting)

@@ -63,7 +63,7 @@ class ScriptedFlight {
   [[nodiscard]] bool segment_done() const;
   void fail(const std::string& why);
   /// The position cannot be held: down where it is.
-  void land_in_place(const msgs::StateEstimate& s);
+  void land_in_place();
 
   FlightStack& stack_;
   guidance::Trajectory mission_;

@@ -56,6 +56,7 @@
 /// aims each fault at a phase this way.
 
 #include <Eigen/Core>
+#include <array>
 #include <limits>
 #include <optional>
 #include <string>
@@ -90,6 +91,10 @@ enum class FaultType {
 
 /// The phase of a flight a fault can be aimed at.
 enum class FaultPhase { kNone, kTakeoff, kMission, kApproach, kFinalDescent, kCharging };
+/// The phases a fault can be aimed at (`phase:`), in flight order.
+inline constexpr std::array<FaultPhase, 5> kFaultPhases{
+    FaultPhase::kTakeoff, FaultPhase::kMission, FaultPhase::kApproach, FaultPhase::kFinalDescent,
+    FaultPhase::kCharging};
 
 [[nodiscard]] std::string_view to_string(FaultPhase p);
 
