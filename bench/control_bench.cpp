@@ -30,7 +30,7 @@ void BM_FullControllerStep(benchmark::State& state) {
     s.p_WB.x() += 1e-6;
     fc.translation_step(ref, w_ff, s, 0.01);
     fc.attitude_step(t, s.q_WB, 9.8);
-    benchmark::DoNotOptimize(fc.rate_step(t, s.w_WB_B));
+    benchmark::DoNotOptimize(fc.rate_step(t, s.w_WB_B, s.rates_measured));
   }
 }
 BENCHMARK(BM_FullControllerStep);

@@ -94,7 +94,7 @@ rows:
     why: no frames for 20 s
     fault: "{type: sensor_dropout, duration_s: 20, sensor: camera}"
     at_s: 2
-    expect: {takeoff: continue, mission: continue, approach: land_in_place,
+    expect: {takeoff: continue, mission: continue, approach: continue,
              final_descent: continue, charging: continue}
   - name: camera_dark
     why: the scene 20 times darker for 20 s (a cloud's shadow, an exposure fault)

@@ -1,6 +1,9 @@
-# Failure path: the camera never delivers a frame, so the pad is never seen:
-# the landing autopilot flies the bounded spiral grid search, then lands in
-# place (the emergency lander) instead of hovering until the battery is gone.
+# Failure path: the camera delivers its frames but they are saturated (an
+# exposure fault), so no tag is ever found: the landing autopilot flies the
+# bounded spiral grid search, then lands in place (the emergency lander)
+# instead of hovering until the battery is gone. (A camera that delivers no
+# frames at all is not searched with: the vehicle holds for them, up to
+# autonomy.landing.camera_wait_s, then lands in place.)
 name: pad-never-found
 seed: 7
 duration: 15m
@@ -18,4 +21,4 @@ baro: {noise_scale: 1.0}
 mag: {noise_scale: 1.0}
 camera: {illumination: 1.0, illumination_walk: 0.0}
 faults:
-  - {type: sensor_dropout, sensor: camera, at_s: 0}
+  - {type: camera_exposure, at_s: 0, gain: 1000}   # saturated white: no tag can be found

@@ -154,6 +154,7 @@ control:
   body_rate:
     bandwidth_radps: 40.0       # roll/pitch; paper: about 40 rad/s
     yaw_bandwidth_radps: 12.0   # rotor-drag yaw torque is weak: see control_params.hpp
+    trim_torque_time_s: 1.0     # low-pass of the torque held while the gyro fails
   mixer:
     motor_map: [9.9865e-6, 0.0, 0.0]   # thrust = k2 w^2 + k1 w + k0 [N], w in rad/s
     min_rotor_speed_radps: 150.0
@@ -226,6 +227,17 @@ estimator:
     stuck_imu_samples: 20        # identical IMU samples: a stuck sensor (0: no test)
     divergence_nis: 6.0          # mean NIS of accepted GPS fixes (3 expected)
     gps_reset_s: 2.0             # every fix rejected this long: reset to the receiver (0: never)
+  # Two height sources agreeing against the accelerometer (a bias step from a
+  # shock): docs/estimation.md. At 1.0 or 1.5 the test tripped on the real
+  # f450 log, whose vertical accelerometer disagrees with its GPS and
+  # barometer; at 2.0 it does not.
+  accel_consistency:
+    ratio: 2.0
+    time_s: 0.5
+    probation_s: 10.0
+    accel_noise_mps2_per_sqrt_hz: 0.5
+    accel_bias_walk_mps3_per_sqrt_hz: 0.2
+    bias_step_mps2: 1.0         # the covariance is opened for a step this large
   history_s: 0.5
   output_smoothing_s: 0.3       # corrections reach the controllers over this time constant
 
@@ -271,6 +283,8 @@ autonomy:
     decision_height_m: 0.8
     lateral_tolerance_m: 0.15
     max_approaches: 3
+    touchdown_timeout_s: 5.0   # no touchdown this long after the descent ended: retry
+    camera_wait_s: 60.0        # camera failing: hold this long for frames, then land in place
     pad_lost_s: 2.0
     centre_distance_m: 1.0      # pad first seen farther off than this: move over it
   emergency_lander:

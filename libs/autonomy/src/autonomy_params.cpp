@@ -62,6 +62,8 @@ AutonomyParams AutonomyParams::read(const params::Reader& root) {
     L.decision_height_m = l.number("decision_height_m", Bounds::positive());
     L.lateral_tolerance_m = l.number("lateral_tolerance_m", Bounds::positive());
     L.max_approaches = static_cast<int>(l.integer("max_approaches", Bounds::closed(1, 20)));
+    L.touchdown_timeout_s = l.number("touchdown_timeout_s", Bounds::positive());
+    L.camera_wait_s = l.number("camera_wait_s", Bounds::non_negative());
     L.pad_lost_s = l.number("pad_lost_s", Bounds::positive());
     L.centre_distance_m = l.number("centre_distance_m", Bounds::positive());
     l.finish();

@@ -415,6 +415,7 @@ void Engine::step(const VehicleInputs& in, VehicleCommands& cmd) {
       if (state() == S::kMission) battery_check(true);
       return;
     case S::kLanding:
+      landing_.set_camera_failing(health_.camera_failing());
       if (!run(landing_, "landing", E::kTouchdown, E::kLandingFailed, in, cmd))
         battery_check(false);
       return;
@@ -428,6 +429,7 @@ void Engine::step(const VehicleInputs& in, VehicleCommands& cmd) {
         }
         return;
       }
+      landing_.set_camera_failing(health_.camera_failing());
       run(landing_, "relanding", E::kTouchdown, E::kLandingFailed, in, cmd);
       return;
     case S::kEmergencyLanding:

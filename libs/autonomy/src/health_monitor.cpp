@@ -61,6 +61,7 @@ std::vector<Event> HealthMonitor::update(const VehicleInputs& in, bool airborne)
   // On the pad the navigation sensors are off while charging: only in the air.
   warn("imu_timeout", airborne && h.imu_timeout);
   warn("imu_stuck", airborne && h.imu_stuck);
+  warn("accel_inconsistent", airborne && h.accel_inconsistent);
   warn("gps_lost", airborne && h.gps_lost);
   warn("gps_inconsistent", airborne && h.gps_inconsistent);
   warn("mag_disturbed", airborne && h.mag_disturbed);
@@ -68,7 +69,8 @@ std::vector<Event> HealthMonitor::update(const VehicleInputs& in, bool airborne)
   warn("estimator_diverged", h.diverged);
   // The camera: frames must keep coming while it is on.
   camera_on_s_ = in.camera_on ? camera_on_s_ + kDt : 0.0;
-  warn("camera_rate_low", camera_on_s_ > 2.0 && in.camera_rate_hz < p_.min_camera_rate_hz);
+  camera_failing_ = camera_on_s_ > 2.0 && in.camera_rate_hz < p_.min_camera_rate_hz;
+  warn("camera_rate_low", camera_failing_);
   // Motors: a rotor that does not turn while the others fly.
   bool slow = false;
   if (in.armed && in.rpm && airborne) {

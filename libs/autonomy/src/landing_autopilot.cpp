@@ -34,6 +34,7 @@ void LandingAutopilot::start(const LandingGoal& goal, Timestamp t) {
   goal_ = goal;
   if (goal_.approach_altitude_m <= 0.0) goal_.approach_altitude_m = p_.approach_altitude_m;
   approaches_ = 0;
+  blind_s_ = 0.0;
   searched_ = false;
   search_s_ = 0.0;
   element_ = 0;
@@ -101,6 +102,19 @@ void LandingAutopilot::step(const VehicleInputs& in, VehicleCommands& cmd) {
       return;
     }
     case Phase::kLook:
+      if ((camera_failing_ || in.camera_rate_hz <= 0.0) && !tag_seen_since(in, since_)) {
+        // A search with a blind camera would fly the spiral past the pad
+        // unseen: hold here, the look starting over, until frames return
+        // (no frame yet, or too few: the health monitor's camera_rate_low).
+        blind_s_ += 1.0 / 20.0;
+        since_ = in.t;
+        if (blind_s_ > p_.camera_wait_s) {
+          cmd.set_camera(false);
+          fail("the camera gave too few frames for " + std::to_string(p_.camera_wait_s) +
+               " s: the pad cannot be looked for");
+        }
+        return;
+      }
       if (tag_seen_since(in, since_)) {
         emit(Event::kPadFound);
         to(Phase::kConverge, in.t);
@@ -194,6 +208,7 @@ void LandingAutopilot::step(const VehicleInputs& in, VehicleCommands& cmd) {
         element_ = cmd.fly(planner_.line(top, bottom, p_.descent_speed_mps, align_yaw_),
                            guidance::ElementType::kSingle, "descent");
         land_detector_.reset();
+        descent_ended_.reset();
         ++approaches_;  // an approach is a descent attempt
         to(Phase::kDescend, in.t);
       } else if (dwell > 15.0) {
@@ -221,6 +236,17 @@ void LandingAutopilot::step(const VehicleInputs& in, VehicleCommands& cmd) {
       } else if (height > p_.decision_height_m && pad_lost(in)) {
         emit(Event::kPadLost);
         restart_approach(in, cmd, "pad lost in the descent");
+      } else if (finished(in, element_)) {
+        // The line ran through the landing point, and still no touchdown:
+        // the pad estimate it was planned on has moved (it is refined all
+        // the way down). Without this the vehicle would hover at the line's
+        // end until the battery runs out.
+        if (!descent_ended_) descent_ended_ = in.t;
+        if ((in.t - *descent_ended_).seconds() > p_.touchdown_timeout_s) {
+          restart_approach(in, cmd, "no touchdown " + std::to_string(p_.touchdown_timeout_s) +
+                                        " s after the descent ended " +
+                                        std::to_string(height) + " m above the landing point");
+        }
       }
       return;
     }

@@ -311,6 +311,80 @@ TEST(Engine, AnInvalidEstimateInTheAirHandsOverToTheEmergencyController) {
   EXPECT_EQ(s.engine->state(), MasterState::kLandedAway);
 }
 
+// The pad estimate moved after the descent was planned (an estimator that
+// was wrong when the pad was first seen): the line ends above the pad. The
+// approach is aborted touchdown_timeout_s later, not hovered in for ever.
+TEST(Engine, ADescentThatEndsWithoutATouchdownIsAbortedAndRetried) {
+  Script s = in_mission();
+  s.run(200.0, [](const Script& x) { return x.engine->state() == MasterState::kLanding; });
+  ASSERT_EQ(s.engine->state(), MasterState::kLanding);
+  // The pad in view and converged at the surveyed home; the vehicle over it.
+  aerie::vision::PadFilter pad;
+  for (int i = 0; i < 30; ++i) {
+    aerie::vision::PadMeasurement m;
+    m.t = s.in.t;
+    m.covariance = Eigen::Matrix4d::Identity() * 1e-6;
+    pad.update(m);
+  }
+  ASSERT_TRUE(pad.converged());
+  s.in.pad = &pad;
+  s.in.last_tag_seen = Timestamp::from_seconds(1e6);  // seen at every step
+  s.in.state.p_WB = Vector3d(0, 0, 2.12);             // never comes down: no touchdown
+  s.in.thrust_mps2 = s.in.hover_thrust_mps2 = 9.8;     // ... and is not held by the ground
+  double ended = -1.0;
+  s.run(s.t + 120.0, [&](const Script& x) {
+    const auto ev = x.events();
+    const auto& q = x.vehicle.queue;
+    if (ended < 0.0 && !q.empty() && q.front().label == "descent" && q.front().start_s >= 0.0)
+      ended = q.front().start_s + q.front().duration_s;
+    return std::find(ev.begin(), ev.end(), "approach_aborted") != ev.end();
+  });
+  ASSERT_GT(ended, 0.0) << "no descent was flown";
+  const auto ev = s.events();
+  ASSERT_NE(std::find(ev.begin(), ev.end(), "approach_aborted"), ev.end())
+      << "events: " << testing::PrintToString(ev) << " at " << s.t << ", descent ended " << ended;
+  EXPECT_NEAR(s.t - ended, config().params.landing.touchdown_timeout_s, 0.15);
+  EXPECT_EQ(s.engine->state(), MasterState::kLanding);  // climbing back to try again
+}
+
+// The camera fails as the landing begins (no frames): a spiral search with a
+// blind camera would fly past the pad unseen, so the vehicle holds for the
+// frames instead. When they return it looks again and finds the pad without
+// a search; if they never do, the landing fails after camera_wait_s.
+TEST(Engine, ABlindCameraIsWaitedForRatherThanSearchedWith) {
+  for (const bool returns : {true, false}) {
+    Script s = in_mission();
+    s.run(200.0, [](const Script& x) { return x.engine->state() == MasterState::kLanding; });
+    ASSERT_EQ(s.engine->state(), MasterState::kLanding);
+    const double wait_s = config().params.landing.camera_wait_s;
+    double camera_on_at = -1.0;
+    bool searched = false;
+    s.run(s.t + 300.0, [&](const Script& x) {
+      if (x.vehicle.camera && camera_on_at < 0.0) camera_on_at = x.t;
+      for (const auto& e : x.vehicle.queue) searched = searched || e.label == "spiral search";
+      // Blind for 40 s from the moment the camera is switched on.
+      const bool back = returns && camera_on_at >= 0.0 && x.t > camera_on_at + 40.0;
+      s.in.camera_on = x.vehicle.camera;
+      s.in.camera_rate_hz = back ? 10.0 : 0.0;
+      if (back && x.vehicle.camera) s.in.last_tag_seen = s.in.t;
+      const auto ev = x.events();
+      return std::find(ev.begin(), ev.end(), "pad_found") != ev.end() ||
+             x.engine->state() != MasterState::kLanding;
+    });
+    ASSERT_GT(camera_on_at, 0.0);
+    EXPECT_FALSE(searched) << "searched with a blind camera";
+    const auto ev = s.events();
+    if (returns) {
+      EXPECT_EQ(ev.back(), "pad_found");
+      EXPECT_NEAR(s.t - camera_on_at, 40.0, 0.15);
+    } else {
+      EXPECT_EQ(ev.back(), "landing_failed");
+      EXPECT_NEAR(s.t - camera_on_at, wait_s, 0.15);
+      EXPECT_NE(s.engine->state(), MasterState::kLanding);
+    }
+  }
+}
+
 TEST(Engine, NoChargeCurrentAfterTouchdownMeansAHopAndARelanding) {
   // Resume on the charger from storage, then give no current.
   const fs::path dir = fs::temp_directory_path() / ("aerie_engine_" + std::to_string(::getpid()));

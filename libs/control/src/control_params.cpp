@@ -86,6 +86,7 @@ ControlParams ControlParams::read(const params::Reader& root, double gravity_mps
     const params::Reader b = c.section("body_rate");
     p.body_rate_bandwidth_radps = b.number("bandwidth_radps", Bounds::positive());
     p.yaw_rate_bandwidth_radps = b.number("yaw_bandwidth_radps", Bounds::positive());
+    p.trim_torque_time_s = b.number("trim_torque_time_s", Bounds::positive());
     b.finish();
   }
   {

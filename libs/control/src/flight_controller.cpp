@@ -26,6 +26,8 @@ void FlightController::arm(const msgs::StateEstimate& s) {
   att_sp_.thrust_W.setZero();
   rate_sp_ = msgs::RateSetpoint{};
   emergency_ = EmergencyLandingController(p_);
+  trim_torque_.setZero();
+  last_rate_t_.reset();
 }
 
 void FlightController::disarm() {
@@ -48,7 +50,8 @@ void FlightController::attitude_step(Timestamp t, const Eigen::Quaterniond& q_WB
   rate_sp_ = attitude_.update(att_sp_, q_WB);
 }
 
-msgs::MotorCommand FlightController::rate_step(Timestamp t, const Eigen::Vector3d& w_B) {
+msgs::MotorCommand FlightController::rate_step(Timestamp t, const Eigen::Vector3d& w_B,
+                                               bool rates_measured) {
   msgs::MotorCommand cmd;
   cmd.t = t;
   if (!armed_ || (emergency_.engaged() && emergency_.touched_down())) {
@@ -59,7 +62,19 @@ msgs::MotorCommand FlightController::rate_step(Timestamp t, const Eigen::Vector3
     cmd.rotor_speed_radps.fill(p_.min_rotor_speed_radps);
     return cmd;
   }
-  const Eigen::Vector3d torque = rate_.update(rate_sp_.w_B, w_B);
+  // Without a measured rate there is nothing to feed back: a stale gyro
+  // sample read as the rate would drive a constant torque, and the vehicle
+  // would spin up in open loop. The loop holds instead the torque it has
+  // needed lately (the trim against the vehicle's own torque bias: centre of
+  // mass, rotor spread), so the vehicle coasts near its rate.
+  Eigen::Vector3d torque = trim_torque_;
+  if (rates_measured) {
+    torque = rate_.update(rate_sp_.w_B, w_B);
+    const double dt = last_rate_t_ ? (t - *last_rate_t_).seconds() : 0.0;
+    const double alpha = dt / (p_.trim_torque_time_s + dt);
+    trim_torque_ += alpha * (torque - trim_torque_);
+  }
+  last_rate_t_ = t;
   mix_ = mixer_.mix(rate_sp_.thrust_mps2 * p_.plant.mass_kg, torque);
   cmd.rotor_speed_radps = mix_.rotor_speed_radps;
   return cmd;

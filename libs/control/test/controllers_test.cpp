@@ -4,6 +4,7 @@
 
 #include "aerie/control/attitude_controller.hpp"
 #include "aerie/control/emergency_landing.hpp"
+#include "aerie/control/flight_controller.hpp"
 #include "aerie/control/translation_controller.hpp"
 #include "aerie/geometry/rotation.hpp"
 #include "control_test_support.hpp"
@@ -93,6 +94,36 @@ TEST(EmergencyLanding, ThrustProfileAndTouchdown) {
   EXPECT_FALSE(e.touched_down());
   (void)e.update(aerie::Timestamp::from_seconds(5.0), 60.0);  // impact
   EXPECT_TRUE(e.touched_down());
+}
+
+// The gyro fails (its samples stop or repeat): the rate loop must not feed
+// the stale value back. It holds the torque it has needed lately -- here a
+// steady trim against a constant 0.05 rad/s roll-rate error -- whatever the
+// stale sample says.
+TEST(FlightController, WithoutMeasuredRatesTheRateLoopHoldsItsTrimTorque) {
+  const auto p = c::testing::default_params();
+  c::FlightController fc(p);
+  aerie::msgs::StateEstimate s;
+  s.valid = true;
+  fc.arm(s);
+  aerie::msgs::TrajectoryPoint hover;
+  fc.translation_step(hover, Vector3d::Zero(), s, 0.01);
+  fc.attitude_step(aerie::Timestamp{}, Quaterniond::Identity(), 9.8);
+  const Vector3d w_trim(0.05, 0.0, 0.0);
+  aerie::msgs::MotorCommand trimmed;
+  for (int k = 1; k <= 5000; ++k)  // 10 s at 500 Hz: the 1 s low-pass has settled
+    trimmed = fc.rate_step(aerie::Timestamp::from_seconds(k * 0.002), w_trim, true);
+  const auto t_stale = aerie::Timestamp::from_seconds(10.002);
+  const Vector3d stale(3.0, -2.0, 1.0);
+  const aerie::msgs::MotorCommand held = fc.rate_step(t_stale, stale, false);
+  for (size_t i = 0; i < 4; ++i)
+    EXPECT_NEAR(held.rotor_speed_radps[i], trimmed.rotor_speed_radps[i], 0.05) << "rotor " << i;
+  // Fed back, the same stale sample would command a very different torque.
+  const aerie::msgs::MotorCommand fed = fc.rate_step(t_stale, stale, true);
+  double diff = 0.0;
+  for (size_t i = 0; i < 4; ++i)
+    diff = std::max(diff, std::abs(fed.rotor_speed_radps[i] - trimmed.rotor_speed_radps[i]));
+  EXPECT_GT(diff, 20.0);
 }
 
 }  // namespace

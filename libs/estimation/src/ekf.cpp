@@ -12,6 +12,11 @@ using Eigen::Vector3d;
 using geometry::skew;
 using namespace idx;
 
+namespace {
+// The rows of a position measurement: W's x, y and z.
+constexpr std::array<int, 3> kXyz{0, 1, 2};
+}  // namespace
+
 Ekf::Ekf(double gravity_mps2, const ProcessNoise& noise) : g_(gravity_mps2), q_(noise) {}
 
 void Ekf::reset(const NavState& x, const Covariance& P) {
@@ -92,13 +97,16 @@ void Ekf::inject(const Eigen::Matrix<double, kStateDim, 1>& dx) {
 template <int M>
 UpdateResult Ekf::update(const Eigen::Matrix<double, M, kStateDim>& H,
                          const Eigen::Matrix<double, M, 1>& r, const Eigen::Matrix<double, M, M>& R,
-                         double gate) {
+                         double gate, const std::array<int, M>& world_axis) {
   const Eigen::Matrix<double, kStateDim, M> PHt = P_ * H.transpose();
   const Eigen::Matrix<double, M, M> S = H * PHt + R;
   const Eigen::LLT<Eigen::Matrix<double, M, M>> llt(S);
   UpdateResult res;
   if (llt.info() != Eigen::Success) return res;
   res.nis = r.dot(llt.solve(r));
+  for (int i = 0; i < M; ++i) {
+    if (world_axis[i] >= 0) res.position_ratio_W[world_axis[i]] = r[i] / std::sqrt(S(i, i));
+  }
   if (!(res.nis <= gate)) return res;
   const Eigen::Matrix<double, kStateDim, M> K = llt.solve(PHt.transpose()).transpose();
   inject(K * r);
@@ -119,7 +127,7 @@ UpdateResult Ekf::update_gps_position(const Vector3d& p_W, const Matrix3d& R, do
   H.middleCols<3>(kTheta) = -Rwb * skew(x_.p_BG);
   H.middleCols<3>(kPbg) = Rwb;
   H.middleCols<3>(kBgps).setIdentity();
-  return update<3>(H, p_W - predicted, R, gate);
+  return update<3>(H, p_W - predicted, R, gate, kXyz);
 }
 
 UpdateResult Ekf::update_gps_velocity(const Vector3d& v_W, const Matrix3d& R, const Vector3d& w_B,
@@ -152,7 +160,7 @@ UpdateResult Ekf::update_baro(double height_m, double variance, double gate) {
   H(0, kBp) = 1.0;
   H.middleCols<3>(kPbp) = Rwb.row(2);
   return update<1>(H, Eigen::Matrix<double, 1, 1>(height_m - predicted),
-                   Eigen::Matrix<double, 1, 1>(variance), gate);
+                   Eigen::Matrix<double, 1, 1>(variance), gate, {2});
 }
 
 UpdateResult Ekf::update_mag(const Vector3d& m_unit_M, double variance, double gate) {
@@ -172,7 +180,7 @@ UpdateResult Ekf::update_mag(const Vector3d& m_unit_M, double variance, double g
 UpdateResult Ekf::update_position(const Vector3d& p_WB, const Matrix3d& R, double gate) {
   Eigen::Matrix<double, 3, kStateDim> H = Eigen::Matrix<double, 3, kStateDim>::Zero();
   H.middleCols<3>(kP).setIdentity();
-  return update<3>(H, p_WB - x_.p_WB, R, gate);
+  return update<3>(H, p_WB - x_.p_WB, R, gate, kXyz);
 }
 
 }  // namespace aerie::estimation

@@ -100,6 +100,17 @@ EstimatorParams EstimatorParams::read(const params::Reader& root, double gravity
     p.gps_reset_s = h.number("gps_reset_s", Bounds::closed(0, 600));
     h.finish();
   }
+  {
+    const params::Reader a = e.section("accel_consistency");
+    AccelConsistencyParams& c = p.accel_consistency;
+    c.ratio = a.number("ratio", Bounds::positive());
+    c.time_s = a.number("time_s", Bounds::positive());
+    c.probation_s = a.number("probation_s", Bounds::non_negative());
+    c.accel_noise = a.number("accel_noise_mps2_per_sqrt_hz", Bounds::positive());
+    c.accel_bias_walk = a.number("accel_bias_walk_mps3_per_sqrt_hz", Bounds::positive());
+    c.bias_step_mps2 = a.number("bias_step_mps2", Bounds::positive());
+    a.finish();
+  }
   p.history_s = e.number("history_s", Bounds::closed(0.01, 5));
   p.output_smoothing_s = e.number("output_smoothing_s", Bounds::closed(0.0, 10.0));
   e.finish();
@@ -111,6 +122,7 @@ Estimator::Estimator(const EstimatorParams& params, const Site& site)
       site_(site),
       local_(site.lat_deg, site.lon_deg, site.alt_m),
       ekf_(params.gravity_mps2, params.process),
+      accel_check_(params.accel_consistency),
       known_p_WB_(site.home_p_WB) {}
 
 void Estimator::request_reinit(std::optional<Vector3d> known_p_WB) {
@@ -120,6 +132,7 @@ void Estimator::request_reinit(std::optional<Vector3d> known_p_WB) {
   still_.clear();
   still_gps_.clear();
   health_ = EstimatorHealth{};
+  accel_check_.reset();
 }
 
 Vector3d Estimator::to_local(const msgs::GpsFix& fix) const {
@@ -209,6 +222,7 @@ void Estimator::try_initialise() {
   output_offset_v_.setZero();
   last_gps_accepted_t_ = last_gps_velocity_accepted_t_ = x.t;
   initialised_ = true;
+  accel_check_.reset();
   still_.clear();
   still_gps_.clear();
 }
@@ -234,13 +248,22 @@ void Estimator::add_imu(const msgs::ImuSample& s) {
     update_health(s.t);
     return;
   }
-  ekf_.propagate(s.w_B, s.f_B, dt);
+  choose_process_noise(s.t);
+  const bool stuck = imu_stuck();
+  if (stuck && identical_imu_ == p_.stuck_samples) assume_hold_since_stuck();
+  // A stuck IMU measures nothing: the filter assumes the vehicle holds its
+  // attitude and velocity (what the controllers command while the rates are
+  // not measured) rather than integrate a frozen sample.
+  const HeldInput held = stuck ? held_input(ekf_.state()) : HeldInput{};
+  const Vector3d w = stuck ? held.w_B : s.w_B;
+  const Vector3d f = stuck ? held.f_B : s.f_B;
+  ekf_.propagate(w, f, dt);
   if (p_.output_smoothing_s > 0.0) {
     const double decay = std::exp(-dt / p_.output_smoothing_s);
     output_offset_p_ *= decay;
     output_offset_v_ *= decay;
   }
-  history_.push_back({ekf_.state(), ekf_.covariance(), s.w_B, s.f_B, dt, {}});
+  history_.push_back({ekf_.state(), ekf_.covariance(), w, f, dt, {}});
   while (!history_.empty() && (s.t - history_.front().x.t).seconds() > p_.history_s)
     history_.pop_front();
   update_health(s.t);
@@ -271,23 +294,84 @@ UpdateResult Estimator::refilter(Timestamp t, Update update) {
   const auto slot = static_cast<size_t>(pos - at.fused.begin());
   at.fused.insert(pos, {t, update});
   if (latest) return update(ekf_);  // in order: no need to run the filter again
-  // Run the filter again from that step: its prediction, its measurements,
-  // then each later step's propagation and measurements.
   UpdateResult first;
-  ekf_.reset(at.x, at.P);
-  for (size_t i = k - 1; i < history_.size(); ++i) {
+  replay_from(k - 1, [&](size_t i, size_t j, const UpdateResult& r) {
+    if (i == k - 1 && j == slot) first = r;
+  });
+  return first;
+}
+
+void Estimator::replay_from(
+    size_t k, const std::function<void(size_t, size_t, const UpdateResult&)>& on_update) {
+  // Run the filter again from step k: its prediction, its measurements, then
+  // each later step's propagation and measurements.
+  ekf_.reset(history_[k].x, history_[k].P);
+  for (size_t i = k; i < history_.size(); ++i) {
     Snapshot& h = history_[i];
-    if (i > k - 1) {
+    if (i > k) {
       ekf_.propagate(h.w, h.f, h.dt);
       h.x = ekf_.state();
       h.P = ekf_.covariance();
     }
     for (size_t j = 0; j < h.fused.size(); ++j) {
       const UpdateResult r = h.fused[j].apply(ekf_);
-      if (i == k - 1 && j == slot) first = r;
+      if (on_update) on_update(i, j, r);
     }
   }
-  return first;
+}
+
+bool Estimator::imu_stuck() const {
+  return p_.stuck_samples > 0 && identical_imu_ >= p_.stuck_samples;
+}
+
+Estimator::HeldInput Estimator::held_input(const NavState& x) const {
+  // The gyro bias alone (no rotation), and the specific force of an
+  // unaccelerated body (gravity's reaction, in B) plus the accelerometer bias.
+  return {x.b_w, x.b_a + x.q_WB.conjugate() * Vector3d(0.0, 0.0, p_.gravity_mps2)};
+}
+
+void Estimator::choose_process_noise(Timestamp t) {
+  const bool inflate = accel_check_.inconsistent(t);
+  if (inflate == inflated_) return;
+  inflated_ = inflate;
+  ProcessNoise q = p_.process;
+  const AccelConsistencyParams& c = p_.accel_consistency;
+  if (inflate) {
+    q.accel_noise = std::max(q.accel_noise, c.accel_noise);
+    q.accel_bias_walk = std::max(q.accel_bias_walk, c.accel_bias_walk);
+    // The bias stepped up to about two time constants ago (the low-pass's
+    // delay): what a step of bias_step_mps2 has done since, to the velocity
+    // and the position, is added to their variances, and the bias's is
+    // opened to the step. The next measurements then lead at once. The
+    // history's older covariances would undo this: it starts afresh.
+    const double lag = 2.0 * c.time_s;
+    const double dv = c.bias_step_mps2 * lag, dp = 0.5 * c.bias_step_mps2 * lag * lag;
+    Covariance P = ekf_.covariance();
+    for (int i = 0; i < 3; ++i) {
+      P(idx::kV + i, idx::kV + i) += dv * dv;
+      P(idx::kP + i, idx::kP + i) += dp * dp;
+      P(idx::kBa + i, idx::kBa + i) =
+          std::max(P(idx::kBa + i, idx::kBa + i), c.bias_step_mps2 * c.bias_step_mps2);
+    }
+    ekf_.reset(ekf_.state(), P);
+    history_.clear();
+  }
+  ekf_.set_process_noise(q);
+}
+
+void Estimator::assume_hold_since_stuck() {
+  // The test sees a stuck IMU only after stuck_samples repeats; the repeats
+  // before it went into the filter as measurements. Those steps are run
+  // again with the hold assumption, from the last sample that differed.
+  const size_t repeats = static_cast<size_t>(identical_imu_ - 1);  // this sample is not in yet
+  if (history_.size() < 2) return;
+  const size_t k = history_.size() > repeats ? history_.size() - 1 - repeats : 0;
+  const HeldInput held = held_input(history_[k].x);
+  for (size_t i = k + 1; i < history_.size(); ++i) {
+    history_[i].w = held.w_B;
+    history_[i].f = held.f_B;
+  }
+  replay_from(k, nullptr);
 }
 
 void Estimator::add_gps(const msgs::GpsFix& s) {
@@ -334,6 +418,7 @@ void Estimator::add_gps(const msgs::GpsFix& s) {
         return r;
       });
   if (*vel_h_ok) last_gps_velocity_accepted_t_ = s.t;
+  accel_check_.add(HeightSource::kGps, s.t, pos.position_ratio_W.z());
   // Position and velocity both rejected for gps_reset_s: the filter has gone
   // wrong, not the receiver. (A position glitch -- multipath, a jump of the
   // solution -- leaves the Doppler velocity consistent, and is rejected.)
@@ -363,8 +448,8 @@ void Estimator::reset_to_gps(Timestamp t, const Vector3d& antenna_W) {
   // Every fix rejected for gps_reset_s while they keep coming, position and
   // velocity: the filter, not the receiver, has gone wrong (an IMU bias that
   // jumped beyond what the model lets it wander, say). As PX4's EKF2 does, the position and
-  // velocity are reset to the receiver's, and their covariances -- and the accelerometer bias's,
-  // the usual culprit -- opened to their priors.
+  // velocity are reset to the receiver's, and their covariances -- and the IMU biases', the
+  // usual culprits -- opened to their priors.
   NavState x = ekf_.state();
   Covariance P = ekf_.covariance();
   x.p_WB = antenna_W - x.q_WB * x.p_BG - x.b_G;
@@ -377,6 +462,8 @@ void Estimator::reset_to_gps(Timestamp t, const Vector3d& antenna_W) {
   P.block<31, 3>(0, idx::kV).setZero();
   P.block<3, 31>(idx::kBa, 0).setZero();
   P.block<31, 3>(0, idx::kBa).setZero();
+  P.block<3, 31>(idx::kBg, 0).setZero();
+  P.block<31, 3>(0, idx::kBg).setZero();
   P.block<3, 3>(idx::kP, idx::kP) = Vector3d(sh * sh, sh * sh, sv * sv).asDiagonal();
   // The velocity comes from the last fix, up to a GPS period old: its noise
   // plus (0.5 m/s)^2 for what the vehicle did since.
@@ -385,6 +472,14 @@ void Estimator::reset_to_gps(Timestamp t, const Vector3d& antenna_W) {
   P.block<3, 3>(idx::kV, idx::kV) = Matrix3d::Identity() * (sv2 + kStaleVelocityVariance);
   P.block<3, 3>(idx::kBa, idx::kBa) =
       Matrix3d::Identity() * p_.init_accel_bias_sigma * p_.init_accel_bias_sigma;
+  P.block<3, 3>(idx::kBg, idx::kBg) =
+      Matrix3d::Identity() * p_.init_gyro_bias_sigma * p_.init_gyro_bias_sigma;
+  // A gyro bias that jumped has tilted the estimate as well: the tilt's
+  // variance is opened at least to its prior, so the fixes that follow level it.
+  for (int i = 0; i < 2; ++i) {
+    const int k = idx::kTheta + i;
+    P(k, k) = std::max(P(k, k), p_.init_attitude_sigma_rad * p_.init_attitude_sigma_rad);
+  }
   const Vector3d p0 = ekf_.state().p_WB, v0 = ekf_.state().v_WB;
   ekf_.reset(x, P);
   history_.clear();
@@ -406,6 +501,7 @@ void Estimator::add_baro(const msgs::BaroSample& s) {
       fuse_at(s.t, [h, var = p_.baro_noise_m * p_.baro_noise_m, gate = p_.gate_1dof](Ekf& f) {
         return f.update_baro(h, var, gate);
       });
+  accel_check_.add(HeightSource::kBaro, s.t, r.position_ratio_W.z());
   if (!r.accepted) ++health_.baro_rejected;
 }
 
@@ -427,8 +523,10 @@ void Estimator::add_mag(const msgs::MagSample& s) {
 
 void Estimator::add_position(Timestamp t, const Vector3d& p_WB, const Matrix3d& R) {
   if (!initialised_) return;
-  (void)fuse_at(
+  const UpdateResult r = fuse_at(
       t, [p_WB, R, gate = p_.gate_3dof](Ekf& f) { return f.update_position(p_WB, R, gate); });
+  accel_check_.add(HeightSource::kLandmark, t, r.position_ratio_W.z());
+  if (!r.accepted) ++health_.position_rejected;
 }
 
 void Estimator::check(Timestamp now) {
@@ -440,7 +538,8 @@ void Estimator::update_health(Timestamp now) {
   h.initialised = initialised_;
   auto late = [&](Timestamp last, double limit) { return (now - last).seconds() > limit; };
   h.imu_timeout = late(last_imu_t_, p_.imu_timeout_s);
-  h.imu_stuck = p_.stuck_samples > 0 && identical_imu_ >= p_.stuck_samples;
+  h.imu_stuck = imu_stuck();
+  h.accel_inconsistent = initialised_ && accel_check_.inconsistent(now);
   h.gps_timeout = late(last_gps_t_, p_.gps_timeout_s);
   h.gps_lost = late(last_gps_t_, p_.gps_lost_s);
   h.gps_inconsistent =
@@ -465,6 +564,8 @@ msgs::StateEstimate Estimator::estimate() const {
   e.v_WB = x.v_WB + output_offset_v_;
   e.q_WB = x.q_WB;
   e.w_WB_B = last_imu_ ? Vector3d(last_imu_->w_B - x.b_w) : Vector3d::Zero();
+  e.rates_measured = last_imu_ && !health_.imu_timeout && !health_.imu_stuck;
+  if (!e.rates_measured) e.w_WB_B.setZero();
   e.valid = health_.valid;
   return e;
 }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 
 #include "aerie/core/random.hpp"
 
@@ -23,6 +24,10 @@ struct StillVehicle {
   Vector3d p_WB = Vector3d(0, 0, 0.1);
   Vector3d gps_error_W = Vector3d::Zero();
   Vector3d accel_jump_B = Vector3d::Zero();  ///< a step of the accelerometer's bias
+  /// While set, the IMU repeats this output (a stuck sensor).
+  std::optional<aerie::msgs::ImuSample> stuck_imu;
+  /// > 0: a landmark (the pad in view) fixes the position at 20 Hz with this noise.
+  double landmark_sigma_m = 0.0;
   double gps_noise_scale = 1.0, gps_reported_scale = 0.0;
   aerie::Rng rng{7};
   Timestamp t;
@@ -61,6 +66,11 @@ struct StillVehicle {
         b.pressure_pa = 101325.0 * std::pow(1.0 - 2.25577e-5 * h, 5.25588);
         est.add_baro(b);
       }
+      if (landmark_sigma_m > 0.0 && k % 10 == 5) {
+        const Vector3d n(rng.normal(), rng.normal(), rng.normal());
+        est.add_position(t, p_WB + landmark_sigma_m * n,
+                         Eigen::Matrix3d::Identity() * landmark_sigma_m * landmark_sigma_m);
+      }
       if (k % 4 == 2) {
         aerie::msgs::MagSample m;
         m.t = t;
@@ -73,6 +83,10 @@ struct StillVehicle {
       s.w_B = 3e-4 * Vector3d(rng.normal(), rng.normal(), rng.normal());
       s.f_B = Vector3d(0, 0, p.gravity_mps2) + accel_jump_B +
               4e-3 * std::sqrt(200.0) * Vector3d(rng.normal(), rng.normal(), rng.normal());
+      if (stuck_imu) {
+        s.w_B = stuck_imu->w_B;
+        s.f_B = stuck_imu->f_B;
+      }
       est.add_imu(s);
     }
   }
@@ -120,6 +134,62 @@ TEST(Estimator, AFilterThatRejectsEveryFixIsResetToTheReceiver) {
   v.run(est, 30.0);
   EXPECT_GE(est.health().gps_resets, 1);
   EXPECT_LT((est.ekf().state().p_WB - v.p_WB).head<2>().norm(), 2.0);
+}
+
+// A stuck IMU repeats a sample that says the vehicle turns at 0.2 rad/s.
+// Integrated, it would turn the estimate 5.7 degrees in half a second; the
+// estimator replaces the repeats (from the first, once the test trips) by a
+// vehicle that holds its attitude, and says the rates are not measured.
+TEST(Estimator, AStuckImuIsNotIntegrated) {
+  StillVehicle v;
+  e::Estimator est(v.p, v.site);
+  v.run(est, 5.0);
+  ASSERT_TRUE(est.initialised());
+  const Eigen::Quaterniond before = est.ekf().state().q_WB;
+  aerie::msgs::ImuSample frozen;
+  frozen.w_B = Vector3d(0.2, 0.0, 0.0);
+  frozen.f_B = Vector3d(0.0, 0.0, v.p.gravity_mps2);
+  v.stuck_imu = frozen;
+  v.run(est, 0.5);
+  EXPECT_TRUE(est.health().imu_stuck);
+  EXPECT_FALSE(est.estimate().rates_measured);
+  EXPECT_EQ(est.estimate().w_WB_B, Vector3d::Zero());
+  const double turned_deg = est.ekf().state().q_WB.angularDistance(before) * 180.0 / M_PI;
+  EXPECT_LT(turned_deg, 0.3) << "the frozen rate was integrated";
+  v.stuck_imu.reset();
+  v.run(est, 0.1);
+  EXPECT_FALSE(est.health().imu_stuck);
+  EXPECT_TRUE(est.estimate().rates_measured);
+}
+
+// A shock steps the accelerometer's vertical bias by 0.5 m/s^2 while the pad
+// is in view (a landmark fixing the position to 2 cm: the filter's height
+// covariance is small, and so are its gates). The barometer and the landmark
+// agree against the filter; the consistency test trips, the filter opens its
+// covariance and learns the bias within seconds. With the test disabled the
+// gates soon reject both, and the height runs away.
+TEST(Estimator, AnAccelerometerBiasStepIsLearnedWithinSeconds) {
+  double worst[2] = {0.0, 0.0};
+  double bias_after[2] = {0.0, 0.0};
+  for (int enabled = 0; enabled < 2; ++enabled) {
+    StillVehicle v;
+    v.landmark_sigma_m = 0.02;
+    v.p.baro_noise_m = 0.15;  // the synthesised barometer's (as in the vehicle file)
+    if (!enabled) v.p.accel_consistency.ratio = 1e9;
+    e::Estimator est(v.p, v.site);
+    v.run(est, 60.0);
+    ASSERT_TRUE(est.initialised());
+    EXPECT_FALSE(est.health().accel_inconsistent);
+    v.accel_jump_B = Vector3d(0.0, 0.0, 0.5);
+    for (int i = 0; i < 150; ++i) {
+      v.run(est, 0.1);
+      worst[enabled] = std::max(worst[enabled], std::abs(est.estimate().p_WB.z() - v.p_WB.z()));
+    }
+    bias_after[enabled] = est.ekf().state().b_a.z();
+  }
+  EXPECT_LT(worst[1], 0.8);  // measured 0.73 m (ratio 2, 0.5 s)
+  EXPECT_NEAR(bias_after[1], 0.5, 0.1);
+  EXPECT_GT(worst[0], 10.0 * worst[1]) << "the test made no difference";  // measured 40 m
 }
 
 // A receiver three times noisier than the model: when it says so (its

@@ -33,6 +33,22 @@ Timestamp sec(double s) {
 // Paper figure "sequence example 2": played forward into a cyclic element,
 // which is rewound each time it ends (current never advances) until it is
 // aborted and the list moves on.
+// Cleared in the middle of a move: stepped on, the reference is the point
+// reached, at rest.
+TEST(Sequencer, ClearedMidMoveItHoldsThePointReachedAtRest) {
+  g::Sequencer seq;
+  (void)seq.append(segment(at(0), at(10), 4.0), g::ElementType::kSingle, "move");
+  (void)seq.step(sec(0.0));
+  const TrajectoryPoint mid = seq.step(sec(2.0));
+  ASSERT_GT(mid.v_WB.norm(), 1.0);
+  seq.clear();
+  const TrajectoryPoint held = seq.step(sec(10.0));
+  EXPECT_EQ(held.p_WB, mid.p_WB);
+  EXPECT_EQ(held.v_WB, Vector3d::Zero());
+  EXPECT_EQ(held.a_WB, Vector3d::Zero());
+  EXPECT_EQ(held.extrapolated(5.0).p_WB, mid.p_WB);
+}
+
 TEST(Sequencer, CyclicRewindThenAbort) {
   g::Sequencer seq;
   const auto A = segment(at(0), at(10), 4.0);   // single

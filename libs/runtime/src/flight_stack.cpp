@@ -48,8 +48,13 @@ void FlightStack::guidance_tick(Timestamp t) {
 void FlightStack::translation_tick(Timestamp t) {
   state_ = state_source_.estimate(t);
   if (!controller_.armed()) return;
-  // The 20 Hz reference carried to this instant by its own derivatives.
-  const msgs::TrajectoryPoint ref = reference_.extrapolated((t - reference_.t).seconds());
+  // The 20 Hz reference carried to this instant by its own derivatives --
+  // never beyond one guidance period: after the list is cleared the last
+  // sample of a move stays (a new element planned from it continues
+  // smoothly), and carried ahead by its velocity and acceleration without
+  // end it ran away (a vehicle holding over the pad for its camera dived).
+  const double ahead_s = std::min((t - reference_.t).seconds(), 1.0 / kGuidanceRateHz);
+  const msgs::TrajectoryPoint ref = reference_.extrapolated(ahead_s);
   controller_.translation_step(ref, w_ff_B_, state_, translation_dt_.seconds());
 }
 
@@ -60,7 +65,8 @@ void FlightStack::attitude_tick(Timestamp t) {
 
 void FlightStack::rate_tick(Timestamp t) {
   if (!controller_.armed()) return;
-  const msgs::MotorCommand cmd = controller_.rate_step(t, state_source_.estimate(t).w_WB_B);
+  const msgs::StateEstimate s = state_source_.estimate(t);
+  const msgs::MotorCommand cmd = controller_.rate_step(t, s.w_WB_B, s.rates_measured);
   sim_.command(cmd);
 }
 

@@ -43,6 +43,12 @@ struct LandingParams {
   double decision_height_m = 0.8;     ///< above the pad: below it, no more corrections
   double lateral_tolerance_m = 0.15;  ///< at the decision height, else abort and retry
   int max_approaches = 3;
+  /// The descent has ended this long without a touchdown: the pad estimate
+  /// it was planned on was wrong (it moved since), abort and retry.
+  double touchdown_timeout_s = 5.0;
+  /// The camera failing (too few frames): held in look this long, in all,
+  /// for them to return before the landing fails (it lands in place).
+  double camera_wait_s = 60.0;
   double pad_lost_s = 2.0;         ///< no tag for this long while on the pad: lost
   double centre_distance_m = 1.0;  ///< converging this far off the pad: move over it
 };

@@ -40,6 +40,8 @@ class HealthMonitor {
   /// Warnings that began (name) or ended ("~name") at the last update.
   [[nodiscard]] const std::vector<std::string>& warnings_changed() const { return changed_; }
   [[nodiscard]] bool state_lost() const { return lost_reported_; }
+  /// The camera is on and has delivered too few frames (camera_rate_low).
+  [[nodiscard]] bool camera_failing() const { return camera_failing_; }
   /// The position-hold test starts over (the master changed state: a new
   /// state gets its own chance, and its own event).
   void rearm_position_hold() {
@@ -57,6 +59,7 @@ class HealthMonitor {
   double camera_on_s_ = 0.0;
   double slow_s_ = 0.0;
   bool lost_reported_ = false;
+  bool camera_failing_ = false;
   PositionHoldMonitor hold_;
   bool hold_reported_ = false;
   std::vector<std::string> active_, changed_;

@@ -14,7 +14,13 @@
 /// landing point exceeds the tolerance, the approach is aborted, the vehicle
 /// climbs back to h_align and tries again (`max_approaches` in all). A pad
 /// lost from view for `pad_lost_s` during converge/align/descend above the
-/// decision height also restarts the approach.
+/// decision height also restarts the approach. A descent line that ends
+/// without a touchdown (the pad estimate moved after it was planned) is
+/// aborted after `touchdown_timeout_s`. With the camera failing (too few
+/// frames) the vehicle does not look or search blind: it holds, up to
+/// `camera_wait_s`, for the frames to return.
+
+#include <optional>
 
 #include "aerie/autonomy/autonomy_params.hpp"
 #include "aerie/autonomy/autopilot.hpp"
@@ -42,6 +48,8 @@ class LandingAutopilot final : public Autopilot {
   [[nodiscard]] int approaches() const { return approaches_; }
   [[nodiscard]] bool searched() const { return searched_; }
   [[nodiscard]] double search_s() const { return search_s_; }
+  /// The health monitor's camera_rate_low, given before each step.
+  void set_camera_failing(bool failing) { camera_failing_ = failing; }
 
  private:
   enum class Phase { kReturn, kLook, kSearch, kConverge, kAlign, kSettle, kDescend, kClimbBack };
@@ -63,6 +71,9 @@ class LandingAutopilot final : public Autopilot {
   double align_yaw_ = 0.0;
   Eigen::Vector3d align_p_WB_ = Eigen::Vector3d::Zero();
   control::LandDetector land_detector_;
+  std::optional<Timestamp> descent_ended_;  // when the descent line ended without a touchdown
+  bool camera_failing_ = false;
+  double blind_s_ = 0.0;  // held in look for a failing camera
 };
 
 }  // namespace aerie::autonomy

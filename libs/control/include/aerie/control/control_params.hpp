@@ -59,6 +59,9 @@ struct ControlParams {
   /// loop turns gyro noise into large rotor-speed swings (lost spin-up power)
   /// while the yaw attitude loop above it only needs a few rad/s.
   double yaw_rate_bandwidth_radps = 40.0;
+  /// Time constant of the low-passed rate-loop torque held while the gyro
+  /// measures nothing (FlightController::rate_step).
+  double trim_torque_time_s = 1.0;
 
   // Loop gains derived from the bandwidths (see gain_for_bandwidth).
   Eigen::Vector3d rate_gain{29.0, 29.0, 29.0};  ///< per body axis

@@ -5,6 +5,8 @@
 /// emergency landing controller replaces the translation loop once engaged.
 /// Time and dt are arguments; nothing here reads a clock.
 
+#include <optional>
+
 #include "aerie/control/attitude_controller.hpp"
 #include "aerie/control/emergency_landing.hpp"
 #include "aerie/control/mixer.hpp"
@@ -34,8 +36,11 @@ class FlightController {
   /// Attitude loop; `f_z_B` (latest accelerometer z) serves touchdown detection
   /// of the emergency landing controller.
   void attitude_step(Timestamp t, const Eigen::Quaterniond& q_WB, double f_z_B);
-  /// Body-rate loop and mixer: the motor command.
-  [[nodiscard]] msgs::MotorCommand rate_step(Timestamp t, const Eigen::Vector3d& w_B);
+  /// Body-rate loop and mixer: the motor command. While `rates_measured` is
+  /// false (the gyro failed) nothing is fed back: the loop holds the torque
+  /// it has needed lately (its output low-passed over trim_torque_time_s).
+  [[nodiscard]] msgs::MotorCommand rate_step(Timestamp t, const Eigen::Vector3d& w_B,
+                                             bool rates_measured);
 
   /// Hands control to the emergency landing controller (state estimate lost).
   void engage_emergency_landing(Timestamp t, const msgs::StateEstimate& last_valid,
@@ -60,6 +65,8 @@ class FlightController {
   msgs::AttitudeSetpoint att_sp_;
   msgs::RateSetpoint rate_sp_;
   MixerResult mix_;
+  Eigen::Vector3d trim_torque_ = Eigen::Vector3d::Zero();  // low-passed rate-loop torque [N m]
+  std::optional<Timestamp> last_rate_t_;
   bool armed_ = false;
   bool idle_ = false;
 };

@@ -28,6 +28,8 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
+#include <cmath>
 
 #include "aerie/core/timestamp.hpp"
 
@@ -77,6 +79,10 @@ enum class VelocityAxes { kAll, kHorizontal, kVertical };
 struct UpdateResult {
   bool accepted = false;
   double nis = 0.0;  ///< normalised innovation squared
+  /// For a measurement of position (GPS, barometer, a landmark): each W
+  /// axis's innovation over its predicted standard deviation, signed; NaN
+  /// for the axes it does not measure. Gated or not.
+  Eigen::Vector3d position_ratio_W = Eigen::Vector3d::Constant(std::nan(""));
 };
 
 class Ekf {
@@ -84,6 +90,9 @@ class Ekf {
   Ekf(double gravity_mps2, const ProcessNoise& noise);
 
   void reset(const NavState& x, const Covariance& P);
+  /// The process noise of the propagations from now on.
+  void set_process_noise(const ProcessNoise& q) { q_ = q; }
+  [[nodiscard]] const ProcessNoise& process_noise() const { return q_; }
 
   /// One IMU step: the sample (gyro [rad/s], specific force [m/s^2], both in B)
   /// held over dt.
@@ -113,7 +122,13 @@ class Ekf {
   template <int M>
   UpdateResult update(const Eigen::Matrix<double, M, kStateDim>& H,
                       const Eigen::Matrix<double, M, 1>& r, const Eigen::Matrix<double, M, M>& R,
-                      double gate);
+                      double gate, const std::array<int, M>& world_axis = filled<M>(-1));
+  template <int M>
+  static constexpr std::array<int, M> filled(int v) {
+    std::array<int, M> a{};
+    a.fill(v);
+    return a;
+  }
   void inject(const Eigen::Matrix<double, kStateDim, 1>& dx);
 
   double g_;

@@ -25,6 +25,11 @@
 ///  - Output: the estimate handed to the controllers takes each correction
 ///    in over `output_smoothing_s`, so a large one (GPS back after an outage)
 ///    is no step for them; the filter state itself is corrected at once.
+///  - A stuck IMU (repeated samples) is not integrated: the filter assumes
+///    the vehicle holds its attitude and velocity, from the last sample that
+///    differed, and reports the rates as not measured.
+///  - An accelerometer whose bias jumped (accel_consistency.hpp): while the
+///    height sources agree against it, the process noise is inflated.
 ///  - Health: per-sensor timeouts, a stuck IMU, magnetometer disturbance (field
 ///    strength off the site's), gate statistics, covariance growth and a
 ///    divergence test (mean NIS of GPS position) form `EstimatorHealth`.
@@ -36,6 +41,7 @@
 #include <vector>
 
 #include "aerie/core/params.hpp"
+#include "aerie/estimation/accel_consistency.hpp"
 #include "aerie/estimation/ekf.hpp"
 #include "aerie/estimation/stillness.hpp"
 #include "aerie/msgs/sensors.hpp"
@@ -83,6 +89,8 @@ struct EstimatorParams {
   /// Every fix rejected this long, position and velocity, while they keep
   /// coming: position and velocity reset to the receiver's (0: never).
   double gps_reset_s = 2.0;
+  /// The test for an accelerometer the height sources disagree with.
+  AccelConsistencyParams accel_consistency;
   double history_s = 0.5;
   /// Corrections reach the output estimate with this time constant [s] (0: at once).
   double output_smoothing_s = 0.3;
@@ -96,11 +104,15 @@ struct EstimatorHealth {
   bool initialised = false;
   bool valid = false;  ///< usable for control; false -> emergency landing controller
   bool imu_timeout = false, imu_stuck = false;
+  /// The height sources agree against the accelerometer (accel_consistency.hpp):
+  /// the filter runs on inflated accelerometer noise meanwhile.
+  bool accel_inconsistent = false;
   bool gps_timeout = false, gps_lost = false;
   bool gps_inconsistent = false;  ///< fixes arrive but the gate has rejected them for gps_timeout_s
   bool baro_timeout = false, mag_timeout = false, mag_disturbed = false;
   bool diverged = false, uncertain = false;
   int gps_rejected = 0, gps_velocity_rejected = 0, baro_rejected = 0, mag_rejected = 0;
+  int position_rejected = 0;  ///< landmark (pad) position fixes
   int gps_resets = 0;  ///< resets to the receiver after a run of rejected fixes
   double position_sigma_m = 0.0;
   double gps_nis_mean = 0.0;
@@ -152,6 +164,23 @@ class Estimator {
   /// first outcome.
   UpdateResult fuse_at(Timestamp t, Update update);
   UpdateResult refilter(Timestamp t, Update update);
+  /// Runs the filter again from history step k (its state, its measurements,
+  /// then every later step); `on_update(step, index, result)` sees each
+  /// measurement's outcome.
+  void replay_from(size_t k,
+                   const std::function<void(size_t, size_t, const UpdateResult&)>& on_update);
+  [[nodiscard]] bool imu_stuck() const;
+  /// The IMU input of a vehicle holding its attitude and velocity at `x`.
+  struct HeldInput {
+    Eigen::Vector3d w_B = Eigen::Vector3d::Zero(), f_B = Eigen::Vector3d::Zero();
+  };
+  [[nodiscard]] HeldInput held_input(const NavState& x) const;
+  /// Once the stuck test trips: the repeated samples already used are
+  /// replaced by the hold assumption.
+  void assume_hold_since_stuck();
+  /// The process noise for the next propagation: inflated while the
+  /// accelerometer is inconsistent.
+  void choose_process_noise(Timestamp t);
   void try_initialise();
   void reset_to_gps(Timestamp t, const Eigen::Vector3d& antenna_W);
   void update_health(Timestamp now);
@@ -169,6 +198,8 @@ class Estimator {
   std::optional<msgs::BaroSample> last_baro_;
   std::optional<msgs::ImuSample> last_imu_;
   int identical_imu_ = 0;
+  AccelConsistency accel_check_;
+  bool inflated_ = false;  // the EKF runs on accel_consistency's process noise
   Timestamp last_imu_t_, last_gps_t_, last_baro_t_, last_mag_t_, last_gps_accepted_t_;
   Timestamp last_gps_velocity_accepted_t_;
   Eigen::Vector3d output_offset_p_ = Eigen::Vector3d::Zero(),
