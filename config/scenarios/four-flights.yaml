@@ -4,9 +4,10 @@
 #   2. a low battery aborts the mission: a payload heater stuck on
 #      (power_drain) doubles the consumption, the remaining energy no longer
 #      covers the way home with its reserve, and the vehicle returns;
-#   3. the pad is not visible on return (the camera delivers no frames for a
-#      while: sensor_dropout), so the landing autopilot flies the spiral grid
-#      search until the bundle is seen;
+#   3. the pad is not visible on return (the camera's frames are saturated
+#      for a while: camera_exposure), so the landing autopilot flies the
+#      spiral grid search until the bundle is seen (a camera that delivers no
+#      frames at all is waited for, not searched with);
 #   4. a damaged cell (battery_resistance) sags the voltage to critical during
 #      the mission: emergency landing in place, away from the pad.
 # Each fault counts its time from its flight's liftoff (`after_liftoff`);
@@ -29,5 +30,5 @@ mag: {noise_scale: 1.0}
 camera: {illumination: 1.0, illumination_walk: 0.0}
 faults:   # each aimed at its flight: times count from that flight's liftoff
   - {type: power_drain, after_liftoff: 2, at_s: 5, duration_s: 210, power_w: 280}
-  - {type: sensor_dropout, sensor: camera, after_liftoff: 3, at_s: 150, duration_s: 133}
+  - {type: camera_exposure, gain: 1000, after_liftoff: 3, at_s: 150, duration_s: 133}
   - {type: battery_resistance, after_liftoff: 4, at_s: 90, resistance_ohm: 0.04}
