@@ -58,8 +58,8 @@ rows:
     why: a shock steps the accelerometer bias by 0.6 m/s^2 and the gyro's by 0.014 rad/s
     fault: "{type: imu_bias_jump, accel_mps2: [0.3, -0.2, 0.5], gyro_radps: [0.01, 0.0, -0.01]}"
     at_s: 2
-    expect: {takeoff: continue, mission: continue, approach: emergency_control,
-             final_descent: emergency_control, charging: continue}
+    expect: {takeoff: continue, mission: continue, approach: continue,
+             final_descent: continue, charging: continue}
   - name: imu_vibration
     why: 1 m/s^2 and 0.02 rad/s rms of vibration for 2 min (a loose mount)
     fault: "{type: imu_vibration, duration_s: 120, accel_rms_mps2: 1.0, gyro_rms_radps: 0.02}"
@@ -142,7 +142,7 @@ rows:
     why: a 57 km/h gust for 4 s, beyond what the vehicle can hold
     fault: "{type: wind_gust, duration_s: 4, velocity_mps: [15, 5, 0]}"
     at_s: 2
-    expect: {takeoff: continue, mission: continue, approach: land_in_place,
+    expect: {takeoff: continue, mission: continue, approach: search,
              final_descent: land_in_place, charging: continue}
   - name: wind_beyond
     why: the wind rises to 53 km/h and stays (the limit is about 35 km/h)

@@ -227,6 +227,7 @@ estimator:
     stuck_imu_samples: 20        # identical IMU samples: a stuck sensor (0: no test)
     divergence_nis: 6.0          # mean NIS of accepted GPS fixes (3 expected)
     gps_reset_s: 2.0             # every fix rejected this long: reset to the receiver (0: never)
+    landmark_reset_s: 1.0        # every pad fix rejected this long: reset to the pad (0: never)
   # Two height sources agreeing against the accelerometer (a bias step from a
   # shock): docs/estimation.md. At 1.0 or 1.5 the test tripped on the real
   # f450 log, whose vertical accelerometer disagrees with its GPS and
@@ -247,10 +248,12 @@ autonomy:
   state_lost_s: 0.25            # invalid estimate this long in the air: lost
   # The vehicle cannot hold its position (a wind beyond its limit, about
   # 35 km/h: docs/reliability.md) when the horizontal tracking error stays
-  # above max_error_m without closing in at closing_mps for time_s (longer
-  # than a gust: after one the vehicle flies back): it
-  # returns (from the mission) or lands in place.
-  position_hold: {max_error_m: 4.0, time_s: 5.0, closing_mps: 0.5}
+  # above max_error_m without closing in at closing_mps (low-passed over
+  # closing_tau_s) for time_s (longer than a gust: after one the vehicle
+  # flies back): it returns (from the mission, with home downwind) or lands
+  # in place.
+  position_hold: {max_error_m: 4.0, time_s: 6.0, closing_mps: 0.5, closing_tau_s: 0.5,
+                  far_error_m: 25.0}   # this far off and moving away: at once
   storage_max_events: 20000     # the storage's event log keeps the latest (about 2 MB)
   takeoff:
     motor_check_spin_s: 1.5     # at idle before the speeds are read

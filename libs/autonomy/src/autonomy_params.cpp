@@ -109,6 +109,11 @@ AutonomyParams AutonomyParams::read(const params::Reader& root) {
     p.hold.max_error_m = h.number("max_error_m", Bounds::positive());
     p.hold.time_s = h.number("time_s", Bounds::positive());
     p.hold.closing_mps = h.number("closing_mps", Bounds::non_negative());
+    p.hold.closing_tau_s = h.number("closing_tau_s", Bounds::closed(0.05, 10.0));
+    p.hold.far_error_m = h.number("far_error_m", Bounds::positive());
+    if (p.hold.far_error_m <= p.hold.max_error_m) {
+      h.fail("far_error_m", "expected more than max_error_m");
+    }
     h.finish();
   }
   p.storage_max_events =

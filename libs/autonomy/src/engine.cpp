@@ -113,9 +113,16 @@ void Engine::log(const VehicleInputs& in, const std::string& event, MasterState 
   }
 }
 
+bool Engine::drifting_from_home(const VehicleInputs& in) const {
+  const Eigen::Vector2d drift = in.state.p_WB.head<2>() - in.reference.p_WB.head<2>();
+  const Eigen::Vector2d to_home = home_.head<2>() - in.state.p_WB.head<2>();
+  return drift.dot(to_home) < 0.0;
+}
+
 void Engine::raise(Event e, const VehicleInputs& in, VehicleCommands& cmd, std::string detail) {
   const S from = state();
-  if (e == E::kPositionNotHeld) {
+  const bool hold_lost = e == E::kPositionNotHeld || e == E::kPositionNotHeldHomeUpwind;
+  if (hold_lost) {
     position_lost_ = true;
     if (detail.empty()) {
       char why[128];
@@ -133,7 +140,11 @@ void Engine::raise(Event e, const VehicleInputs& in, VehicleCommands& cmd, std::
   log(in, std::string(to_string(e)), from, to, std::move(detail));
   if (to == from) return;
   leave(from, cmd);
-  health_.rearm_position_hold();
+  // After position_not_held the next state gets its own chance (and event);
+  // across the other transitions the references join up (the takeoff ends
+  // where the mission starts), so a drift that began in one phase is not
+  // forgiven by the next.
+  if (hold_lost) health_.rearm_position_hold();
   enter(to, in, cmd);
   if (storage_) check(storage_->save_state(std::string(to_string(to)), mission_.mission_s()));
 }
@@ -368,7 +379,10 @@ void Engine::step(const VehicleInputs& in, VehicleCommands& cmd) {
     log(in, std::string(to_string(E::kStorageFailed)), state(), state(), *storage_failing_);
   }
   // In the air: the state means it and the loops fly (not idling on the pad).
-  for (Event e : health_.update(in, flying && in.armed && !in.motors_idle)) raise(e, in, cmd);
+  for (Event e : health_.update(in, flying && in.armed && !in.motors_idle)) {
+    raise(e == E::kPositionNotHeld && drifting_from_home(in) ? E::kPositionNotHeldHomeUpwind : e,
+          in, cmd);
+  }
   for (const std::string& w : health_.warnings_changed()) log(in, "health:" + w, state(), state());
 
   auto battery_check = [&](bool may_end_mission) {

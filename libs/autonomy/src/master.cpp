@@ -26,22 +26,26 @@ constexpr std::array kTable{
     Transition{S::kTakeoff, E::kBatteryCritical, S::kEmergencyLanding},
     Transition{S::kTakeoff, E::kStateEstimateLost, S::kEmergencyControl},
     Transition{S::kTakeoff, E::kPositionNotHeld, S::kEmergencyLanding},
+    Transition{S::kTakeoff, E::kPositionNotHeldHomeUpwind, S::kEmergencyLanding},
     Transition{S::kMission, E::kMissionDone, S::kLanding},
     Transition{S::kMission, E::kBatteryLow, S::kLanding},
     Transition{S::kMission, E::kBatteryCritical, S::kEmergencyLanding},
     Transition{S::kMission, E::kStateEstimateLost, S::kEmergencyControl},
     Transition{S::kMission, E::kPositionNotHeld, S::kLanding},
+    Transition{S::kMission, E::kPositionNotHeldHomeUpwind, S::kEmergencyLanding},
     Transition{S::kLanding, E::kTouchdown, S::kCharging},
     Transition{S::kLanding, E::kPadNotFound, S::kEmergencyLanding},
     Transition{S::kLanding, E::kLandingFailed, S::kEmergencyLanding},
     Transition{S::kLanding, E::kBatteryCritical, S::kEmergencyLanding},
     Transition{S::kLanding, E::kStateEstimateLost, S::kEmergencyControl},
     Transition{S::kLanding, E::kPositionNotHeld, S::kEmergencyLanding},
+    Transition{S::kLanding, E::kPositionNotHeldHomeUpwind, S::kEmergencyLanding},
     Transition{S::kRelanding, E::kTouchdown, S::kCharging},
     Transition{S::kRelanding, E::kBatteryCritical, S::kEmergencyLanding},
     Transition{S::kRelanding, E::kStateEstimateLost, S::kEmergencyControl},
     Transition{S::kRelanding, E::kLandingFailed, S::kEmergencyLanding},
     Transition{S::kRelanding, E::kPositionNotHeld, S::kEmergencyLanding},
+    Transition{S::kRelanding, E::kPositionNotHeldHomeUpwind, S::kEmergencyLanding},
     Transition{S::kEmergencyLanding, E::kTouchdown, S::kLandedAway},
     Transition{S::kEmergencyLanding, E::kStateEstimateLost, S::kEmergencyControl},
     Transition{S::kEmergencyControl, E::kTouchdown, S::kLandedAway},
@@ -162,6 +166,8 @@ std::string_view to_string(Event e) {
       return "touchdown";
     case E::kPositionNotHeld:
       return "position_not_held";
+    case E::kPositionNotHeldHomeUpwind:
+      return "position_not_held_home_upwind";
     case E::kStateEstimateLost:
       return "state_estimate_lost";
     case E::kChargingComplete:

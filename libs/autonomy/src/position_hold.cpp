@@ -6,15 +6,17 @@ namespace aerie::autonomy {
 
 bool PositionHoldMonitor::update(double dt, const Eigen::Vector2d& ref_xy,
                                  const Eigen::Vector2d& est_xy, bool tracking) {
-  constexpr double kClosingTau_s = 1.0;  // the shrink rate's low-pass
   const double off = (ref_xy - est_xy).norm();
   const double rate = last_off_m_ >= 0.0 && tracking ? (last_off_m_ - off) / dt : 0.0;
-  closing_mps_ += (rate - closing_mps_) * std::min(1.0, dt / kClosingTau_s);
+  closing_mps_ += (rate - closing_mps_) * std::min(1.0, dt / p_.closing_tau_s);
   last_off_m_ = tracking ? off : -1.0;
   if (tracking) worst_m_ = std::max(worst_m_, off);
   const bool losing = tracking && off > p_.max_error_m && closing_mps_ < p_.closing_mps;
   losing_s_ = losing ? losing_s_ + dt : 0.0;
-  return losing_s_ >= p_.time_s;
+  // Blown this far off and still being carried away, the position is lost
+  // however short the time: a stronger wind trips sooner.
+  const bool carried_far = tracking && off > p_.far_error_m && closing_mps_ < 0.0;
+  return losing_s_ >= p_.time_s || carried_far;
 }
 
 }  // namespace aerie::autonomy

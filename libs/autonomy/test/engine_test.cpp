@@ -297,6 +297,33 @@ TEST(Engine, ASaggingPackIsCriticalOnlyAfterTwoSeconds) {
   EXPECT_EQ(s.events().back(), "battery_critical");
 }
 
+// A wind the vehicle cannot fly against, in the mission: blown away from
+// home it lands where it is (a return would fly into that wind); blown
+// towards home it returns. Either way after the error has passed
+// max_error_m and not closed for time_s.
+TEST(Engine, APositionNotHeldInTheMissionReturnsOnlyWhenHomeIsDownwind) {
+  const auto& hold = config().params.hold;
+  for (const double dir : {1.0, -1.0}) {
+    Script s = in_mission();
+    s.in.reference.p_WB = Vector3d(30, 0, 3);
+    const double from = s.t;
+    constexpr double kDrift_mps = 2.0;
+    while (s.t < from + 20.0 && s.engine->state() == MasterState::kMission) {
+      s.in.state.p_WB = s.in.reference.p_WB + Vector3d(dir * kDrift_mps * (s.t - from), 0, 0);
+      s.run(s.t + 0.05);
+    }
+    const double beyond_s = hold.max_error_m / kDrift_mps;
+    EXPECT_NEAR(s.t - from, beyond_s + hold.time_s, 0.2) << "drift " << dir;
+    if (dir > 0) {
+      EXPECT_EQ(s.engine->state(), MasterState::kEmergencyLanding);
+      EXPECT_EQ(s.events().back(), "position_not_held_home_upwind");
+    } else {
+      EXPECT_EQ(s.engine->state(), MasterState::kLanding);
+      EXPECT_EQ(s.events().back(), "position_not_held");
+    }
+  }
+}
+
 TEST(Engine, AnInvalidEstimateInTheAirHandsOverToTheEmergencyController) {
   Script s = in_mission();
   s.in.state.valid = false;

@@ -51,6 +51,37 @@ TEST(PositionHold, AVehicleThatFliesBackAfterAGustDoesNotTrip) {
   EXPECT_FALSE(first_trip(m, 30.0, est));
 }
 
+// The fault matrix's gust (57 km/h for 4 s) as the vehicle flew it: blown
+// off at up to 4.5 m/s, reversing at 3 m/s^2 once the gust ends, back at
+// 5 m/s. The error is beyond 4 m for about 7 s and not closing for about
+// 4.5 s of them: the default parameters ride it out.
+TEST(PositionHold, TheFaultMatrixGustIsRiddenOut) {
+  PositionHoldMonitor m(PositionHoldParams{});
+  double off = 0.0, v = 0.0, last_t = 0.0;
+  auto est = [&](double t) {
+    const double dt = t - last_t;
+    last_t = t;
+    v = t < 4.0 ? std::min(4.5, 3.0 * t) : std::max(-5.0, v - 3.0 * dt);
+    off = std::max(0.0, off + v * dt);
+    return Vector2d(off, 0.0);
+  };
+  EXPECT_FALSE(first_trip(m, 30.0, est));
+  EXPECT_GT(m.worst_m(), 14.0);
+}
+
+TEST(PositionHold, BlownFarOffItTripsWithoutWaitingTheTime) {
+  const PositionHoldParams p;  // far_error_m 25 m
+  // Blown away at 10 m/s (a 70 km/h wind): beyond 4 m at 0.4 s, beyond 25 m
+  // at 2.5 s, well before time_s has passed.
+  PositionHoldMonitor m(p);
+  const auto trip = first_trip(m, 60.0, [](double t) { return Vector2d(10.0 * t, 0.0); });
+  ASSERT_TRUE(trip);
+  EXPECT_NEAR(*trip, p.far_error_m / 10.0, 2 * kDt);
+  // Thrown that far but already flying back: no trip.
+  PositionHoldMonitor back(p);
+  EXPECT_FALSE(first_trip(back, 10.0, [](double t) { return Vector2d(30.0 - 2.0 * t, 0.0); }));
+}
+
 TEST(PositionHold, AStationaryOffsetBeyondTheErrorTrips) {
   // Held 5 m off, neither closing nor opening: a wind just at the limit.
   PositionHoldMonitor m({4.0, 5.0, 0.5});

@@ -98,6 +98,7 @@ EstimatorParams EstimatorParams::read(const params::Reader& root, double gravity
     p.stuck_samples = static_cast<int>(h.integer("stuck_imu_samples", Bounds::closed(0, 10000)));
     p.divergence_nis = h.number("divergence_nis", Bounds::positive());
     p.gps_reset_s = h.number("gps_reset_s", Bounds::closed(0, 600));
+    p.landmark_reset_s = h.number("landmark_reset_s", Bounds::closed(0, 600));
     h.finish();
   }
   {
@@ -352,7 +353,14 @@ void Estimator::choose_process_noise(Timestamp t) {
       P(idx::kP + i, idx::kP + i) += dp * dp;
       P(idx::kBa + i, idx::kBa + i) =
           std::max(P(idx::kBa + i, idx::kBa + i), c.bias_step_mps2 * c.bias_step_mps2);
+      // A shock that stepped the accelerometer's bias may have stepped the
+      // gyro's too (they share the package): its variance is opened to the
+      // turn-on prior, and the tilt's with it, so the fixes that follow
+      // learn it rather than read its tilt as a horizontal accelerometer bias.
+      P(idx::kBg + i, idx::kBg + i) = std::max(P(idx::kBg + i, idx::kBg + i),
+                                               p_.init_gyro_bias_sigma * p_.init_gyro_bias_sigma);
     }
+    open_tilt(P);
     ekf_.reset(ekf_.state(), P);
     history_.clear();
   }
@@ -444,6 +452,15 @@ void Estimator::add_gps(const msgs::GpsFix& s) {
   if (!vel.accepted) ++health_.gps_velocity_rejected;
 }
 
+void Estimator::open_tilt(Covariance& P) const {
+  // A gyro bias that jumped has tilted the estimate as well: the tilt's
+  // variance is opened at least to its prior, so the fixes that follow level it.
+  for (int i = 0; i < 2; ++i) {
+    const int k = idx::kTheta + i;
+    P(k, k) = std::max(P(k, k), p_.init_attitude_sigma_rad * p_.init_attitude_sigma_rad);
+  }
+}
+
 void Estimator::reset_to_gps(Timestamp t, const Vector3d& antenna_W) {
   // Every fix rejected for gps_reset_s while they keep coming, position and
   // velocity: the filter, not the receiver, has gone wrong (an IMU bias that
@@ -474,12 +491,7 @@ void Estimator::reset_to_gps(Timestamp t, const Vector3d& antenna_W) {
       Matrix3d::Identity() * p_.init_accel_bias_sigma * p_.init_accel_bias_sigma;
   P.block<3, 3>(idx::kBg, idx::kBg) =
       Matrix3d::Identity() * p_.init_gyro_bias_sigma * p_.init_gyro_bias_sigma;
-  // A gyro bias that jumped has tilted the estimate as well: the tilt's
-  // variance is opened at least to its prior, so the fixes that follow level it.
-  for (int i = 0; i < 2; ++i) {
-    const int k = idx::kTheta + i;
-    P(k, k) = std::max(P(k, k), p_.init_attitude_sigma_rad * p_.init_attitude_sigma_rad);
-  }
+  open_tilt(P);
   const Vector3d p0 = ekf_.state().p_WB, v0 = ekf_.state().v_WB;
   ekf_.reset(x, P);
   history_.clear();
@@ -526,7 +538,44 @@ void Estimator::add_position(Timestamp t, const Vector3d& p_WB, const Matrix3d& 
   const UpdateResult r = fuse_at(
       t, [p_WB, R, gate = p_.gate_3dof](Ekf& f) { return f.update_position(p_WB, R, gate); });
   accel_check_.add(HeightSource::kLandmark, t, r.position_ratio_W.z());
-  if (!r.accepted) ++health_.position_rejected;
+  // A run of rejected fixes is broken by an accepted one, or by a gap (the
+  // pad out of view) longer than the reset time.
+  const bool gap = (t - last_landmark_t_).seconds() > p_.landmark_reset_s;
+  last_landmark_t_ = t;
+  if (r.accepted || gap) landmark_rejected_since_.reset();
+  if (r.accepted) return;
+  ++health_.position_rejected;
+  if (!landmark_rejected_since_) landmark_rejected_since_ = t;
+  if (p_.landmark_reset_s > 0.0 &&
+      (t - *landmark_rejected_since_).seconds() >= p_.landmark_reset_s) {
+    reset_to_landmark(t, p_WB, R);
+  }
+}
+
+void Estimator::reset_to_landmark(Timestamp t, const Vector3d& p_WB, const Matrix3d& R) {
+  // The pad's fixes are what the landing flies on (paper §4.1: the bundle's
+  // pose is the landing's reference); a filter that rejects all of them for
+  // landmark_reset_s has gone wrong (a touchdown it missed, an IMU bias that
+  // stepped while the pad was too close to see), not the camera. The
+  // position resets to the fix, carried to the filter's time with the
+  // estimated velocity, and its covariance to the fix's; the velocity's is
+  // opened as after a GPS reset.
+  NavState x = ekf_.state();
+  Covariance P = ekf_.covariance();
+  const Vector3d p0 = x.p_WB;
+  x.p_WB = p_WB + x.v_WB * (x.t - t).seconds();
+  P.block<3, 31>(idx::kP, 0).setZero();
+  P.block<31, 3>(0, idx::kP).setZero();
+  P.block<3, 3>(idx::kP, idx::kP) = R;
+  constexpr double kVelocityVariance = 0.5 * 0.5;  // (m/s)^2: what a missed touchdown leaves
+  for (int i = 0; i < 3; ++i) {
+    P(idx::kV + i, idx::kV + i) = std::max(P(idx::kV + i, idx::kV + i), kVelocityVariance);
+  }
+  ekf_.reset(x, P);
+  history_.clear();
+  if (p_.output_smoothing_s > 0.0) output_offset_p_ -= x.p_WB - p0;
+  landmark_rejected_since_.reset();
+  ++health_.landmark_resets;
 }
 
 void Estimator::check(Timestamp now) {

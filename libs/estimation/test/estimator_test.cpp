@@ -162,34 +162,59 @@ TEST(Estimator, AStuckImuIsNotIntegrated) {
   EXPECT_TRUE(est.estimate().rates_measured);
 }
 
-// A shock steps the accelerometer's vertical bias by 0.5 m/s^2 while the pad
-// is in view (a landmark fixing the position to 2 cm: the filter's height
-// covariance is small, and so are its gates). The barometer and the landmark
-// agree against the filter; the consistency test trips, the filter opens its
-// covariance and learns the bias within seconds. With the test disabled the
-// gates soon reject both, and the height runs away.
-TEST(Estimator, AnAccelerometerBiasStepIsLearnedWithinSeconds) {
-  double worst[2] = {0.0, 0.0};
-  double bias_after[2] = {0.0, 0.0};
-  for (int enabled = 0; enabled < 2; ++enabled) {
-    StillVehicle v;
-    v.landmark_sigma_m = 0.02;
-    v.p.baro_noise_m = 0.15;  // the synthesised barometer's (as in the vehicle file)
-    if (!enabled) v.p.accel_consistency.ratio = 1e9;
-    e::Estimator est(v.p, v.site);
-    v.run(est, 60.0);
-    ASSERT_TRUE(est.initialised());
-    EXPECT_FALSE(est.health().accel_inconsistent);
-    v.accel_jump_B = Vector3d(0.0, 0.0, 0.5);
-    for (int i = 0; i < 150; ++i) {
-      v.run(est, 0.1);
-      worst[enabled] = std::max(worst[enabled], std::abs(est.estimate().p_WB.z() - v.p_WB.z()));
-    }
-    bias_after[enabled] = est.ekf().state().b_a.z();
+// What a 0.5 m/s^2 step of the accelerometer's vertical bias does to a
+// vehicle at rest with the pad in view (a landmark fixing the position to
+// 2 cm: the filter's height covariance is small, and so are its gates), with
+// the consistency test and the landmark reset on or off.
+struct AccelStepRun {
+  double worst_height_error_m = 0.0;
+  double bias_after_mps2 = 0.0;
+  int landmark_resets = 0;
+};
+
+AccelStepRun fly_accel_step(bool consistency_test, bool landmark_reset) {
+  StillVehicle v;
+  v.landmark_sigma_m = 0.02;
+  v.p.baro_noise_m = 0.15;  // the synthesised barometer's (as in the vehicle file)
+  if (!consistency_test) v.p.accel_consistency.ratio = 1e9;
+  if (!landmark_reset) v.p.landmark_reset_s = 0.0;
+  e::Estimator est(v.p, v.site);
+  v.run(est, 60.0);
+  EXPECT_TRUE(est.initialised());
+  EXPECT_FALSE(est.health().accel_inconsistent);
+  v.accel_jump_B = Vector3d(0.0, 0.0, 0.5);
+  AccelStepRun r;
+  for (int i = 0; i < 150; ++i) {
+    v.run(est, 0.1);
+    r.worst_height_error_m =
+        std::max(r.worst_height_error_m, std::abs(est.estimate().p_WB.z() - v.p_WB.z()));
   }
-  EXPECT_LT(worst[1], 0.8);  // measured 0.73 m (ratio 2, 0.5 s)
-  EXPECT_NEAR(bias_after[1], 0.5, 0.1);
-  EXPECT_GT(worst[0], 10.0 * worst[1]) << "the test made no difference";  // measured 40 m
+  r.bias_after_mps2 = est.ekf().state().b_a.z();
+  r.landmark_resets = est.health().landmark_resets;
+  return r;
+}
+
+// The barometer and the landmark agree against the filter; the consistency
+// test trips, the filter opens its covariance and learns the bias within
+// seconds. With the test disabled (and no landmark reset) the gates soon
+// reject both, and the height runs away.
+TEST(Estimator, AnAccelerometerBiasStepIsLearnedWithinSeconds) {
+  const AccelStepRun with = fly_accel_step(true, false), without = fly_accel_step(false, false);
+  EXPECT_LT(with.worst_height_error_m, 0.8);  // measured 0.73 m (ratio 2, 0.5 s)
+  EXPECT_NEAR(with.bias_after_mps2, 0.5, 0.1);
+  EXPECT_GT(without.worst_height_error_m, 10.0 * with.worst_height_error_m)
+      << "the test made no difference";  // measured 40 m
+}
+
+// The same step with the consistency test off: the filter runs away from
+// the pad's fixes and rejects every one. After landmark_reset_s of that it
+// resets to them; without the reset it is 40 m off in 15 s.
+TEST(Estimator, ARunOfRejectedPadFixesResetsThePositionToThePad) {
+  const AccelStepRun with = fly_accel_step(false, true), without = fly_accel_step(false, false);
+  EXPECT_EQ(without.landmark_resets, 0);
+  EXPECT_GE(with.landmark_resets, 1);
+  EXPECT_LT(with.worst_height_error_m, 1.0);  // measured 0.59 m
+  EXPECT_GT(without.worst_height_error_m, 10.0);
 }
 
 // A receiver three times noisier than the model: when it says so (its

@@ -63,8 +63,10 @@ struct EmergencyLanderParams {
 /// wind beyond its limit, a failing motor).
 struct PositionHoldParams {
   double max_error_m = 4.0;  ///< horizontal, reference to estimate
-  double time_s = 5.0;       ///< beyond it this long ...
+  double time_s = 6.0;       ///< beyond it this long ...
   double closing_mps = 0.5;  ///< ... closing in on the reference slower: position_not_held
+  double closing_tau_s = 0.5;  ///< the closing rate's low-pass (short: a gust's end shows soon)
+  double far_error_m = 25.0;  ///< this far off and moving away: position_not_held at once
 };
 
 struct BatteryPolicyParams {

@@ -94,6 +94,9 @@ class Engine {
   Engine(EngineConfig config, Storage* storage);
   Status resume();
   void raise(Event e, const VehicleInputs& in, VehicleCommands& cmd, std::string detail = {});
+  /// The position is not held and the drift (reference to estimate) points
+  /// away from home: a return would have to fly against it.
+  [[nodiscard]] bool drifting_from_home(const VehicleInputs& in) const;
   void log(const VehicleInputs& in, const std::string& event, MasterState from, MasterState to,
            std::string detail = {});
   void enter(MasterState s, const VehicleInputs& in, VehicleCommands& cmd);

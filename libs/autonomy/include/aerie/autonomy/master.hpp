@@ -46,6 +46,9 @@ enum class Event {
   kTouchdown,
   kStateEstimateLost,
   kPositionNotHeld,  ///< the tracking error stays large: a wind beyond the vehicle's limit
+  /// ... and the drift carries the vehicle away from home: a return would fly
+  /// against the wind it cannot hold in, so it lands where it is
+  kPositionNotHeldHomeUpwind,
   kChargingComplete,
   kChargingFailed,  ///< no charge current after touchdown
   kChargeRetriesExhausted,

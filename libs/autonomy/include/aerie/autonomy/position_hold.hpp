@@ -2,9 +2,10 @@
 /// Can the vehicle hold its position? The test the health monitor and the
 /// scripted pilot of `aerie fly` share: the horizontal tracking error
 /// (reference to estimate) above `max_error_m`, while not closing in on the
-/// reference at `closing_mps` (the error's shrink rate, low-passed over a
-/// second), for `time_s` in a row. After a gust the vehicle is off track too,
-/// but flies back and the test does not trip; in a wind beyond its limit
+/// reference at `closing_mps` (the error's shrink rate, low-passed over
+/// `closing_tau_s`), for `time_s` in a row, or at once beyond `far_error_m`
+/// while still being carried away. After a gust the vehicle is off track too, but flies
+/// back and the test does not trip; in a wind beyond its limit
 /// (docs/reliability.md) it cannot, and the test trips.
 
 #include <Eigen/Core>

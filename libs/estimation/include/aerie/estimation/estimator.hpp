@@ -89,6 +89,9 @@ struct EstimatorParams {
   /// Every fix rejected this long, position and velocity, while they keep
   /// coming: position and velocity reset to the receiver's (0: never).
   double gps_reset_s = 2.0;
+  /// Every landmark (pad) fix rejected this long while they keep coming: the
+  /// position resets to the landmark's (0: never).
+  double landmark_reset_s = 1.0;
   /// The test for an accelerometer the height sources disagree with.
   AccelConsistencyParams accel_consistency;
   double history_s = 0.5;
@@ -114,6 +117,7 @@ struct EstimatorHealth {
   int gps_rejected = 0, gps_velocity_rejected = 0, baro_rejected = 0, mag_rejected = 0;
   int position_rejected = 0;  ///< landmark (pad) position fixes
   int gps_resets = 0;  ///< resets to the receiver after a run of rejected fixes
+  int landmark_resets = 0;  ///< resets to the pad after a run of rejected pad fixes
   double position_sigma_m = 0.0;
   double gps_nis_mean = 0.0;
 };
@@ -182,7 +186,10 @@ class Estimator {
   /// accelerometer is inconsistent.
   void choose_process_noise(Timestamp t);
   void try_initialise();
+  /// The tilt's variance opened at least to its prior (after a gyro bias may have jumped).
+  void open_tilt(Covariance& P) const;
   void reset_to_gps(Timestamp t, const Eigen::Vector3d& antenna_W);
+  void reset_to_landmark(Timestamp t, const Eigen::Vector3d& p_WB, const Eigen::Matrix3d& R);
   void update_health(Timestamp now);
 
   EstimatorParams p_;
@@ -205,6 +212,9 @@ class Estimator {
   Eigen::Vector3d output_offset_p_ = Eigen::Vector3d::Zero(),
                   output_offset_v_ = Eigen::Vector3d::Zero();
   std::deque<double> gps_nis_;
+  /// The first rejected pad fix of the current run of them, and the last fix.
+  std::optional<Timestamp> landmark_rejected_since_;
+  Timestamp last_landmark_t_;
   EstimatorHealth health_;
   std::optional<Eigen::Vector3d> known_p_WB_;
   StillnessResult last_still_;
