@@ -227,7 +227,7 @@ estimator:
     stuck_imu_samples: 20        # identical IMU samples: a stuck sensor (0: no test)
     divergence_nis: 6.0          # mean NIS of accepted GPS fixes (3 expected)
     gps_reset_s: 2.0             # every fix rejected this long: reset to the receiver (0: never)
-    landmark_reset_s: 1.0        # every pad fix rejected this long: reset to the pad (0: never)
+    landmark_reset_s: 3.0        # every pad fix rejected this long: reset to the pad (0: never)
   # Two height sources agreeing against the accelerometer (a bias step from a
   # shock): docs/estimation.md. At 1.0 or 1.5 the test tripped on the real
   # f450 log, whose vertical accelerometer disagrees with its GPS and

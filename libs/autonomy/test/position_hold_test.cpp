@@ -82,6 +82,16 @@ TEST(PositionHold, BlownFarOffItTripsWithoutWaitingTheTime) {
   EXPECT_FALSE(first_trip(back, 10.0, [](double t) { return Vector2d(30.0 - 2.0 * t, 0.0); }));
 }
 
+// The reference jumps 26 m (a new plan from elsewhere: the restarted
+// engine's return) and the vehicle flies to it: not a drift, no trip.
+TEST(PositionHold, AReferenceThatJumpsIsNotADrift) {
+  PositionHoldMonitor m{PositionHoldParams{}};
+  auto est = [](double t) {
+    return t < 1.0 ? Vector2d(0.0, 0.0) : Vector2d(26.0 - std::min(26.0, 8.0 * (t - 1.0)), 0.0);
+  };
+  EXPECT_FALSE(first_trip(m, 10.0, est));
+}
+
 TEST(PositionHold, AStationaryOffsetBeyondTheErrorTrips) {
   // Held 5 m off, neither closing nor opening: a wind just at the limit.
   PositionHoldMonitor m({4.0, 5.0, 0.5});

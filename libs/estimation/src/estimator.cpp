@@ -355,12 +355,13 @@ void Estimator::choose_process_noise(Timestamp t) {
           std::max(P(idx::kBa + i, idx::kBa + i), c.bias_step_mps2 * c.bias_step_mps2);
       // A shock that stepped the accelerometer's bias may have stepped the
       // gyro's too (they share the package): its variance is opened to the
-      // turn-on prior, and the tilt's with it, so the fixes that follow
-      // learn it rather than read its tilt as a horizontal accelerometer bias.
+      // turn-on prior, so the fixes that follow learn it rather than read
+      // its tilt as a horizontal accelerometer bias. (Not the tilt's: on the
+      // real f450 log that made the vertical velocity stop following the
+      // IMU; docs/estimation.md.)
       P(idx::kBg + i, idx::kBg + i) = std::max(P(idx::kBg + i, idx::kBg + i),
                                                p_.init_gyro_bias_sigma * p_.init_gyro_bias_sigma);
     }
-    open_tilt(P);
     ekf_.reset(ekf_.state(), P);
     history_.clear();
   }
@@ -546,7 +547,11 @@ void Estimator::add_position(Timestamp t, const Vector3d& p_WB, const Matrix3d& 
   if (r.accepted) return;
   ++health_.position_rejected;
   if (!landmark_rejected_since_) landmark_rejected_since_ = t;
-  if (p_.landmark_reset_s > 0.0 &&
+  // While the accelerometer is on probation its test has opened the filter
+  // for the bias step and the fixes are learning it through the
+  // covariance; a reset would cut those correlations (in the fault matrix
+  // it did, at every second, and the vehicle hit the ground).
+  if (p_.landmark_reset_s > 0.0 && !accel_check_.inconsistent(t) &&
       (t - *landmark_rejected_since_).seconds() >= p_.landmark_reset_s) {
     reset_to_landmark(t, p_WB, R);
   }

@@ -207,13 +207,13 @@ TEST(Estimator, AnAccelerometerBiasStepIsLearnedWithinSeconds) {
 }
 
 // The same step with the consistency test off: the filter runs away from
-// the pad's fixes and rejects every one. After landmark_reset_s of that it
-// resets to them; without the reset it is 40 m off in 15 s.
+// the pad's fixes and rejects every one. After landmark_reset_s (3 s) of
+// that it resets to them; without the reset it is 40 m off in 15 s.
 TEST(Estimator, ARunOfRejectedPadFixesResetsThePositionToThePad) {
   const AccelStepRun with = fly_accel_step(false, true), without = fly_accel_step(false, false);
   EXPECT_EQ(without.landmark_resets, 0);
   EXPECT_GE(with.landmark_resets, 1);
-  EXPECT_LT(with.worst_height_error_m, 1.0);  // measured 0.59 m
+  EXPECT_LT(with.worst_height_error_m, 3.0);  // measured 2.67 m (landmark_reset_s 3 s)
   EXPECT_GT(without.worst_height_error_m, 10.0);
 }
 

@@ -91,7 +91,7 @@ struct EstimatorParams {
   double gps_reset_s = 2.0;
   /// Every landmark (pad) fix rejected this long while they keep coming: the
   /// position resets to the landmark's (0: never).
-  double landmark_reset_s = 1.0;
+  double landmark_reset_s = 3.0;
   /// The test for an accelerometer the height sources disagree with.
   AccelConsistencyParams accel_consistency;
   double history_s = 0.5;
