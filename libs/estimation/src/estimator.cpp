@@ -547,11 +547,11 @@ void Estimator::add_position(Timestamp t, const Vector3d& p_WB, const Matrix3d& 
   if (r.accepted) return;
   ++health_.position_rejected;
   if (!landmark_rejected_since_) landmark_rejected_since_ = t;
-  // While the accelerometer is on probation its test has opened the filter
-  // for the bias step and the fixes are learning it through the
-  // covariance; a reset would cut those correlations (in the fault matrix
-  // it did, at every second, and the vehicle hit the ground).
-  if (p_.landmark_reset_s > 0.0 && !accel_check_.inconsistent(t) &&
+  // landmark_reset_s is longer than the accelerometer consistency test
+  // needs to trip: at 1 s the reset came first, put the position back
+  // before two height sources could disagree, and fired again every second
+  // without the bias ever being learned (docs/estimation.md).
+  if (p_.landmark_reset_s > 0.0 &&
       (t - *landmark_rejected_since_).seconds() >= p_.landmark_reset_s) {
     reset_to_landmark(t, p_WB, R);
   }
