@@ -239,6 +239,10 @@ estimator:
     accel_noise_mps2_per_sqrt_hz: 0.5
     accel_bias_walk_mps3_per_sqrt_hz: 0.2
     bias_step_mps2: 1.0         # the covariance is opened for a step this large
+  # The IMU noise measured from its own samples (a loose mount, a damaged
+  # propeller) replaces the datasheet's density when `ratio` times larger:
+  # docs/estimation.md.
+  vibration: {time_s: 1.0, ratio: 3.0}
   history_s: 0.5
   output_smoothing_s: 0.3       # corrections reach the controllers over this time constant
 

@@ -112,6 +112,12 @@ EstimatorParams EstimatorParams::read(const params::Reader& root, double gravity
     c.bias_step_mps2 = a.number("bias_step_mps2", Bounds::positive());
     a.finish();
   }
+  {
+    const params::Reader v = e.section("vibration");
+    p.vibration.time_s = v.number("time_s", Bounds::closed(0.01, 60));
+    p.vibration.ratio = v.number("ratio", Bounds::closed(1, 1000));
+    v.finish();
+  }
   p.history_s = e.number("history_s", Bounds::closed(0.01, 5));
   p.output_smoothing_s = e.number("output_smoothing_s", Bounds::closed(0.0, 10.0));
   e.finish();
@@ -124,6 +130,7 @@ Estimator::Estimator(const EstimatorParams& params, const Site& site)
       local_(site.lat_deg, site.lon_deg, site.alt_m),
       ekf_(params.gravity_mps2, params.process),
       accel_check_(params.accel_consistency),
+      vibration_(params.vibration),
       known_p_WB_(site.home_p_WB) {}
 
 void Estimator::request_reinit(std::optional<Vector3d> known_p_WB) {
@@ -245,6 +252,7 @@ void Estimator::add_imu(const msgs::ImuSample& s) {
     return;
   }
   const double dt = (s.t - prev).seconds();
+  if (dt > 0.0 && dt <= 0.5) vibration_.add(s.f_B, s.w_B, dt);
   if (dt <= 0.0 || dt > 0.5) {  // out of order or a long gap: keep the state, skip
     update_health(s.t);
     return;
@@ -333,39 +341,47 @@ Estimator::HeldInput Estimator::held_input(const NavState& x) const {
 
 void Estimator::choose_process_noise(Timestamp t) {
   const bool inflate = accel_check_.inconsistent(t);
-  if (inflate == inflated_) return;
+  if (inflate && !inflated_) open_for_bias_step();
   inflated_ = inflate;
   ProcessNoise q = p_.process;
-  const AccelConsistencyParams& c = p_.accel_consistency;
+  // Vibration is noise the datasheet's density leaves out: the measured
+  // density, when far above it, is what the samples carry.
+  q.accel_noise = vibration_.choose(q.accel_noise, vibration_.accel_density());
+  q.gyro_noise = vibration_.choose(q.gyro_noise, vibration_.gyro_density());
   if (inflate) {
+    const AccelConsistencyParams& c = p_.accel_consistency;
     q.accel_noise = std::max(q.accel_noise, c.accel_noise);
     q.accel_bias_walk = std::max(q.accel_bias_walk, c.accel_bias_walk);
-    // The bias stepped up to about two time constants ago (the low-pass's
-    // delay): what a step of bias_step_mps2 has done since, to the velocity
-    // and the position, is added to their variances, and the bias's is
-    // opened to the step. The next measurements then lead at once. The
-    // history's older covariances would undo this: it starts afresh.
-    const double lag = 2.0 * c.time_s;
-    const double dv = c.bias_step_mps2 * lag, dp = 0.5 * c.bias_step_mps2 * lag * lag;
-    Covariance P = ekf_.covariance();
-    for (int i = 0; i < 3; ++i) {
-      P(idx::kV + i, idx::kV + i) += dv * dv;
-      P(idx::kP + i, idx::kP + i) += dp * dp;
-      P(idx::kBa + i, idx::kBa + i) =
-          std::max(P(idx::kBa + i, idx::kBa + i), c.bias_step_mps2 * c.bias_step_mps2);
-      // A shock that stepped the accelerometer's bias may have stepped the
-      // gyro's too (they share the package): its variance is opened to the
-      // turn-on prior, so the fixes that follow learn it rather than read
-      // its tilt as a horizontal accelerometer bias. (Not the tilt's: on the
-      // real f450 log that made the vertical velocity stop following the
-      // IMU; docs/estimation.md.)
-      P(idx::kBg + i, idx::kBg + i) = std::max(P(idx::kBg + i, idx::kBg + i),
-                                               p_.init_gyro_bias_sigma * p_.init_gyro_bias_sigma);
-    }
-    ekf_.reset(ekf_.state(), P);
-    history_.clear();
   }
   ekf_.set_process_noise(q);
+}
+
+void Estimator::open_for_bias_step() {
+  // The bias stepped up to about two time constants ago (the low-pass's
+  // delay): what a step of bias_step_mps2 has done since, to the velocity
+  // and the position, is added to their variances, and the bias's is
+  // opened to the step. The next measurements then lead at once. The
+  // history's older covariances would undo this: it starts afresh.
+  const AccelConsistencyParams& c = p_.accel_consistency;
+  const double lag = 2.0 * c.time_s;
+  const double dv = c.bias_step_mps2 * lag, dp = 0.5 * c.bias_step_mps2 * lag * lag;
+  Covariance P = ekf_.covariance();
+  for (int i = 0; i < 3; ++i) {
+    P(idx::kV + i, idx::kV + i) += dv * dv;
+    P(idx::kP + i, idx::kP + i) += dp * dp;
+    P(idx::kBa + i, idx::kBa + i) =
+        std::max(P(idx::kBa + i, idx::kBa + i), c.bias_step_mps2 * c.bias_step_mps2);
+    // A shock that stepped the accelerometer's bias may have stepped the
+    // gyro's too (they share the package): its variance is opened to the
+    // turn-on prior, so the fixes that follow learn it rather than read
+    // its tilt as a horizontal accelerometer bias. (Not the tilt's: on the
+    // real f450 log that made the vertical velocity stop following the
+    // IMU; docs/estimation.md.)
+    P(idx::kBg + i, idx::kBg + i) = std::max(P(idx::kBg + i, idx::kBg + i),
+                                             p_.init_gyro_bias_sigma * p_.init_gyro_bias_sigma);
+  }
+  ekf_.reset(ekf_.state(), P);
+  history_.clear();
 }
 
 void Estimator::assume_hold_since_stuck() {

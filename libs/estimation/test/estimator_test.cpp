@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <optional>
 
 #include "aerie/core/random.hpp"
@@ -29,6 +30,8 @@ struct StillVehicle {
   /// > 0: a landmark (the pad in view) fixes the position at 20 Hz with this noise.
   double landmark_sigma_m = 0.0;
   double gps_noise_scale = 1.0, gps_reported_scale = 0.0;
+  /// Vibration (a loose mount): white noise added to every IMU sample, rms.
+  double vibration_mps2 = 0.0, vibration_radps = 0.0;
   aerie::Rng rng{7};
   Timestamp t;
   int k = 0;
@@ -83,6 +86,10 @@ struct StillVehicle {
       s.w_B = 3e-4 * Vector3d(rng.normal(), rng.normal(), rng.normal());
       s.f_B = Vector3d(0, 0, p.gravity_mps2) + accel_jump_B +
               4e-3 * std::sqrt(200.0) * Vector3d(rng.normal(), rng.normal(), rng.normal());
+      if (vibration_mps2 > 0.0) {  // (no draws otherwise: the other tests keep their noise)
+        s.f_B += vibration_mps2 * Vector3d(rng.normal(), rng.normal(), rng.normal());
+        s.w_B += vibration_radps * Vector3d(rng.normal(), rng.normal(), rng.normal());
+      }
       if (stuck_imu) {
         s.w_B = stuck_imu->w_B;
         s.f_B = stuck_imu->f_B;
@@ -215,6 +222,35 @@ TEST(Estimator, ARunOfRejectedPadFixesResetsThePositionToThePad) {
   EXPECT_GE(with.landmark_resets, 1);
   EXPECT_LT(with.worst_height_error_m, 3.0);  // measured 2.67 m (landmark_reset_s 3 s)
   EXPECT_GT(without.worst_height_error_m, 10.0);
+}
+
+// A loose mount: 1 m/s^2 and 0.02 rad/s rms of vibration, 17 and 8 times
+// the datasheet's noise. Propagating with the datasheet's density the
+// filter believes its wandering estimate and rejects the pad's fixes; with
+// the measured density it keeps them.
+int rejected_pad_fixes_under_vibration(bool measure_vibration) {
+  StillVehicle v;
+  v.landmark_sigma_m = 0.02;
+  if (!measure_vibration) v.p.vibration.ratio = 1e9;
+  v.p.landmark_reset_s = 0.0;
+  e::Estimator est(v.p, v.site);
+  v.run(est, 10.0);
+  EXPECT_TRUE(est.initialised());
+  const int before = est.health().position_rejected;
+  v.vibration_mps2 = 1.0;
+  v.vibration_radps = 0.02;
+  v.run(est, 30.0);  // 600 pad fixes
+  EXPECT_LT((est.estimate().p_WB - v.p_WB).norm(), 0.3);
+  return est.health().position_rejected - before;
+}
+
+TEST(Estimator, MeasuredVibrationKeepsThePadFixes) {
+  const int with = rejected_pad_fixes_under_vibration(true);
+  const int without = rejected_pad_fixes_under_vibration(false);
+  EXPECT_LT(with, 12) << "of 600";
+  EXPECT_GT(without, 10 * std::max(with, 1)) << "the monitor made no difference";
+  std::printf("pad fixes rejected of 600: %d with the measured density, %d without\n", with,
+              without);
 }
 
 // A receiver three times noisier than the model: when it says so (its

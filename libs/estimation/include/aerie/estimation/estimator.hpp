@@ -44,6 +44,7 @@
 #include "aerie/estimation/accel_consistency.hpp"
 #include "aerie/estimation/ekf.hpp"
 #include "aerie/estimation/stillness.hpp"
+#include "aerie/estimation/vibration.hpp"
 #include "aerie/msgs/sensors.hpp"
 #include "aerie/msgs/state_estimate.hpp"
 
@@ -94,6 +95,8 @@ struct EstimatorParams {
   double landmark_reset_s = 3.0;
   /// The test for an accelerometer the height sources disagree with.
   AccelConsistencyParams accel_consistency;
+  /// The IMU noise measured in flight, which replaces the model's when larger.
+  VibrationParams vibration;
   double history_s = 0.5;
   /// Corrections reach the output estimate with this time constant [s] (0: at once).
   double output_smoothing_s = 0.3;
@@ -185,6 +188,7 @@ class Estimator {
   /// The process noise for the next propagation: inflated while the
   /// accelerometer is inconsistent.
   void choose_process_noise(Timestamp t);
+  void open_for_bias_step();
   void try_initialise();
   /// The tilt's variance opened at least to its prior (after a gyro bias may have jumped).
   void open_tilt(Covariance& P) const;
@@ -207,6 +211,7 @@ class Estimator {
   int identical_imu_ = 0;
   AccelConsistency accel_check_;
   bool inflated_ = false;  // the EKF runs on accel_consistency's process noise
+  VibrationMonitor vibration_;
   Timestamp last_imu_t_, last_gps_t_, last_baro_t_, last_mag_t_, last_gps_accepted_t_;
   Timestamp last_gps_velocity_accepted_t_;
   Eigen::Vector3d output_offset_p_ = Eigen::Vector3d::Zero(),
