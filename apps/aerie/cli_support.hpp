@@ -12,6 +12,14 @@ class CommandError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Thrown by a command whose run went wrong although its input was good (a
+/// crash, a flight that did not land, an estimate that went NaN), after its
+/// report is printed; main prints the reason and exits 2 (docs/outputs.md).
+class RunFailed : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// Thrown by a command that has printed what it had to and ends with a
 /// particular exit status (128 + N after signal N, by the shell's convention).
 class ExitRequest : public std::exception {

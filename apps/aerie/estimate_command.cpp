@@ -47,6 +47,9 @@ std::string track_csv(const estimation::ReplayReport& r) {
   return csv.str();
 }
 
+void print_replay(const ReplayCliOptions& o, const estimation::ReplayOptions& ro,
+                  const estimation::ReplayReport& r, double wall);
+
 void run_replay(const ReplayCliOptions& o) {
   const auto start = std::chrono::steady_clock::now();
   auto vehicle = runtime::load_vehicle_config(
@@ -76,7 +79,17 @@ void run_replay(const ReplayCliOptions& o) {
   const estimation::ReplayReport r = estimation::replay(*log, p, ro);
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (!o.track.empty()) write_file_atomically(o.track, track_csv(r));
+  // A NaN never reaches a file: the track is written only when finite.
+  if (!o.track.empty() && r.finite) write_file_atomically(o.track, track_csv(r));
+  print_replay(o, ro, r, wall);
+  if (!r.finite) {
+    throw RunFailed(o.dir + ": the estimate went NaN" +
+                    std::string(o.track.empty() ? "" : "; " + o.track + " was not written"));
+  }
+}
+
+void print_replay(const ReplayCliOptions& o, const estimation::ReplayOptions& ro,
+                  const estimation::ReplayReport& r, double wall) {
   auto or_null = [&](double v) { return r.has_reference ? nlohmann::json(v) : nlohmann::json(); };
   if (o.json) {
     nlohmann::json j = {
@@ -112,7 +125,7 @@ void run_replay(const ReplayCliOptions& o) {
                                r.hard_iron->offset.z()};
       j["mag_field_ut"] = r.hard_iron->radius;
     }
-    std::cout << j.dump() << "\n";
+    std::cout << j.dump() << std::endl;
     return;
   }
   std::printf("replayed %.1f s of %s in %.2f s (%d GPS fixes fused, %d rejected by the gate)\n",
@@ -163,6 +176,7 @@ void run_replay(const ReplayCliOptions& o) {
   std::printf("  largest position jump %.3f m", r.max_jump_m);
   if (r.glitch_t_s) std::printf(" (%.3f m before the glitch)", r.max_jump_before_glitch_m);
   std::printf("; %s\n", r.finite ? "no NaN" : "NaN in the estimate");
+  std::fflush(stdout);
 }
 
 }  // namespace

@@ -21,6 +21,37 @@ struct FlyOptions {
   std::string state = "ekf";
 };
 
+void print_flight(const guidance::MissionSpec& mission, const sim::Scenario& scenario,
+                  const runtime::FlyOptions& fo, const runtime::FlightReport& r) {
+  std::printf("flight of %s (scenario %s)\n", mission.name.c_str(), scenario.name.c_str());
+  std::printf("  duration          %8.1f s simulated in %.2f s (%.0fx real time)\n", r.sim_s,
+              r.wall_s, r.sim_s / std::max(r.wall_s, 1e-9));
+  std::printf("  tracking error    %8.3f m RMS, %.3f m max\n", r.tracking_rms_m, r.tracking_max_m);
+  std::printf("  max tilt          %8.2f deg\n", r.max_tilt_deg);
+  std::printf("  touchdown error   %8.3f m from home\n", r.touchdown_error_m);
+  if (fo.state == runtime::StateSourceKind::kEkf) {
+    std::printf("  estimate error    %8.3f m RMS (raw GPS %.3f m), velocity %.3f m/s RMS\n",
+                r.estimate_rms_m, r.gps_rms_m, r.estimate_vel_rms_mps);
+  }
+  std::printf("  crashed           %8s%s\n", r.crashed ? "yes" : "no",
+              r.crashed ? (" (" + r.crash_reason + ")").c_str() : "");
+  std::printf("  mission flown     %8s\n", r.mission_flown ? "yes" : "no");
+  if (!r.failure.empty()) std::printf("  note              %s\n", r.failure.c_str());
+  std::fflush(stdout);
+}
+
+/// Why the flight is a failed run ("" when it did what was asked): a crash,
+/// no landing, or a mission not flown. When the scenario injects faults,
+/// a safe landing short of the mission is the answer asked for.
+std::string failed_run(const runtime::FlightReport& r, bool faults_injected) {
+  if (r.crashed) return "the vehicle crashed (" + r.crash_reason + ")";
+  if (!r.landed) return "the flight did not end on the ground: " + r.failure;
+  if (!r.mission_flown && !faults_injected) {
+    return "the mission was not flown" + (r.failure.empty() ? "" : ": " + r.failure);
+  }
+  return "";
+}
+
 void run_fly(const FlyOptions& o) {
   const std::string scenario_path =
       o.scenario.empty() ? config_path("scenarios/default.yaml") : o.scenario;
@@ -45,6 +76,7 @@ void run_fly(const FlyOptions& o) {
                         {"crashed", r.crashed},
                         {"landed", r.landed},
                         {"position_held", r.position_held},
+                        {"mission_flown", r.mission_flown},
                         {"state", o.state}};
     if (fo.state == runtime::StateSourceKind::kEkf) {
       j["estimate_rms_m"] = r.estimate_rms_m;
@@ -53,22 +85,13 @@ void run_fly(const FlyOptions& o) {
     }
     if (r.crashed) j["crash_reason"] = r.crash_reason;
     if (!r.failure.empty()) j["failure"] = r.failure;
-    std::cout << j.dump() << "\n";
-    return;
+    std::cout << j.dump() << std::endl;
+  } else {
+    print_flight(*mission, *scenario, fo, r);
   }
-  std::printf("flight of %s (scenario %s)\n", mission->name.c_str(), scenario->name.c_str());
-  std::printf("  duration          %8.1f s simulated in %.2f s (%.0fx real time)\n", r.sim_s,
-              r.wall_s, r.sim_s / std::max(r.wall_s, 1e-9));
-  std::printf("  tracking error    %8.3f m RMS, %.3f m max\n", r.tracking_rms_m, r.tracking_max_m);
-  std::printf("  max tilt          %8.2f deg\n", r.max_tilt_deg);
-  std::printf("  touchdown error   %8.3f m from home\n", r.touchdown_error_m);
-  if (fo.state == runtime::StateSourceKind::kEkf) {
-    std::printf("  estimate error    %8.3f m RMS (raw GPS %.3f m), velocity %.3f m/s RMS\n",
-                r.estimate_rms_m, r.gps_rms_m, r.estimate_vel_rms_mps);
+  if (const std::string why = failed_run(r, !scenario->faults.empty()); !why.empty()) {
+    throw RunFailed(why);
   }
-  std::printf("  crashed           %8s%s\n", r.crashed ? "yes" : "no",
-              r.crashed ? (" (" + r.crash_reason + ")").c_str() : "");
-  if (!r.failure.empty()) std::printf("  note              %s\n", r.failure.c_str());
 }
 
 }  // namespace
@@ -81,7 +104,7 @@ void add_fly_command(CLI::App& app) {
   fly->add_option("--scenario", opts->scenario,
                   "Scenario YAML (default: scenarios/default.yaml, still air)");
   fly->add_option("--set", opts->overrides, "Override a scenario key: KEY=VALUE (repeatable)");
-  fly->add_option("--state", opts->state, "State source of the controllers: truth or ekf")
+  fly->add_option("--state", opts->state, "State source of the controllers: truth or ekf (default: ekf)")
       ->check(CLI::IsMember({"truth", "ekf"}));
   fly->add_flag("--json", opts->json, "Print one JSON object");
   fly->callback([opts] { run_fly(*opts); });

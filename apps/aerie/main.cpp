@@ -22,12 +22,18 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    if (e.get_exit_code() == 0) return app.exit(e);  // --help
+    // A bad command line is bad input like any other: one sentence, status 1.
+    std::cerr << "aerie: " << e.what() << " (see --help)\n";
+    return 1;
   } catch (const aerie::cli::ExitRequest& e) {
     return e.status();
   } catch (const aerie::cli::CommandError& e) {
     std::cerr << "aerie: " << e.what() << "\n";
     return 1;
+  } catch (const aerie::cli::RunFailed& e) {
+    std::cerr << "aerie: " << e.what() << "\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "aerie: internal error: " << e.what() << "\n";
     return 3;

@@ -67,6 +67,25 @@ class StopSignals {
 };
 
 // `start_s`: where this process's part of the run began (a resumed run's checkpoint).
+/// Why the run failed ("" when it did what was asked): a crash always; an
+/// emergency landing or a grounding when the scenario injects no fault
+/// (with one, they are the safe answers the scenario asks for).
+std::string failed_run(const runtime::AutonomyRunReport& r, bool faults_injected) {
+  if (r.crashes > 0) {
+    return std::to_string(r.crashes) + " crash" + (r.crashes > 1 ? "es" : "") +
+           (r.crash_reason ? " (" + *r.crash_reason + ")" : "");
+  }
+  if (faults_injected) return "";
+  if (r.emergency_landings > 0) {
+    return std::to_string(r.emergency_landings) +
+           " emergency landing(s) with no fault injected (events.csv says why)";
+  }
+  if (r.final_state == "grounded") {
+    return "grounded with no fault injected: " + r.grounded_reason.value_or("no reason recorded");
+  }
+  return "";
+}
+
 nlohmann::json summary_json(const runtime::AutonomyRunReport& r, double start_s) {
   nlohmann::json times = nlohmann::json::object();
   for (const auto& [state, s] : r.time_in_state_s) times[state] = s;
@@ -219,7 +238,7 @@ void run_sim(const SimOptions& o) {
     out->summary(summary.dump(2) + "\n");
   }
   if (o.json) {
-    std::cout << summary.dump() << "\n";
+    std::cout << summary.dump() << std::endl;
   } else {
     std::printf("%s: %s simulated in %.1f s (%.0fx real time)\n", scenario->name.c_str(),
                 format_duration(Duration::seconds(r.sim_s)).c_str(), r.wall_s,
@@ -244,6 +263,9 @@ void run_sim(const SimOptions& o) {
   }
   // The run's files are written; a storage failure still fails the command.
   if (r.storage_error) throw CommandError("storage: " + *r.storage_error);
+  if (const std::string why = failed_run(r, !scenario->faults.empty()); !why.empty()) {
+    throw RunFailed(why);
+  }
   if (r.interrupted) throw ExitRequest(128 + static_cast<int>(g_stop_signal));
 }
 
@@ -256,7 +278,14 @@ void add_sim_command(CLI::App& app) {
   s->add_option("SCENARIO", o->scenario, "Scenario YAML (default: scenarios/outdoor-4h.yaml)");
   s->add_option("--duration", o->duration,
                 "How long to run, e.g. 4h, 90m (default: the scenario's)");
-  s->add_option("--seed", o->seed, "Random seed (overrides the scenario's)");
+  s->add_option("--seed", o->seed, "Random seed (overrides the scenario's)")
+      ->check(CLI::Validator(
+          [](const std::string& v) {
+            // CLI11 would wrap "-1" to 2^64 - 1 in an unsigned option.
+            const bool digits = !v.empty() && v.find_first_not_of("0123456789") == std::string::npos;
+            return digits ? std::string() : "expected a non-negative integer, got '" + v + "'";
+          },
+          "UINT"));
   s->add_option("--set", o->overrides, "Override a scenario key: KEY=VALUE (repeatable)");
   s->add_option("--flights", o->flights,
                 "Stop after this many flights (on the pad, after the last charge), "

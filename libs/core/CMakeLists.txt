@@ -1,5 +1,5 @@
 aerie_add_library(core
-  SOURCES src/random.cpp src/params.cpp src/scheduler.cpp src/duration_text.cpp
+  SOURCES src/random.cpp src/params.cpp src/scheduler.cpp src/duration_text.cpp src/check.cpp
   DEPS yaml-cpp)
 
 if(AERIE_BUILD_TESTS)

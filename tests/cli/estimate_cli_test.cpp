@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -101,6 +102,34 @@ TEST(EstimateCli, TruncatedLogNamesFileAndLine) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("IMU.txt:2: expected at least 8 columns, got 5"), std::string::npos)
       << r.err;
+}
+
+// A value beyond what its sensor or coordinate can hold is refused where it
+// is read, naming the file, the line and the column; the estimate never
+// sees it (it had gone NaN and the command exited 0).
+TEST(EstimateCli, AValueBeyondItsRangeNamesFileLineAndColumn) {
+  struct Case {
+    std::string imu_row2, gps_row1, expect;
+  };
+  const Case cases[] = {
+      {"25 25 1e300 0 0 0 0 -9.8", "0 3 0 0 0 0 39.8 -105.2 1800 1800 0 0 0 0",
+       "IMU.txt:2: column 3 is 1e+300, expected a rate in rad/s"},
+      {"25 25 0 0 0 0 0 -9.8", "0 3 0 0 0 0 1000 -105.2 1800 1800 0 0 0 0",
+       "GPS.txt:1: column 7 is 1000, expected a latitude in degrees within [-90, 90]"},
+  };
+  for (const Case& c : cases) {
+    const fs::path d =
+        fs::temp_directory_path() / ("aerie_range_log_" + std::to_string(::getpid()));
+    fs::create_directories(d);
+    std::ofstream(d / "IMU.txt") << "0 0 0 0 0 0 0 -9.8\n" << c.imu_row2 << "\n";
+    std::ofstream(d / "GPS.txt") << c.gps_row1 << "\n";
+    std::ofstream(d / "MAG.txt") << "0 0 300 -90 300 0 0 0\n";
+    const auto r = run_aerie("estimate replay --format inertialnav '" + d.string() + "'");
+    fs::remove_all(d);
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.err.find(c.expect), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
 }
 
 }  // namespace

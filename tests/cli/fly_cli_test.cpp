@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include "run_aerie.hpp"
@@ -47,7 +48,7 @@ TEST(FlyCli, BadOverridesAndFilesFailWithOneSentence) {
   EXPECT_NE(r.err.find("--set wind.speed: unknown key"), std::string::npos) << r.err;
   r = run_aerie("fly " + m + " --set gps.noise_scale=-1");
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_NE(r.err.find("--set gps.noise_scale: expected a number >= 0"), std::string::npos)
+  EXPECT_NE(r.err.find("--set gps.noise_scale: expected a number in [0, 100]"), std::string::npos)
       << r.err;
   r = run_aerie("fly " + m + " --scenario /nonexistent/s.yaml");
   EXPECT_EQ(r.exit_code, 1);
@@ -65,9 +66,14 @@ TEST(FlyCli, AWindBeyondTheVehiclesLimitIsLandedInAndReported) {
   for (const int kmh : {50, 70}) {
     const auto r =
         run_aerie("fly " + m + " --set wind.mean_kmh=" + std::to_string(kmh) + " --json");
-    ASSERT_EQ(r.exit_code, 0) << r.err;
-    const auto j = nlohmann::json::parse(r.out);
     SCOPED_TRACE(std::to_string(kmh) + " km/h");
+    // Landed safely, but the mission asked for was not flown: a failed run.
+    ASSERT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_NE(r.err.find("the mission was not flown: could not hold its position"),
+              std::string::npos)
+        << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_FALSE(j["mission_flown"].get<bool>());
     EXPECT_FALSE(j["position_held"].get<bool>());
     EXPECT_NE(j["failure"].get<std::string>().find("could not hold its position"),
               std::string::npos);
@@ -79,7 +85,49 @@ TEST(FlyCli, AWindBeyondTheVehiclesLimitIsLandedInAndReported) {
   ASSERT_EQ(calm.exit_code, 0) << calm.err;
   const auto c = nlohmann::json::parse(calm.out);
   EXPECT_TRUE(c["position_held"].get<bool>());
+  EXPECT_TRUE(c["mission_flown"].get<bool>());
   EXPECT_FALSE(c.contains("failure"));
+}
+
+// The exit status tells the truth (docs/outputs.md): 2 with one line on
+// stderr saying why, after the report, for a crash, a flight that never
+// took off or landed, a mission not flown; the report is still printed.
+TEST(FlyCli, AFailedFlightExitsTwoWithTheReason) {
+  const std::string m = source_path("config/missions/survey-2min.yaml");
+  struct Case {
+    std::string args, reason;
+  };
+  const Case cases[] = {
+      {"--set wind.mean_kmh=150 --set wind.turbulence=5", "aerie: the vehicle crashed ("},
+      {"--set imu.noise_scale=100",
+       "aerie: the flight did not end on the ground: did not take off in 3600 s"},
+      {"", ""},  // the control: the default scenario flies the mission
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.args);
+    const auto r = run_aerie("fly " + m + " " + c.args);
+    EXPECT_NE(r.out.find("mission flown"), std::string::npos) << "no report: " << r.out;
+    if (c.reason.empty()) {
+      EXPECT_EQ(r.exit_code, 0) << r.err;
+      continue;
+    }
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_EQ(r.err.rfind(c.reason, 0), 0u) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+}
+
+// An estimate lost in the air to an injected fault: the emergency landing
+// is the safe answer the scenario asks for, reported, and not a failure.
+TEST(FlyCli, AnEmergencyLandingAnInjectedFaultAsksForIsNotAFailure) {
+  const std::string m = source_path("config/missions/survey-2min.yaml");
+  const auto injected = run_aerie(
+      "fly " + m + " --json --set 'faults=[{type: sensor_dropout, sensor: imu, at_s: 20, duration_s: 1}]'");
+  const auto ji = nlohmann::json::parse(injected.out);
+  EXPECT_FALSE(ji["mission_flown"].get<bool>());
+  EXPECT_NE(ji["failure"].get<std::string>().find("the state estimate became invalid"),
+            std::string::npos);
+  EXPECT_EQ(injected.exit_code, 0) << injected.err;
 }
 
 }  // namespace

@@ -191,4 +191,19 @@ TEST(SimCli, APackShortOfChargeIsChargedBeforeTheFirstTakeoff) {
   }
 }
 
+// A crash fails the run (exit 2, the reason on stderr) after the report and
+// the files are written; the same with the wind the vehicle can fly in
+// exits 0 (docs/outputs.md).
+TEST(SimCli, ACrashExitsTwoAfterWritingTheRun) {
+  TempDir out;
+  const auto r = run_aerie("sim --duration 10m --set wind.mean_kmh=150 --set wind.turbulence=5 "
+                           "--json --out " + out.path.string());
+  EXPECT_EQ(r.exit_code, 2) << r.err;
+  EXPECT_EQ(r.err.rfind("aerie: 1 crash (", 0), 0u) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["crashes"], 1);
+  EXPECT_TRUE(fs::exists(out.path / "summary.json"));
+  EXPECT_TRUE(fs::exists(out.path / "flights.csv"));
+}
+
 }  // namespace

@@ -1,17 +1,18 @@
 #include "aerie/core/scheduler.hpp"
 
-#include <cassert>
+#include "aerie/core/check.hpp"
 
 namespace aerie {
 
 Scheduler::TaskId Scheduler::add(std::string name, Duration period, Task task, Timestamp start) {
-  assert(period > Duration{});
+  AERIE_CHECK(period > Duration{}, "a task's period must be positive (zero would run it forever)");
   tasks_.push_back(Entry{std::move(name), period, start, start, std::move(task), true, 0});
   return tasks_.size() - 1;
 }
 
 void Scheduler::set_period(TaskId id, Duration period) {
-  assert(period > Duration{});
+  AERIE_CHECK(period > Duration{}, "a task's period must be positive (zero would run it forever)");
+  AERIE_CHECK(id < tasks_.size(), "no task with this id");
   Entry& e = tasks_[id];
   e.period = period;
   e.next = e.runs == 0 ? e.next : e.last + period;
@@ -19,11 +20,13 @@ void Scheduler::set_period(TaskId id, Duration period) {
 }
 
 void Scheduler::wake(TaskId id, Timestamp at) {
+  AERIE_CHECK(id < tasks_.size(), "no task with this id");
   Entry& e = tasks_[id];
   e.next = at < now_ ? now_ : at;
 }
 
 void Scheduler::set_enabled(TaskId id, bool enabled) {
+  AERIE_CHECK(id < tasks_.size(), "no task with this id");
   Entry& e = tasks_[id];
   if (enabled && !e.enabled) e.next = now_;
   e.enabled = enabled;

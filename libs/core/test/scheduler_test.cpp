@@ -5,9 +5,12 @@
 #include <string>
 #include <vector>
 
+#include "aerie/core/check.hpp"
+
 namespace {
 
 using aerie::Duration;
+using aerie::InvariantViolation;
 using aerie::Scheduler;
 using aerie::Timestamp;
 
@@ -66,6 +69,22 @@ TEST(Scheduler, AClockStartedLaterRunsTasksFromItsStart) {
   s.run_until(start + Duration::seconds(2.0));
   EXPECT_EQ(at, (std::vector<double>{3600.0, 3601.0, 3602.0}));
   EXPECT_EQ(s.now(), start + Duration::seconds(2.0));
+}
+
+// A zero period would run the task forever at one instant. An assert
+// guarded it, so a Release build hung; the check holds in every build.
+TEST(Scheduler, AZeroPeriodIsRefusedInEveryBuild) {
+  Scheduler s;
+  EXPECT_THROW(s.add("stuck", Duration{}, [](Timestamp) {}), InvariantViolation);
+  const auto id = s.add("ok", Duration::milliseconds(5), [](Timestamp) {});
+  EXPECT_THROW(s.set_period(id, Duration::milliseconds(-1)), InvariantViolation);
+  EXPECT_THROW(s.wake(id + 1, Timestamp{}), InvariantViolation);
+  try {
+    s.add("stuck", Duration{}, [](Timestamp) {});
+  } catch (const InvariantViolation& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("invariant violated at scheduler.cpp:", 0), 0u)
+        << e.what();
+  }
 }
 
 }  // namespace

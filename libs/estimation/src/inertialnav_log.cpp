@@ -1,6 +1,7 @@
 #include "aerie/estimation/inertialnav_log.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -15,9 +16,30 @@ using Eigen::Vector3d;
 
 namespace {
 
+// What a column may hold: a sensor's full scale, a coordinate's range. A
+// value beyond it is a corrupt row, refused where it is read.
+struct ColumnRange {
+  size_t first, last;  // columns, inclusive
+  double lo, hi;
+  const char* what;
+};
+
+// The time column (ms) of every file: from 0 to about 30 years.
+constexpr ColumnRange kTimeMs{0, 0, 0.0, 1e12, "a time in ms"};
+// MEMS full scales: 2000 deg/s, 16 g.
+constexpr ColumnRange kGyroRadps{2, 4, -35.0, 35.0, "a rate in rad/s (full scale 2000 deg/s)"};
+constexpr ColumnRange kAccelMps2{5, 7, -160.0, 160.0, "a specific force in m/s^2 (16 g)"};
+constexpr ColumnRange kLatDeg{6, 6, -90.0, 90.0, "a latitude in degrees"};
+constexpr ColumnRange kLonDeg{7, 7, -180.0, 180.0, "a longitude in degrees"};
+constexpr ColumnRange kAltM{8, 8, -1000.0, 20000.0, "an altitude in m"};
+constexpr ColumnRange kGroundSpeed{10, 10, 0.0, 200.0, "a ground speed in m/s"};
+constexpr ColumnRange kRawVelocity{4, 6, -200.0, 200.0, "a velocity in m/s"};
+constexpr ColumnRange kMagMg{2, 7, -20000.0, 20000.0, "a field in milligauss"};
+
 // Rows of whitespace-separated numbers; every row must have at least
-// `min_cols` finite numbers.
+// `min_cols` finite numbers, each column within its range.
 Result<std::vector<std::vector<double>>> read_table(const fs::path& path, size_t min_cols,
+                                                    std::initializer_list<ColumnRange> ranges,
                                                     bool time_ordered = true) {
   std::ifstream in(path);
   if (!in) return Error{path.string() + ": cannot open the file for reading"};
@@ -43,6 +65,16 @@ Result<std::vector<std::vector<double>>> read_table(const fs::path& path, size_t
                    std::to_string(min_cols) + " columns, got " + std::to_string(row.size()) +
                    " (truncated row?)"};
     }
+    for (const ColumnRange& c : ranges) {
+      for (size_t k = c.first; k <= c.last && k < row.size(); ++k) {
+        if (row[k] < c.lo || row[k] > c.hi) {
+          char why[160];
+          std::snprintf(why, sizeof why, ": column %zu is %g, expected %s within [%g, %g]", k + 1,
+                        row[k], c.what, c.lo, c.hi);
+          return Error{path.string() + ":" + std::to_string(n) + why};
+        }
+      }
+    }
     if (time_ordered && !rows.empty() && row[0] < rows.back()[0]) {
       return Error{path.string() + ":" + std::to_string(n) + ": time goes backwards"};
     }
@@ -58,7 +90,7 @@ Timestamp ms(double t) {
 
 // All numbers of a file, in order (timing.txt holds one per line).
 Result<std::vector<double>> read_numbers(const fs::path& path) {
-  auto rows = read_table(path, 1, /*time_ordered=*/false);
+  auto rows = read_table(path, 1, {}, /*time_ordered=*/false);
   if (!rows) return rows.error();
   std::vector<double> v;
   for (const auto& r : *rows) v.insert(v.end(), r.begin(), r.end());
@@ -71,7 +103,7 @@ Result<FlightLog> read_inertialnav_log(const std::string& dir) {
   const fs::path d(dir);
   if (!fs::is_directory(d)) return Error{dir + ": not a directory (unzip the log first)"};
   FlightLog log;
-  auto imu = read_table(d / "IMU.txt", 8);
+  auto imu = read_table(d / "IMU.txt", 8, {kTimeMs, kGyroRadps, kAccelMps2});
   if (!imu) return imu.error();
   for (const auto& r : *imu) {
     msgs::ImuSample s;
@@ -80,7 +112,7 @@ Result<FlightLog> read_inertialnav_log(const std::string& dir) {
     s.f_B = geometry::frd_to_flu(Vector3d(r[5], r[6], r[7]));
     log.imu.push_back(s);
   }
-  auto gps = read_table(d / "GPS.txt", 13);
+  auto gps = read_table(d / "GPS.txt", 13, {kTimeMs, kLatDeg, kLonDeg, kAltM, kGroundSpeed});
   if (!gps) return gps.error();
   // GPSraw.txt, where present, has the receiver's NED velocity row by row
   // (the original harness prefers it). Without it, velocity comes from ground
@@ -88,7 +120,7 @@ Result<FlightLog> read_inertialnav_log(const std::string& dir) {
   // radians in f450 (its values span 0..6.28), so the raw file is the safe source.
   std::vector<std::vector<double>> raw;
   if (fs::exists(d / "GPSraw.txt")) {
-    auto r = read_table(d / "GPSraw.txt", 7);
+    auto r = read_table(d / "GPSraw.txt", 7, {kTimeMs, kRawVelocity});
     if (!r) return r.error();
     if (r->size() != gps->size()) {
       return Error{(d / "GPSraw.txt").string() + ": " + std::to_string(r->size()) +
@@ -120,7 +152,7 @@ Result<FlightLog> read_inertialnav_log(const std::string& dir) {
     }
     log.gps.push_back(f);
   }
-  auto mag = read_table(d / "MAG.txt", 8);
+  auto mag = read_table(d / "MAG.txt", 8, {kTimeMs, kMagMg});
   if (!mag) return mag.error();
   for (const auto& r : *mag) {
     msgs::MagSample m;
@@ -131,7 +163,7 @@ Result<FlightLog> read_inertialnav_log(const std::string& dir) {
     log.mag.push_back(m);
   }
   if (fs::exists(d / "NTUN.txt")) {
-    auto ntun = read_table(d / "NTUN.txt", 9);
+    auto ntun = read_table(d / "NTUN.txt", 9, {kTimeMs, kAltM});
     if (!ntun) return ntun.error();
     for (const auto& r : *ntun) {
       if (r[8] == 0.0) continue;  // no barometer reading in this row
@@ -144,7 +176,7 @@ Result<FlightLog> read_inertialnav_log(const std::string& dir) {
     }
   }
   if (fs::exists(d / "GPOSonboard.txt")) {
-    auto ref = read_table(d / "GPOSonboard.txt", 7);
+    auto ref = read_table(d / "GPOSonboard.txt", 7, {kTimeMs});
     if (!ref) return ref.error();
     for (const auto& r : *ref) {
       log.reference.push_back(

@@ -1,6 +1,6 @@
 #include "aerie/guidance/polynomial.hpp"
 
-#include <cassert>
+#include "aerie/core/check.hpp"
 
 namespace aerie::guidance {
 namespace {
@@ -71,7 +71,7 @@ Derivatives horner(const std::array<double, 10>& c, double x, double scale_step)
 
 Polynomial9 Polynomial9::fully_constrained(const Derivatives& start, const Derivatives& end,
                                            double T) {
-  assert(T > 0.0);
+  AERIE_CHECK(T > 0.0, "a polynomial's duration must be positive");
   Polynomial9 p;
   p.duration_ = T;
   p.inv_duration_ = 1.0 / T;
@@ -93,7 +93,7 @@ Polynomial9 Polynomial9::fully_constrained(const Derivatives& start, const Deriv
 }
 
 Polynomial9 Polynomial9::linear(double x0, double v, double T) {
-  assert(T > 0.0);
+  AERIE_CHECK(T > 0.0, "a polynomial's duration must be positive");
   Polynomial9 p;
   p.duration_ = T;
   p.inv_duration_ = 1.0 / T;

@@ -1,12 +1,13 @@
 #include "aerie/guidance/sequencer.hpp"
 
-#include <cassert>
+#include "aerie/core/check.hpp"
 
 namespace aerie::guidance {
 
 uint64_t Sequencer::append(std::shared_ptr<const Trajectory> segment, ElementType type,
                            std::string label) {
-  assert(segment && !segment->empty() && type != ElementType::kVolatile);
+  AERIE_CHECK(segment && !segment->empty() && type != ElementType::kVolatile,
+              "append takes a non-empty, non-volatile segment");
   SequenceElement e;
   e.segment = std::move(segment);
   e.type = type;
@@ -20,7 +21,7 @@ uint64_t Sequencer::append(std::shared_ptr<const Trajectory> segment, ElementTyp
 
 uint64_t Sequencer::insert_volatile(std::shared_ptr<const Trajectory> segment, Timestamp now,
                                     std::string label) {
-  assert(segment && !segment->empty());
+  AERIE_CHECK(segment && !segment->empty(), "a volatile segment must not be empty");
   advance(now);
   SequenceElement e;
   e.segment = std::move(segment);

@@ -4,6 +4,8 @@
 #include <cassert>
 #include <cmath>
 
+#include "aerie/core/check.hpp"
+
 #include "aerie/geometry/rotation.hpp"
 
 namespace aerie::guidance {
@@ -47,7 +49,7 @@ Trajectory Trajectory::translated(const Eigen::Vector3d& offset_W) const {
 }
 
 msgs::TrajectoryPoint Trajectory::sample(double t) const {
-  assert(!pieces_.empty());
+  AERIE_CHECK(!pieces_.empty(), "an empty trajectory has no sample");
   t = std::clamp(t, 0.0, duration());
   // The last piece whose start is <= t.
   auto it = std::upper_bound(pieces_.begin(), pieces_.end(), t,

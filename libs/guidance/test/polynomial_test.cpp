@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "aerie/core/check.hpp"
 #include "aerie/core/random.hpp"
+#include "aerie/guidance/trajectory.hpp"
 
 using aerie::guidance::Derivatives;
 using aerie::guidance::Polynomial9;
@@ -54,6 +56,15 @@ TEST(Polynomial9, LinearIsConstantVelocity) {
   EXPECT_DOUBLE_EQ(d[1], -0.5);
   EXPECT_EQ(d[2], 0.0);
   EXPECT_EQ(d[4], 0.0);
+}
+
+// A zero duration divides by zero into NaN coefficients: refused in every
+// build; and so is sampling a trajectory with no piece.
+TEST(Polynomial9, AZeroDurationAndAnEmptyTrajectoryAreRefusedInEveryBuild) {
+  EXPECT_THROW((void)Polynomial9::linear(0.0, 1.0, 0.0), aerie::InvariantViolation);
+  EXPECT_THROW((void)Polynomial9::fully_constrained(Derivatives{}, Derivatives{}, -1.0),
+               aerie::InvariantViolation);
+  EXPECT_THROW((void)aerie::guidance::Trajectory{}.sample(0.0), aerie::InvariantViolation);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 
 #include "aerie/geometry/rotation.hpp"
 #include "aerie/runtime/ekf_state_source.hpp"
@@ -88,8 +89,18 @@ Result<FlightReport> fly(const VehicleConfig& vehicle, const sim::Scenario& scen
   report.landed = pilot.done() && sim.resting() && !report.crashed;
   report.failure = pilot.failure();
   report.position_held = pilot.position_held();
+  report.mission_flown = pilot.mission_flown();
   if (!report.landed && report.failure.empty() && !report.crashed) {
-    report.failure = "not landed after " + std::to_string(options.timeout_s) + " s";
+    char why[128];
+    if (pilot.phase() == FlightPhase::kOnPad) {
+      std::snprintf(why, sizeof why,
+                    "did not take off in %g s: the state estimate never became valid",
+                    options.timeout_s);
+    } else {
+      std::snprintf(why, sizeof why, "not landed after %g s (phase %s)", options.timeout_s,
+                    to_string(pilot.phase()));
+    }
+    report.failure = why;
   }
   report.touchdown_error_m = (sim.state().p_WB - pilot.home()).head<2>().norm();
   return report;

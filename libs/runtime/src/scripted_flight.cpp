@@ -83,6 +83,13 @@ void ScriptedFlight::step(Timestamp t) {
   if (phase_ != FlightPhase::kOnPad && phase_ != FlightPhase::kLanded &&
       phase_ != FlightPhase::kEmergency && !s.valid) {
     stack_.controller().engage_emergency_landing(t, stack_.state(), home_.z());
+    if (failure_.empty()) {
+      char why[128];
+      std::snprintf(why, sizeof why,
+                    "the state estimate became invalid %.1f s in (phase %s): emergency landing",
+                    t.seconds(), to_string(phase_));
+      failure_ = why;
+    }
     phase_ = FlightPhase::kEmergency;
   }
   const bool tracking = phase_ == FlightPhase::kClimb || phase_ == FlightPhase::kToMission ||
@@ -142,6 +149,7 @@ void ScriptedFlight::step(Timestamp t) {
     }
     case FlightPhase::kMission: {
       if (!segment_done()) return;
+      mission_flown_ = true;
       msgs::TrajectoryPoint goal;
       goal.p_WB = home_ + Vector3d(0, 0, p_.approach_altitude_m);
       goal.yaw = yaw_;

@@ -36,7 +36,9 @@ std::string resolve(const params::Reader& r, std::string_view key, const std::st
 double noise_scale(const params::Reader& root, std::string_view section) {
   const auto s = root.optional_section(section);
   if (!s) return 1.0;
-  const double k = s->number("noise_scale", Bounds::non_negative());
+  // A sensor up to 100 times noisier than its vehicle file's model: beyond
+  // that the noise swamps every measurement and no estimator is tested.
+  const double k = s->number("noise_scale", Bounds::closed(0, 100));
   s->finish();
   return k;
 }

@@ -1,10 +1,10 @@
 #include "aerie/vision/tag_detector.hpp"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 #include <optional>
 
+#include "aerie/core/check.hpp"
 #include "aerie/vision/corner_refiner.hpp"
 
 extern "C" {
@@ -63,7 +63,7 @@ TagDetector::~TagDetector() {
 }
 
 std::vector<TagDetection> TagDetector::detect(const cv::Mat& gray) const {
-  assert(gray.type() == CV_8UC1);
+  AERIE_CHECK(gray.type() == CV_8UC1, "the detector takes an 8-bit grey image");
   image_u8_t im{gray.cols, gray.rows, static_cast<int32_t>(gray.step[0]),
                 const_cast<uint8_t*>(gray.ptr<uint8_t>(0))};
   zarray_t* found = apriltag_detector_detect(detector_, &im);

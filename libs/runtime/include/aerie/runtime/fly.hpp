@@ -71,6 +71,7 @@ struct FlightReport {
   std::string crash_reason;
   bool landed = false;
   bool position_held = true;  ///< false: it could not, and landed where it was
+  bool mission_flown = false;  ///< the mission's last waypoint was reached
   std::string failure;
   std::vector<TraceSample> trace;
 };

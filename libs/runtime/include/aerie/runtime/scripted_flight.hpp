@@ -57,6 +57,8 @@ class ScriptedFlight {
   [[nodiscard]] const std::string& failure() const { return failure_; }
   /// False once the vehicle could not hold its position.
   [[nodiscard]] bool position_held() const { return position_held_; }
+  /// True once the mission's last waypoint was reached.
+  [[nodiscard]] bool mission_flown() const { return mission_flown_; }
 
  private:
   void start_segment(std::shared_ptr<const guidance::Trajectory> t, FlightPhase next);
@@ -77,6 +79,7 @@ class ScriptedFlight {
   control::LandDetector land_detector_;  // against home_, B's rest position on the pad
   autonomy::PositionHoldMonitor hold_;
   bool position_held_ = true;
+  bool mission_flown_ = false;
 };
 
 }  // namespace aerie::runtime
