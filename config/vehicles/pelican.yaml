@@ -242,7 +242,7 @@ estimator:
   # The IMU noise measured from its own samples (a loose mount, a damaged
   # propeller) replaces the datasheet's density when `ratio` times larger:
   # docs/estimation.md.
-  vibration: {time_s: 1.0, ratio: 3.0}
+  vibration: {time_s: 1.0, ratio: 3.0, clip: 9.0}   # clip: one shock counts little
   history_s: 0.5
   output_smoothing_s: 0.3       # corrections reach the controllers over this time constant
 

@@ -2,7 +2,10 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cerrno>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -129,12 +132,31 @@ Reader Reader::from_string(std::string_view text, std::string source_name) {
 }
 
 Reader Reader::from_file(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    throw ConfigError(path + ": is a directory, expected a YAML file");
+  }
+  errno = 0;
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw ConfigError(path + ": cannot open the file for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
+  if (!in) {
+    const int err = errno;
+    throw ConfigError(path + ": cannot open the file for reading" +
+                      (err != 0 ? " (" + std::string(std::strerror(err)) + ")" : ""));
+  }
+  // At most kMaxFileBytes and one more byte are read, whatever the path
+  // names (/dev/zero, a video): a longer file is refused, not read whole.
+  std::string text(kMaxFileBytes + 1, '\0');
+  in.read(text.data(), static_cast<std::streamsize>(text.size()));
   if (in.bad()) throw ConfigError(path + ": read error");
-  return from_string(text.str(), path);
+  text.resize(static_cast<size_t>(in.gcount()));
+  if (text.size() > kMaxFileBytes) {
+    throw ConfigError(path + ": larger than " + std::to_string(kMaxFileBytes >> 20) +
+                      " MiB, expected a YAML configuration file");
+  }
+  if (text.find('\0') != std::string::npos) {
+    throw ConfigError(path + ": holds NUL bytes, expected a YAML text file");
+  }
+  return from_string(text, path);
 }
 
 std::string Reader::full_key(std::string_view key) const {

@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
 #include <string>
 
 using aerie::params::Bounds;
@@ -105,7 +109,32 @@ TEST(Params, SyntaxErrorsAndMissingFiles) {
   EXPECT_EQ(error_of([] { (void)Reader::from_string("- 1\n- 2\n", "l.yaml"); }),
             "l.yaml:1: expected a YAML map of keys at the top level, got a list");
   EXPECT_EQ(error_of([] { (void)Reader::from_file("/nonexistent/x.yaml"); }),
-            "/nonexistent/x.yaml: cannot open the file for reading");
+            "/nonexistent/x.yaml: cannot open the file for reading (No such file or directory)");
+}
+
+// A path to something that is not a configuration file is refused after
+// reading at most kMaxFileBytes + 1 bytes: /dev/zero had grown to 14.9 GB,
+// a 50 MB scenario to 5.8 GB before its error.
+TEST(Params, FilesThatAreNotConfigurationAreRefusedWithoutReadingThemWhole) {
+  namespace fs = std::filesystem;
+  EXPECT_EQ(error_of([] { (void)Reader::from_file("/dev/zero"); }),
+            "/dev/zero: larger than 1 MiB, expected a YAML configuration file");
+  const fs::path dir = fs::temp_directory_path() / ("aerie_params_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  EXPECT_EQ(error_of([&] { (void)Reader::from_file(dir.string()); }),
+            dir.string() + ": is a directory, expected a YAML file");
+  const fs::path big = dir / "big.yaml";
+  {
+    std::ofstream out(big);
+    const std::string line = "# " + std::string(1000, 'x') + "\n";
+    for (int i = 0; i < 1100; ++i) out << line;
+  }
+  EXPECT_EQ(error_of([&] { (void)Reader::from_file(big.string()); }),
+            big.string() + ": larger than 1 MiB, expected a YAML configuration file");
+  std::ofstream(dir / "nul.yaml") << std::string("a: 1\n\0\0", 7);
+  EXPECT_EQ(error_of([&] { (void)Reader::from_file((dir / "nul.yaml").string()); }),
+            (dir / "nul.yaml").string() + ": holds NUL bytes, expected a YAML text file");
+  fs::remove_all(dir);
 }
 
 TEST(Params, OverridesReplaceValuesAndAreCheckedStrictly) {
@@ -134,7 +163,7 @@ TEST(Params, LoadTurnsErrorsIntoResults) {
   auto res =
       aerie::params::load<double>("/nonexistent.yaml", [](Reader& r) { return r.number("x"); });
   ASSERT_FALSE(res.ok());
-  EXPECT_EQ(res.error().message, "/nonexistent.yaml: cannot open the file for reading");
+  EXPECT_EQ(res.error().message, "/nonexistent.yaml: cannot open the file for reading (No such file or directory)");
 }
 
 }  // namespace

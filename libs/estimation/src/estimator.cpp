@@ -116,6 +116,7 @@ EstimatorParams EstimatorParams::read(const params::Reader& root, double gravity
     const params::Reader v = e.section("vibration");
     p.vibration.time_s = v.number("time_s", Bounds::closed(0.01, 60));
     p.vibration.ratio = v.number("ratio", Bounds::closed(1, 1000));
+    p.vibration.clip = v.number("clip", Bounds::closed(1, 1000));
     v.finish();
   }
   p.history_s = e.number("history_s", Bounds::closed(0.01, 5));

@@ -47,6 +47,23 @@ TEST(Vibration, TheVehiclesOwnMotionIsNotVibration) {
   EXPECT_EQ(m.choose(d_a, m.accel_density()), d_a);
 }
 
+// A touchdown's impact or a bias step is one large difference: it moves
+// the measured density by little, where without the clip it read 15 times
+// the datasheet's for seconds. Vibration that stays builds up within 1 s.
+TEST(Vibration, AShockIsNotVibrationButVibrationThatStaysIs) {
+  VibrationMonitor m{VibrationParams{}};
+  aerie::Rng rng{6};
+  const double d_a = 4e-3, sigma = d_a / std::sqrt(kDt);
+  for (int i = 0; i < 400; ++i) m.add(Vector3d(0, 0, 9.81) + draw(rng, sigma), Vector3d::Zero(), kDt);
+  m.add(Vector3d(0, 0, 9.81 + 20.0), Vector3d(0, 0, 1.0), kDt);  // the impact
+  for (int i = 0; i < 20; ++i) {
+    m.add(Vector3d(0, 0, 9.81) + draw(rng, sigma), Vector3d::Zero(), kDt);
+    EXPECT_LT(m.accel_density(), 2.0 * d_a) << i;
+  }
+  for (int i = 0; i < 200; ++i) m.add(Vector3d(0, 0, 9.81) + draw(rng, 1.0), Vector3d::Zero(), kDt);
+  EXPECT_GT(m.accel_density(), 0.5 * 1.0 * std::sqrt(kDt)) << "1 m/s^2 rms after 1 s";
+}
+
 TEST(Vibration, NothingIsClaimedBeforeTheTimeConstantNorFromBadSamples) {
   VibrationMonitor m{VibrationParams{}};
   aerie::Rng rng{5};

@@ -67,7 +67,10 @@ struct Source;
 /// A view of one YAML map with strict, typed, self-describing accessors.
 class Reader {
  public:
-  /// Parses a YAML file whose top level must be a map.
+  /// The largest configuration file read (the largest shipped is a few kB).
+  static constexpr size_t kMaxFileBytes = size_t{1} << 20;
+  /// Parses a YAML file whose top level must be a map: at most
+  /// kMaxFileBytes, text, not a directory.
   [[nodiscard]] static Reader from_file(const std::string& path);
   /// Parses YAML text; `source_name` stands in for the file name in messages.
   [[nodiscard]] static Reader from_string(std::string_view text, std::string source_name);

@@ -16,6 +16,15 @@
 /// that density exceeds the model's by `ratio`, the estimator propagates
 /// with the measured one instead.
 ///
+/// A shock is not vibration: a touchdown's impact, or a bias that steps,
+/// is one large difference, and a plain mean square would read it as noise
+/// for seconds after (15 times the datasheet's at a touchdown, which then
+/// let a filter that had missed the touchdown diverge). Each squared
+/// difference counts for at most `clip` times the running mean, so one
+/// sample moves the estimate by little while vibration that stays builds it
+/// up within about a second. Until `time_s` of samples is seen (at rest on
+/// the pad, where the estimator initialises) nothing is clipped.
+///
 /// Pure: the sample period is an argument.
 
 #include <Eigen/Core>
@@ -26,6 +35,7 @@ namespace aerie::estimation {
 struct VibrationParams {
   double time_s = 1.0;  ///< time constant of the low-pass of the squared differences [s]
   double ratio = 3.0;   ///< measured density over the model's that counts as vibration
+  double clip = 9.0;    ///< one squared difference counts for at most this x the mean
 };
 
 class VibrationMonitor {
