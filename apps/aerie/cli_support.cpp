@@ -1,9 +1,11 @@
 #include "cli_support.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 namespace aerie::cli {
 
@@ -39,6 +41,21 @@ void write_file_atomically(const std::string& path, const std::string& contents)
     fs::remove(tmp, ec);
     throw CommandError(path + ": cannot replace the file (" + ec.message() + ")");
   }
+}
+
+CLI::Validator finite_in(double lo, double hi) {
+  return CLI::Validator(
+      [lo, hi](const std::string& text) -> std::string {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        if (end == text.c_str() || *end != '\0' || !std::isfinite(v) || v < lo || v > hi) {
+          std::ostringstream m;
+          m << "expected a number in [" << lo << ", " << hi << "], got '" << text << "'";
+          return m.str();
+        }
+        return "";
+      },
+      "");
 }
 
 }  // namespace aerie::cli

@@ -1,6 +1,7 @@
 #pragma once
 /// Small helpers shared by the subcommands of `aerie`.
 
+#include <CLI/CLI.hpp>
 #include <stdexcept>
 #include <string>
 
@@ -31,6 +32,10 @@ class ExitRequest : public std::exception {
  private:
   int status_;
 };
+
+/// A CLI11 check that a number is finite and within [lo, hi] (CLI::Range
+/// lets NaN through: every comparison with it is false).
+[[nodiscard]] CLI::Validator finite_in(double lo, double hi);
 
 /// The directory default configuration files come from.
 [[nodiscard]] std::string config_dir();

@@ -104,8 +104,9 @@ void add_mission_commands(CLI::App& app) {
   CLI::App* planc = mission->add_subcommand("plan", "Sample a mission trajectory into a CSV file");
   planc->add_option("MISSION", opts->mission, "Mission YAML file")->required();
   planc->add_option("--vehicle", opts->vehicle, "Vehicle YAML (default: vehicles/pelican.yaml)");
-  planc->add_option("--rate", opts->rate_hz, "Sample rate [Hz]")
-      ->check(CLI::PositiveNumber)
+  // At most 1 kHz (the fastest loop any consumer runs at): 1e7 had passed 1 GB.
+  planc->add_option("--rate", opts->rate_hz, "Sample rate [Hz], from 0.1 to 1000 (default: 20)")
+      ->check(finite_in(0.1, 1000.0))
       ->default_val(20.0);
   planc->add_option("--out", opts->out, "Output CSV file")->required();
   planc->callback([opts] { run_plan(*opts); });

@@ -1,5 +1,6 @@
 #include "vision_commands.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -82,6 +83,14 @@ void run_camera_render(const VisionOptions& o) {
   auto vehicle = runtime::load_vehicle_config(scenario->vehicle_path);
   if (!vehicle) throw CommandError(vehicle.error().message);
   if (o.pose.size() != 6) throw CommandError("--pose expects 6 numbers: X Y Z ROLL PITCH YAW");
+  // Within 1 km of the pad, angles within one turn: NaN had rendered an image.
+  for (size_t i = 0; i < 6; ++i) {
+    const double limit = i < 3 ? 1000.0 : 360.0;
+    if (!std::isfinite(o.pose[i]) || std::abs(o.pose[i]) > limit) {
+      throw CommandError("--pose: number " + std::to_string(i + 1) + " must be finite and within ±" +
+                         std::to_string(static_cast<int>(limit)) + (i < 3 ? " m" : " deg"));
+    }
+  }
   // Camera pose in the pad frame (m, deg; Z-Y-X angles of R_PC).
   geometry::Pose T_PC{
       geometry::quat_from_rpy(geometry::deg_to_rad(o.pose[3]), geometry::deg_to_rad(o.pose[4]),

@@ -73,7 +73,7 @@ TEST(MissionCli, InvalidMissionsExitNonZeroWithOneClearSentence) {
       {head + "  - {p: [0, 0, 10]}\n", "a mission needs at least 2 waypoints"},
       {head + "  - {p: [0, 0, 10]}\n  - {p: [0, 0, 10]}\n", "waypoint repeats the one before it"},
       {head + "  - {p: [0, 0, 10], speed_mps: 0}\n  - {p: [5, 0, 10]}\n",
-       "waypoints[0].speed_mps: expected a number > 0"},
+       "waypoints[0].speed_mps: expected a number in [0.1, 100]"},
       {head + "  - {p: [0, 0, 10]}\n  - {p: [5, 0, 0.2]}\n", "below the minimum of 0.5 m"},
       {"name: t\ncruise_speed_mps: 4.0\nrepeat: once\ncorner_tolerance_m: 0.01\nwaypoints:\n"
        "  - {p: [0, 0, 10]}\n  - {p: [20, 0, 10]}\n  - {p: [20, 20, 10]}\n",
@@ -112,6 +112,22 @@ TEST(MissionCli, PlanToUnwritablePathFailsCleanly) {
                            " --out /nonexistent/dir/x.csv");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("/nonexistent/dir/x.csv: cannot open for writing"), std::string::npos);
+}
+
+// The sample rate is finite and at most 1 kHz: NaN had written a header-only
+// CSV, 1e7 Hz passed 1 GB. Nothing is written.
+TEST(MissionCli, PlanRefusesARateThatIsNotFiniteOrTooHigh) {
+  const std::string m = source_path("config/missions/field-survey.yaml");
+  for (const char* rate : {"nan", "1e7", "0", "inf"}) {
+    SCOPED_TRACE(rate);
+    const std::string out = "/tmp/aerie_rate_" + std::to_string(::getpid()) + ".csv";
+    const auto r = run_aerie("mission plan " + m + " --rate " + rate + " --out " + out);
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_NE(r.err.find("--rate: expected a number in [0.1, 1000], got '" + std::string(rate) + "'"),
+              std::string::npos)
+        << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out));
+  }
 }
 
 }  // namespace

@@ -300,7 +300,7 @@ std::vector<double> Reader::read_numbers(std::string_view key, size_t min_count,
     if (!item.IsScalar() || !YAML::convert<double>::decode(item, v) || !std::isfinite(v)) {
       type_error(key, what);
     }
-    if (!b.contains(v)) type_error(key, "numbers " + b.describe());
+    if (!b.contains(v)) fail(key, "expected numbers " + b.describe() + ", got '" + item.Scalar() + "'");
     out.push_back(v);
   }
   return out;

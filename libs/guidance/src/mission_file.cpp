@@ -6,21 +6,34 @@ namespace aerie::guidance {
 
 using params::Bounds;
 
+// The limits of a mission file (docs/guidance.md, "Mission files"): what a
+// rotorcraft mission can be, so that no accepted file makes the planner loop
+// or allocate without bound. The vehicle's own limits (speed, endurance) are
+// checked against the plan afterwards.
+constexpr double kMinSpeedMps = 0.1, kMaxSpeedMps = 100.0;
+constexpr double kMaxHoverS = 3600.0;        // an hour: beyond any battery here
+constexpr double kMaxExtentM = 10000.0;      // waypoints within 10 km of home
+constexpr size_t kMaxWaypoints = 10000;
+
 MissionSpec read_mission(const params::Reader& r) {
   MissionSpec spec;
   spec.name = r.text("name");
-  spec.cruise_speed_mps = r.number("cruise_speed_mps", Bounds::positive());
+  spec.cruise_speed_mps = r.number("cruise_speed_mps", Bounds::closed(kMinSpeedMps, kMaxSpeedMps));
   spec.repeat =
       r.choice("repeat", {"once", "cyclic"}) == "cyclic" ? Repeat::kCyclic : Repeat::kOnce;
-  spec.corner_tolerance_m = r.number_or("corner_tolerance_m", 1.0, Bounds::positive());
+  spec.corner_tolerance_m = r.number_or("corner_tolerance_m", 1.0, Bounds::open_closed(0, 100));
   spec.yaw_rad = geometry::deg_to_rad(r.number_or("yaw_deg", 0.0, Bounds::closed(-360, 360)));
   const std::vector<params::Reader> items = r.list("waypoints");
+  if (items.size() > kMaxWaypoints) {
+    r.fail("waypoints", "expected at most " + std::to_string(kMaxWaypoints) + " waypoints, got " +
+                            std::to_string(items.size()));
+  }
   for (const auto& item : items) {
     Waypoint wp;
-    const auto p = item.numbers("p", 3);
+    const auto p = item.numbers("p", 3, Bounds::closed(-kMaxExtentM, kMaxExtentM));
     wp.p_W = Eigen::Vector3d(p[0], p[1], p[2]);
-    wp.hover_s = item.number_or("hover_s", 0.0, Bounds::non_negative());
-    wp.speed_mps = item.optional_number("speed_mps", Bounds::positive());
+    wp.hover_s = item.number_or("hover_s", 0.0, Bounds::closed(0, kMaxHoverS));
+    wp.speed_mps = item.optional_number("speed_mps", Bounds::closed(kMinSpeedMps, kMaxSpeedMps));
     item.finish();
     spec.waypoints.push_back(wp);
   }

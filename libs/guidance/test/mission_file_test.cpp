@@ -44,11 +44,23 @@ TEST(MissionFile, RepeatedConsecutiveWaypoint) {
             "m.yaml:7: waypoints[2].p: waypoint repeats the one before it");
 }
 
-TEST(MissionFile, NonPositiveSpeed) {
+TEST(MissionFile, SpeedsOutsideTheirBounds) {
   EXPECT_EQ(error_of("name: t\ncruise_speed_mps: 0\nrepeat: once\nwaypoints: []\n"),
-            "m.yaml:2: cruise_speed_mps: expected a number > 0, got '0'");
+            "m.yaml:2: cruise_speed_mps: expected a number in [0.1, 100], got '0'");
+  // Positive, but so slow the plan filled with NaN.
+  EXPECT_EQ(error_of("name: t\ncruise_speed_mps: 1e-300\nrepeat: once\nwaypoints: []\n"),
+            "m.yaml:2: cruise_speed_mps: expected a number in [0.1, 100], got '1e-300'");
   EXPECT_EQ(error_of(kHead + "  - {p: [0, 0, 10], speed_mps: -1}\n  - {p: [5, 0, 10]}\n"),
-            "m.yaml:5: waypoints[0].speed_mps: expected a number > 0, got '-1'");
+            "m.yaml:5: waypoints[0].speed_mps: expected a number in [0.1, 100], got '-1'");
+}
+
+// Every value that becomes an allocation or a loop count is bounded: an
+// hour of hover, 10 km from home (1e6 s of hover had taken 7.9 GB).
+TEST(MissionFile, HoverAndExtentAreBounded) {
+  EXPECT_EQ(error_of(kHead + "  - {p: [0, 0, 10], hover_s: 1e6}\n  - {p: [5, 0, 10]}\n"),
+            "m.yaml:5: waypoints[0].hover_s: expected a number in [0, 3600], got '1e6'");
+  EXPECT_EQ(error_of(kHead + "  - {p: [0, 0, 10]}\n  - {p: [1e300, 0, 10]}\n"),
+            "m.yaml:6: waypoints[1].p: expected numbers in [-10000, 10000], got '1e300'");
 }
 
 TEST(MissionFile, WaypointBelowHalfAMetre) {
@@ -66,7 +78,7 @@ TEST(MissionFile, UnknownMissingAndMistypedKeys) {
   EXPECT_EQ(error_of(kHead + "  - {p: [0, 0]}\n  - {p: [5, 0, 10]}\n"),
             "m.yaml:5: waypoints[0].p: expected a list of 3 numbers, got a list");
   EXPECT_EQ(error_of(kHead + "  - {p: [0, 0, 10]}\n  - {p: [5, 0, 10]}\ncorner_tolerance_m: -1\n"),
-            "m.yaml:7: corner_tolerance_m: expected a number > 0, got '-1'");
+            "m.yaml:7: corner_tolerance_m: expected a number in (0, 100], got '-1'");
 }
 
 TEST(MissionFile, SpeedOnLastWaypointOfOnceMission) {
