@@ -140,6 +140,15 @@ TEST(SimCli, BadInputFailsWithOneSentence) {
   r = run_aerie("sim " + s + " --set wind.speed=3");
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("wind.speed"), std::string::npos) << r.err;
+  // It had overflowed into "0.0 s simulated".
+  r = run_aerie("sim " + s + " --duration 2600000h");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err, "aerie: --duration: '2600000h' is longer than the longest run (10 years, 3652d)\n");
+  // It had wrapped to 2^64 - 1.
+  r = run_aerie("sim " + s + " --seed -1");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("--seed: expected a non-negative integer, got '-1'"), std::string::npos)
+      << r.err;
 }
 
 TEST(SimCli, AStorageThatCannotBeReplacedIsAnError) {

@@ -38,4 +38,16 @@ TEST(DurationText, ParsesUnitsAndRejectsGarbage) {
   EXPECT_EQ(aerie::format_duration(aerie::Duration::seconds(3723.5)), "1h 02m 03.5s");
 }
 
+// 2 600 000 h overflowed int64 nanoseconds into "0.0 s simulated": a
+// duration is at most ten years where it is read, and the conversion
+// itself refuses what it cannot hold, in every build.
+TEST(DurationText, TooLongADurationIsRefusedNotWrapped) {
+  EXPECT_EQ(aerie::parse_duration("2600000h").error().message,
+            "'2600000h' is longer than the longest run (10 years, 3652d)");
+  EXPECT_TRUE(aerie::parse_duration("3652d").ok());
+  EXPECT_THROW((void)aerie::Duration::seconds(1e10), aerie::InvariantViolation);
+  EXPECT_THROW((void)aerie::Duration::seconds(NAN), aerie::InvariantViolation);
+  EXPECT_THROW((void)aerie::Timestamp::from_seconds(-1e300), aerie::InvariantViolation);
+}
+
 }  // namespace

@@ -67,4 +67,41 @@ TEST(VehicleConfig, BadVehicleFilesNameFileLineAndKey) {
       << v4.error().message;
 }
 
+// The pelican with one value replaced (its camera file made absolute).
+std::string pelican_with(const std::string& from, const std::string& to) {
+  std::ifstream in(std::string(AERIE_SOURCE_DIR) + "/config/vehicles/pelican.yaml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  const std::string rel = "file: ../cameras/downward.yaml";
+  text.replace(text.find(rel), rel.size(),
+               "file: " + std::string(AERIE_SOURCE_DIR) + "/config/cameras/downward.yaml");
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
+// A value that becomes a loop count or an allocation is bounded by what
+// the hardware can be: an IMU at 1 MHz had been accepted and the run never
+// finished; a camera file at /dev/zero had been read whole (14.9 GB).
+TEST(VehicleConfig, RatesAndFilesAreBoundedByWhatTheHardwareCanBe) {
+  const std::string p1 =
+      write_temp("aerie_v5.yaml", pelican_with("rate_hz: 200", "rate_hz: 1000000"));
+  auto v1 = aerie::runtime::load_vehicle_config(p1);
+  ASSERT_FALSE(v1.ok());
+  EXPECT_NE(v1.error().message.find("sensors.imu.rate_hz: expected a number in [1, 8000], got "
+                                    "'1000000'"),
+            std::string::npos)
+      << v1.error().message;
+  const std::string p2 = write_temp(
+      "aerie_v6.yaml", pelican_with("file: " + std::string(AERIE_SOURCE_DIR) +
+                                        "/config/cameras/downward.yaml",
+                                    "file: /dev/zero"));
+  auto v2 = aerie::runtime::load_vehicle_config(p2);
+  ASSERT_FALSE(v2.ok());
+  EXPECT_NE(v2.error().message.find("/dev/zero: larger than 1 MiB"), std::string::npos)
+      << v2.error().message;
+}
+
 }  // namespace

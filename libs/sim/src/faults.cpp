@@ -38,6 +38,9 @@ SensorId read_sensor(const params::Reader& r) {
 
 }  // namespace
 
+// A fault's times within the longest run (parse_duration's ten years).
+constexpr double kMaxFaultS = 10.0 * 365.25 * 86400.0;
+
 Fault read_fault(const params::Reader& r) {
   Fault f;
   const std::string type = r.choice(
@@ -45,7 +48,7 @@ Fault read_fault(const params::Reader& r) {
                "motor_degradation", "battery_capacity_loss", "wind_gust", "power_drain",
                "battery_resistance", "computer_reset", "motor_thrust_loss", "camera_exposure",
                "imu_bias_jump", "imu_vibration", "baro_drift", "gps_multipath", "storage_full"});
-  f.at_s = r.number("at_s", Bounds::non_negative());
+  f.at_s = r.number("at_s", Bounds::closed(0, kMaxFaultS));
   f.after_liftoff = static_cast<int>(r.integer_or("after_liftoff", 0, Bounds::closed(0, 1000000)));
   if (r.optional_text("phase")) {
     const std::string p =
@@ -57,7 +60,7 @@ Fault read_fault(const params::Reader& r) {
     if (f.after_liftoff != 0) r.fail("phase", "give phase or after_liftoff, not both");
   }
   if (type != "battery_capacity_loss" && type != "computer_reset") {
-    f.duration_s = r.number_or("duration_s", f.duration_s, Bounds::positive());
+    f.duration_s = r.number_or("duration_s", f.duration_s, Bounds::open_closed(0, kMaxFaultS));
   }
   if (type == "gps_outage") {
     f.type = FaultType::kGpsOutage;
@@ -106,8 +109,8 @@ Fault read_fault(const params::Reader& r) {
   } else if (type == "gps_multipath") {
     f.type = FaultType::kGpsMultipath;
     f.value = r.number("jump_m", Bounds::closed(0, 1000));
-    f.interval_s = r.number("interval_s", Bounds::positive());
-    f.length_s = r.number("length_s", Bounds::positive());
+    f.interval_s = r.number("interval_s", Bounds::open_closed(0, kMaxFaultS));
+    f.length_s = r.number("length_s", Bounds::open_closed(0, kMaxFaultS));
   } else if (type == "storage_full") {
     f.type = FaultType::kStorageFull;
   } else {

@@ -19,7 +19,8 @@ Vector3d vec3(const params::Reader& r, std::string_view key) {
 }
 
 double read_latency_s(const params::Reader& r) {
-  return r.number("latency_ms", Bounds::non_negative()) * 1e-3;
+  // Up to a second: beyond that a sample is not a measurement of now.
+  return r.number("latency_ms", Bounds::closed(0, 1000)) * 1e-3;
 }
 
 // One step of a first-order Gauss-Markov process with stationary std sigma.
@@ -32,7 +33,9 @@ double gauss_markov(double x, double sigma, double tau, double dt, Rng& rng) {
 
 ImuParams ImuParams::read(const params::Reader& r) {
   ImuParams p;
-  p.rate_hz = r.number("rate_hz", Bounds::positive());
+  // Up to 8 kHz, the fastest MEMS IMU output rates; every sample is a step
+  // of the simulation (1 MHz had been accepted and never finished).
+  p.rate_hz = r.number("rate_hz", Bounds::closed(1, 8000));
   p.latency_s = read_latency_s(r);
   p.gyro_noise_density = r.number("gyro_noise_density", Bounds::non_negative());
   p.gyro_bias_random_walk = r.number("gyro_bias_random_walk", Bounds::non_negative());
@@ -109,7 +112,7 @@ Vector3d GpsModel::next_velocity_error() {
 
 BaroParams BaroParams::read(const params::Reader& r) {
   BaroParams p;
-  p.rate_hz = r.number("rate_hz", Bounds::positive());
+  p.rate_hz = r.number("rate_hz", Bounds::closed(0.1, 200));  // barometers: at most ~200 Hz
   p.latency_s = read_latency_s(r);
   p.noise_m = r.number("noise_m", Bounds::non_negative());
   p.drift_m = r.number("drift_m", Bounds::non_negative());
@@ -142,7 +145,7 @@ msgs::BaroSample BaroModel::sample(Timestamp t, double altitude_msl_m, double dt
 
 MagParams MagParams::read(const params::Reader& r) {
   MagParams p;
-  p.rate_hz = r.number("rate_hz", Bounds::positive());
+  p.rate_hz = r.number("rate_hz", Bounds::closed(0.1, 1000));  // magnetometers: at most ~1 kHz
   p.latency_s = read_latency_s(r);
   p.noise_ut = r.number("noise_ut", Bounds::non_negative());
   p.hard_iron_ut = vec3(r, "hard_iron_ut");
@@ -168,7 +171,7 @@ RpmParams RpmParams::read(const params::Reader& r) {
 
 PowerSensorParams PowerSensorParams::read(const params::Reader& r) {
   PowerSensorParams p;
-  p.rate_hz = r.number("rate_hz", Bounds::positive());
+  p.rate_hz = r.number("rate_hz", Bounds::closed(0.1, 1000));
   p.voltage_noise_v = r.number("voltage_noise_v", Bounds::non_negative());
   p.current_noise_a = r.number("current_noise_a", Bounds::non_negative());
   r.finish();

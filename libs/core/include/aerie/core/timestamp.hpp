@@ -7,6 +7,8 @@
 #include <compare>
 #include <cstdint>
 
+#include "aerie/core/check.hpp"
+
 namespace aerie {
 
 /// A signed span of time in integer nanoseconds.
@@ -17,10 +19,15 @@ class Duration {
   [[nodiscard]] static constexpr Duration milliseconds(int64_t ms) {
     return Duration(ms * 1'000'000);
   }
-  /// Rounds to the nearest nanosecond.
+  /// Rounds to the nearest nanosecond. `s` must be finite and within
+  /// kMaxSeconds: beyond int64's range the conversion is undefined (an
+  /// overflow had turned 2 600 000 h into 0 s). Callers check what they read.
   [[nodiscard]] static Duration seconds(double s) {
+    AERIE_CHECK(std::abs(s) <= kMaxSeconds, "a duration beyond 290 years (or NaN)");
     return Duration(static_cast<int64_t>(std::llround(s * 1e9)));
   }
+  /// About 290 years: int64 nanoseconds, with room to add two.
+  static constexpr double kMaxSeconds = 4.6e9;
   /// The period of a rate in hertz, rounded to the nearest nanosecond.
   [[nodiscard]] static Duration period_of(double hz) { return seconds(1.0 / hz); }
 
@@ -53,6 +60,7 @@ class Timestamp {
   constexpr Timestamp() = default;
   [[nodiscard]] static constexpr Timestamp from_ns(int64_t ns) { return Timestamp(ns); }
   [[nodiscard]] static Timestamp from_seconds(double s) {
+    AERIE_CHECK(std::abs(s) <= Duration::kMaxSeconds, "a time beyond 290 years (or NaN)");
     return Timestamp(static_cast<int64_t>(std::llround(s * 1e9)));
   }
 
