@@ -16,6 +16,27 @@ std::string write_temp(const std::string& name, const std::string& text) {
   return path.string();
 }
 
+// The pelican's file, its camera file made absolute so a copy elsewhere loads.
+std::string pelican_text() {
+  std::ifstream in(std::string(AERIE_SOURCE_DIR) + "/config/vehicles/pelican.yaml");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  const std::string rel = "file: ../cameras/downward.yaml";
+  text.replace(text.find(rel), rel.size(),
+               "file: " + std::string(AERIE_SOURCE_DIR) + "/config/cameras/downward.yaml");
+  return text;
+}
+
+// The pelican with one value replaced.
+std::string pelican_with(const std::string& from, const std::string& to) {
+  std::string text = pelican_text();
+  const auto at = text.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) text.replace(at, from.size(), to);
+  return text;
+}
+
 TEST(VehicleConfig, LoadsTheDefaultVehicle) {
   auto v = aerie::runtime::load_vehicle_config(std::string(AERIE_SOURCE_DIR) +
                                                "/config/vehicles/pelican.yaml");
@@ -41,45 +62,20 @@ TEST(VehicleConfig, BadVehicleFilesNameFileLineAndKey) {
   EXPECT_EQ(v2.error().message, p2 + ":3: limits.max_speed_mps: expected a number > 0, got '-5'");
 
   // An unknown top-level key in an otherwise complete vehicle file.
-  std::ifstream in(std::string(AERIE_SOURCE_DIR) + "/config/vehicles/pelican.yaml");
-  std::stringstream full_in;
-  full_in << in.rdbuf();
-  // The copy lives elsewhere: point its camera file at the real one.
-  std::string text = full_in.str();
-  const std::string rel = "file: ../cameras/downward.yaml";
-  text.replace(text.find(rel), rel.size(),
-               "file: " + std::string(AERIE_SOURCE_DIR) + "/config/cameras/downward.yaml");
-  std::stringstream full(text);
-  const std::string p3 = write_temp("aerie_v3.yaml", full.str() + "propellers: 4\n");
+  const std::string p3 = write_temp("aerie_v3.yaml", pelican_text() + "propellers: 4\n");
   auto v3 = aerie::runtime::load_vehicle_config(p3);
   ASSERT_FALSE(v3.ok());
   EXPECT_NE(v3.error().message.find(": propellers: unknown key"), std::string::npos)
       << v3.error().message;
 
   // A broken section of the physical model.
-  std::string bad = full.str();
-  bad.replace(bad.find("mass_kg: 1.65"), 13, "mass_kg: -1");
-  const std::string p4 = write_temp("aerie_v4.yaml", bad);
+  const std::string p4 =
+      write_temp("aerie_v4.yaml", pelican_with("mass_kg: 1.65", "mass_kg: -1"));
   auto v4 = aerie::runtime::load_vehicle_config(p4);
   ASSERT_FALSE(v4.ok());
   EXPECT_NE(v4.error().message.find("airframe.mass_kg: expected a number > 0, got '-1'"),
             std::string::npos)
       << v4.error().message;
-}
-
-// The pelican with one value replaced (its camera file made absolute).
-std::string pelican_with(const std::string& from, const std::string& to) {
-  std::ifstream in(std::string(AERIE_SOURCE_DIR) + "/config/vehicles/pelican.yaml");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  std::string text = ss.str();
-  const std::string rel = "file: ../cameras/downward.yaml";
-  text.replace(text.find(rel), rel.size(),
-               "file: " + std::string(AERIE_SOURCE_DIR) + "/config/cameras/downward.yaml");
-  const auto at = text.find(from);
-  EXPECT_NE(at, std::string::npos) << from;
-  if (at != std::string::npos) text.replace(at, from.size(), to);
-  return text;
 }
 
 // A value that becomes a loop count or an allocation is bounded by what
