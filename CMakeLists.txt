@@ -14,6 +14,26 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 option(AERIE_BUILD_TESTS "Build the test suite" ON)
 option(AERIE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+# scripts/test.sh --sanitize builds build-sanitize/ with this on: every target,
+# tests included, under AddressSanitizer and UndefinedBehaviorSanitizer, and
+# any undefined behaviour stops the program (no recovery) so that a test fails.
+option(AERIE_SANITIZE "Build with ASan and UBSan (halting on the first error)" OFF)
+# scripts/fuzz.sh builds build-fuzz/ with this on (clang only): the libFuzzer
+# programs of fuzz/, everything instrumented for coverage, ASan and UBSan.
+option(AERIE_FUZZ "Build the libFuzzer targets of fuzz/ (needs clang)" OFF)
+if(AERIE_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "AERIE_FUZZ needs clang (CXX=clang++), not ${CMAKE_CXX_COMPILER_ID}")
+  endif()
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+if(AERIE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer -g1)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(aerie_dependencies)
@@ -35,6 +55,7 @@ add_subdirectory(libs/estimation)
 add_subdirectory(libs/autonomy)
 add_subdirectory(libs/runtime)
 add_subdirectory(apps/aerie)
+add_subdirectory(fuzz)
 
 if(AERIE_BUILD_BENCHMARKS)
   add_subdirectory(bench)

@@ -1,9 +1,13 @@
 #!/usr/bin/env bash
 # Installs the Debian packages of scripts/packages.txt that are not installed yet.
 # Uses sudo only when not already root. Does nothing when all are present.
+#
+#   ensure-packages.sh [GROUP]   also the lines "GROUP: package" (e.g. fuzz)
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
-mapfile -t wanted < <(grep -v '^\s*#' "$here/packages.txt" | grep -v '^\s*$')
+group="${1:-}"
+mapfile -t wanted < <(grep -v '^\s*#' "$here/packages.txt" | grep -v '^\s*$' |
+  awk -v g="$group" '!/:/ { print; next } g != "" && $1 == g ":" { print $2 }')
 missing=()
 for pkg in "${wanted[@]}"; do
   status="$(dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null || true)"

@@ -1,7 +1,7 @@
 # Integration tests: the `aerie` program end to end, and closed-loop SITL flights.
 aerie_add_test(cli_test LABELS cli
   SOURCES cli/mission_cli_test.cpp cli/fly_cli_test.cpp cli/vision_cli_test.cpp
-    cli/estimate_cli_test.cpp
+    cli/estimate_cli_test.cpp cli/bounds_cli_test.cpp
   DEPS nlohmann_json::nlohmann_json)
 add_dependencies(cli_test aerie)
 
@@ -57,3 +57,8 @@ aerie_add_test(fault_matrix_test LABELS autonomy sitl
 aerie_add_test(fault_matrix_long_test LABELS autonomy sitl long
   SOURCES sitl/fault_matrix_long_test.cpp
   DEPS aerie::runtime)
+
+# Every input of fuzz/corpus/ and fuzz/regressions/ through its fuzz target.
+aerie_add_test(fuzz_replay_test LABELS core guidance sim vision estimation runtime
+  SOURCES fuzz_replay_test.cpp
+  DEPS aerie_fuzz_targets)

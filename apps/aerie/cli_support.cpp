@@ -1,8 +1,10 @@
 #include "cli_support.hpp"
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -26,20 +28,26 @@ void write_file_atomically(const std::string& path, const std::string& contents)
   const fs::path tmp = target.string() + ".tmp";
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw CommandError(path + ": cannot open for writing");
+    if (!out) {
+      throw CommandError(path + ": cannot open for writing (" + std::strerror(errno) + ")");
+    }
     out << contents;
     out.flush();
     if (!out) {
-      std::error_code ec;
-      fs::remove(tmp, ec);
-      throw CommandError(path + ": write failed");
+      const std::string why = std::strerror(errno);
+      std::error_code ignored;
+      fs::remove(tmp, ignored);
+      throw CommandError(path + ": write failed (" + why + ")");
     }
   }
   std::error_code ec;
   fs::rename(tmp, target, ec);
   if (ec) {
-    fs::remove(tmp, ec);
-    throw CommandError(path + ": cannot replace the file (" + ec.message() + ")");
+    // The reason is kept before the clean-up, which would overwrite it.
+    const std::string why = ec.message();
+    std::error_code ignored;
+    fs::remove(tmp, ignored);
+    throw CommandError(path + ": cannot replace the file (" + why + ")");
   }
 }
 

@@ -21,7 +21,7 @@ struct ReplayCliOptions {
   std::string track;  ///< CSV of the estimate (and the reference) per IMU step
   bool json = false;
   bool ignore_delays = false;
-  double declination_deg = 8.5, inclination_deg = 66.0;
+  double declination_deg = 0.0, inclination_deg = 0.0;
 };
 
 // One row per IMU step: ours (attitude as a unit quaternion, body FLU to
@@ -152,6 +152,10 @@ void print_replay(const ReplayCliOptions& o, const estimation::ReplayOptions& ro
       std::printf("  over the whole log: position %.3f m horizontal RMS, velocity %.3f m/s RMS\n",
                   r.pos_h_rms_all_m, r.vel_rms_all_mps);
     }
+  } else if (r.log_has_reference) {
+    std::printf(
+        "  (the log's onboard estimate was not compared: our estimate never started, or no "
+        "onboard sample fell within the replay)\n");
   } else {
     std::printf("  (the log has no onboard reference to compare with)\n");
   }
@@ -191,8 +195,16 @@ void add_estimate_commands(CLI::App& app) {
       ->required();
   rp->add_option("DIR", o->dir, "Directory of an unzipped log")->required();
   rp->add_option("--vehicle", o->vehicle, "Vehicle YAML (estimator section)");
-  rp->add_option("--declination-deg", o->declination_deg, "Magnetic declination at the log's site");
-  rp->add_option("--inclination-deg", o->inclination_deg, "Magnetic inclination at the log's site");
+  // No default: a field that fits one site is wrong for every other log.
+  rp->add_option("--declination-deg", o->declination_deg,
+                 "Magnetic declination at the log's site and date (e.g. from NOAA's or BGS's "
+                 "field calculator; 8.5 for the f450 log)")
+      ->check(CLI::Range(-180.0, 180.0))
+      ->required();
+  rp->add_option("--inclination-deg", o->inclination_deg,
+                 "Magnetic inclination there (66 for the f450 log)")
+      ->check(CLI::Range(-90.0, 90.0))
+      ->required();
   rp->add_flag("--ignore-delays", o->ignore_delays,
                "Fuse samples at their log time (no latency compensation)");
   rp->add_option("--track", o->track, "Write the estimate and the reference per IMU step (CSV)");

@@ -41,13 +41,22 @@ void print_flight(const guidance::MissionSpec& mission, const sim::Scenario& sce
 }
 
 /// Why the flight is a failed run ("" when it did what was asked): a crash,
-/// no landing, or a mission not flown. When the scenario injects faults,
-/// a safe landing short of the mission is the answer asked for.
-std::string failed_run(const runtime::FlightReport& r, bool faults_injected) {
+/// no landing, a mission not flown, or a landing away from home. When the
+/// scenario injects faults, a safe landing short of the mission, wherever
+/// it is, is the answer asked for.
+std::string failed_run(const runtime::FlightReport& r, const runtime::FlyOptions& options,
+                       bool faults_injected) {
   if (r.crashed) return "the vehicle crashed (" + r.crash_reason + ")";
   if (!r.landed) return "the flight did not end on the ground: " + r.failure;
-  if (!r.mission_flown && !faults_injected) {
+  if (faults_injected) return "";
+  if (!r.mission_flown) {
     return "the mission was not flown" + (r.failure.empty() ? "" : ": " + r.failure);
+  }
+  if (!r.landed_home) {
+    char why[160];
+    std::snprintf(why, sizeof why, "it landed %.1f m from home, farther than the %.0f m allowed",
+                  r.touchdown_error_m, options.max_touchdown_error_m);
+    return why;
   }
   return "";
 }
@@ -89,7 +98,7 @@ void run_fly(const FlyOptions& o) {
   } else {
     print_flight(*mission, *scenario, fo, r);
   }
-  if (const std::string why = failed_run(r, !scenario->faults.empty()); !why.empty()) {
+  if (const std::string why = failed_run(r, fo, !scenario->faults.empty()); !why.empty()) {
     throw RunFailed(why);
   }
 }
@@ -103,7 +112,9 @@ void add_fly_command(CLI::App& app) {
   fly->add_option("MISSION", opts->mission, "Mission YAML file")->required();
   fly->add_option("--scenario", opts->scenario,
                   "Scenario YAML (default: scenarios/default.yaml, still air)");
-  fly->add_option("--set", opts->overrides, "Override a scenario key: KEY=VALUE (repeatable)");
+  fly->add_option("--set", opts->overrides, "Override a scenario key: KEY=VALUE (repeatable)")
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   fly->add_option("--state", opts->state, "State source of the controllers: truth or ekf (default: ekf)")
       ->check(CLI::IsMember({"truth", "ekf"}));
   fly->add_flag("--json", opts->json, "Print one JSON object");

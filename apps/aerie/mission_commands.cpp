@@ -38,7 +38,7 @@ PlannedMission plan(const MissionOptions& o) {
   auto spec = guidance::load_mission_file(o.mission);
   if (!spec) throw CommandError(spec.error().message);
   auto traj = guidance::build_mission_trajectory(*spec, vehicle->limits, vehicle->planner);
-  if (!traj) throw CommandError(o.mission + ": " + traj.error().message);
+  if (!traj) throw CommandError(traj.error().message);  // names the file and line
   return {*spec, std::move(traj).value(), vehicle->limits};
 }
 

@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <fstream>
 
+#include "aerie/core/text.hpp"
 #include "cli_support.hpp"
 
 namespace aerie::cli {
@@ -143,10 +144,11 @@ void RunDirectory::write_scenario(const std::string& effective_yaml) {
 }
 
 void RunDirectory::event(const autonomy::EventRecord& e) {
-  char head[160];
-  std::snprintf(head, sizeof head, "%.2f,%s,%s,%s,", e.t_s, e.event.c_str(), e.from.c_str(),
-                e.to.c_str());
-  append(events_, "events.csv", head + csv_field(e.detail) + "\n");
+  char t[32];
+  std::snprintf(t, sizeof t, "%.2f,", e.t_s);
+  append(events_, "events.csv",
+         t + csv_field(e.event) + "," + csv_field(e.from) + "," + csv_field(e.to) + "," +
+             csv_field(e.detail) + "\n");
 }
 
 void RunDirectory::flight(const runtime::ScoredFlight& f) {
@@ -179,13 +181,6 @@ void RunDirectory::resources(double sim_s, double wall_s, int flights) {
 
 void RunDirectory::summary(const std::string& json_text) {
   write_file_atomically((dir_ / "summary.json").string(), json_text);
-}
-
-std::string csv_field(const std::string& v) {
-  if (v.find_first_of(",\"\r\n") == std::string::npos) return v;
-  std::string q = "\"";
-  for (char c : v) q += c == '"' ? std::string("\"\"") : std::string(1, c);
-  return q + "\"";
 }
 
 std::string flight_row(const runtime::ScoredFlight& f) {

@@ -73,9 +73,6 @@ class RunDirectory {
   File events_, flights_, resources_;
 };
 
-/// One CSV field (RFC 4180): quoted, quotes doubled, when it holds a comma,
-/// a quote or a line break.
-[[nodiscard]] std::string csv_field(const std::string& v);
 /// A flights.csv row (with its line end) and the header it goes under.
 [[nodiscard]] std::string flight_row(const runtime::ScoredFlight& f);
 extern const char* const kFlightsHeader;

@@ -286,7 +286,9 @@ void add_sim_command(CLI::App& app) {
             return digits ? std::string() : "expected a non-negative integer, got '" + v + "'";
           },
           "UINT"));
-  s->add_option("--set", o->overrides, "Override a scenario key: KEY=VALUE (repeatable)");
+  s->add_option("--set", o->overrides, "Override a scenario key: KEY=VALUE (repeatable)")
+      ->allow_extra_args(false)
+      ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   s->add_option("--flights", o->flights,
                 "Stop after this many flights (on the pad, after the last charge), "
                 "even before the duration");

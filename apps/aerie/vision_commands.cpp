@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
+#include "aerie/core/text.hpp"
 #include "aerie/geometry/rotation.hpp"
 #include "aerie/runtime/bundle_study.hpp"
 #include "aerie/runtime/vehicle_config.hpp"
@@ -18,6 +19,7 @@
 #include "aerie/vision/bundle_calibration.hpp"
 #include "aerie/vision/bundle_pose.hpp"
 #include "aerie/vision/camera_file.hpp"
+#include "aerie/vision/image_file.hpp"
 #include "aerie/vision/pad_drawing.hpp"
 #include "aerie/vision/tag_bundle.hpp"
 #include "aerie/vision/tag_detector.hpp"
@@ -27,8 +29,8 @@
 namespace aerie::cli {
 namespace {
 
-vision::CameraConfig camera_or_throw(const std::string& path) {
-  auto c = vision::load_camera_file(path);
+vision::CameraConfig camera_or_throw(const std::string& path, const std::string& camera_id) {
+  auto c = vision::load_camera_file(path, camera_id);
   if (!c) throw CommandError(c.error().message);
   return *c;
 }
@@ -47,6 +49,7 @@ std::shared_ptr<vision::TagFamily> family_or_throw(const vision::TagBundle& b) {
 
 struct VisionOptions {
   std::string bundle, camera, out, scenario;
+  std::string camera_id = "cam0";
   std::vector<double> pose;
   int dpi = 150;
   bool json = false;
@@ -64,9 +67,10 @@ void run_pad_render(const VisionOptions& o) {
   if (ext == ".svg") {
     write_file_atomically(o.out, vision::pad_svg(b, *family));
   } else if (ext == ".png") {
-    const cv::Mat img = vision::pad_raster(b, *family, o.dpi);
+    const auto img = vision::pad_raster(b, *family, o.dpi);
+    if (!img) throw CommandError("--dpi " + std::to_string(o.dpi) + ": " + img.error().message);
     std::vector<uint8_t> png;
-    if (!cv::imencode(".png", img, png)) throw CommandError(o.out + ": PNG encoding failed");
+    if (!cv::imencode(".png", *img, png)) throw CommandError(o.out + ": PNG encoding failed");
     write_file_atomically(o.out, std::string(png.begin(), png.end()));
   } else {
     throw CommandError(o.out + ": expected an output file ending in .svg or .png");
@@ -74,7 +78,12 @@ void run_pad_render(const VisionOptions& o) {
 }
 
 void run_camera_render(const VisionOptions& o) {
-  const vision::CameraConfig cam = camera_or_throw(o.camera);
+  // The frame is written as PNG; any other name would hold PNG bytes under a
+  // misleading extension.
+  if (std::filesystem::path(o.out).extension() != ".png") {
+    throw CommandError(o.out + ": expected an output file ending in .png");
+  }
+  const vision::CameraConfig cam = camera_or_throw(o.camera, o.camera_id);
   const vision::TagBundle b = bundle_or_throw(o.bundle);
   const auto family = family_or_throw(b);
   auto scenario =
@@ -112,28 +121,26 @@ void run_camera_render(const VisionOptions& o) {
   write_file_atomically(o.out, std::string(png.begin(), png.end()));
 }
 
+// The bundle study's height range: what a landing pad's camera could see.
+constexpr double kMaxStudyHeightM = 100.0;
+constexpr double kMaxStudyHeights = 1000.0;
+
 bool run_detect(const VisionOptions& o) {
-  const vision::CameraConfig cam = camera_or_throw(o.camera);
+  const vision::CameraConfig cam = camera_or_throw(o.camera, o.camera_id);
   const vision::TagBundle b = bundle_or_throw(o.bundle);
   const vision::TagDetector detector(family_or_throw(b), vision::DetectorParams{});
   const vision::Undistorter undistorter(cam.model, cam.model.rectified());
   bool all_ok = true;
   for (const auto& path : o.images) {
-    const cv::Mat raw = cv::imread(path, cv::IMREAD_GRAYSCALE);
-    if (raw.empty()) {
-      std::cerr << "aerie: " << path << ": not a readable image\n";
-      all_ok = false;
-      continue;
-    }
-    if (raw.cols != cam.model.width() || raw.rows != cam.model.height()) {
-      std::cerr << "aerie: " << path << ": image is " << raw.cols << "x" << raw.rows
-                << ", the camera's resolution is " << cam.model.width() << "x" << cam.model.height()
-                << "\n";
+    // One bad image is reported and the batch goes on with the others.
+    const auto raw = vision::read_gray_image(path, cam.model.width(), cam.model.height());
+    if (!raw) {
+      std::cerr << "aerie: " << raw.error().message << "\n";
       all_ok = false;
       continue;
     }
     cv::Mat pin;
-    undistorter.undistort(raw, pin);
+    undistorter.undistort(*raw, pin);
     const auto dets = detector.detect(pin);
     const auto pose = vision::estimate_bundle_pose(b, dets, undistorter.target());
     std::vector<int> ids;
@@ -166,7 +173,7 @@ bool run_detect(const VisionOptions& o) {
 }
 
 void run_calibrate(const VisionOptions& o) {
-  const vision::CameraConfig cam = camera_or_throw(o.camera);
+  const vision::CameraConfig cam = camera_or_throw(o.camera, o.camera_id);
   const vision::TagBundle b = bundle_or_throw(o.bundle);
   if (b.find(o.master) == nullptr) {
     throw CommandError(o.bundle + ": --master " + std::to_string(o.master) +
@@ -177,14 +184,14 @@ void run_calibrate(const VisionOptions& o) {
   vision::BundleCalibrator cal(b, o.master);
   int unreadable = 0;
   for (const auto& path : o.images) {
-    const cv::Mat raw = cv::imread(path, cv::IMREAD_GRAYSCALE);
-    if (raw.empty()) {
-      std::cerr << "aerie: " << path << ": not a readable image\n";
+    const auto raw = vision::read_gray_image(path, cam.model.width(), cam.model.height());
+    if (!raw) {
+      std::cerr << "aerie: " << raw.error().message << "\n";
       ++unreadable;
       continue;
     }
     cv::Mat pin;
-    undistorter.undistort(raw, pin);
+    undistorter.undistort(*raw, pin);
     (void)cal.add(detector.detect(pin), undistorter.target());
   }
   auto result = cal.solve();
@@ -204,15 +211,21 @@ void run_study(const VisionOptions& o) {
   double lo = 0, step = 0, hi = 0;
   char c1 = 0, c2 = 0;
   std::istringstream hs(o.heights);
-  if (!(hs >> lo >> c1 >> step >> c2 >> hi) || c1 != ':' || c2 != ':' || step <= 0 || lo <= 0 ||
-      hi < lo) {
-    throw CommandError("--heights '" + o.heights +
-                       "': expected FROM:STEP:TO in metres, e.g. 1:0.5:15");
+  if (!(hs >> lo >> c1 >> step >> c2 >> hi) || c1 != ':' || c2 != ':' || !(step > 0) || !(lo > 0) ||
+      !(hi >= lo) || hi > kMaxStudyHeightM || (hi - lo) / step > kMaxStudyHeights) {
+    throw CommandError("--heights '" + printable(o.heights) +
+                       "': expected FROM:STEP:TO in metres, 0 < FROM <= TO <= 100, at most 1000 "
+                       "heights, e.g. 1:0.5:15");
   }
   std::filesystem::create_directories(o.out);
   for (const auto& path : o.bundles) {
     const vision::TagBundle b = bundle_or_throw(path);
-    const auto rows = runtime::run_bundle_study(*vehicle, *scenario, b, lo, step, hi, o.samples);
+    // Each height takes a second or more: one line per height on stderr.
+    const auto rows = runtime::run_bundle_study(
+        *vehicle, *scenario, b, lo, step, hi, o.samples, [&](const runtime::StudyRow& r) {
+          std::fprintf(stderr, "%s: %.2f m, detected in %.0f %% of %d renders\n", b.name.c_str(),
+                       r.height_m, 100.0 * r.detected_fraction, o.samples);
+        });
     const std::string stem = std::filesystem::path(path).stem().string();
     write_file_atomically(o.out + "/" + stem + ".csv", runtime::study_csv(rows));
     std::vector<uint8_t> png;
@@ -234,14 +247,18 @@ void add_vision_commands(CLI::App& app) {
       pad->add_subcommand("render", "A true-scale printable landing pad (SVG in mm, or PNG)");
   pr->add_option("BUNDLE", o->bundle, "Bundle YAML")->required();
   pr->add_option("--out", o->out, "pad.svg or pad.png")->required();
-  pr->add_option("--dpi", o->dpi, "PNG resolution")->check(CLI::Range(10, 1200));
+  pr->add_option("--dpi", o->dpi, "PNG resolution (at most 100 megapixels)")
+      ->check(CLI::Range(10, 1200))
+      ->capture_default_str();
   pr->callback([o] { run_pad_render(*o); });
 
   CLI::App* camera = app.add_subcommand("camera", "Camera tools");
   camera->require_subcommand(1);
   CLI::App* cr =
       camera->add_subcommand("render", "One synthetic frame from a camera pose in the pad frame");
-  cr->add_option("--camera", o->camera, "Camera YAML (Kalibr)")->required();
+  cr->add_option("--camera", o->camera, "Camera YAML (Kalibr camchain)")->required();
+  cr->add_option("--camera-id", o->camera_id, "Camera of the camchain to use (cam0, cam1, ...)")
+      ->capture_default_str();
   cr->add_option("--bundle", o->bundle, "Bundle YAML")->required();
   cr->add_option("--pose", o->pose,
                  "X Y Z ROLL PITCH YAW of the camera in the pad frame (m, deg; 180 0 0 looks down)")
@@ -253,7 +270,9 @@ void add_vision_commands(CLI::App& app) {
 
   CLI::App* det = app.add_subcommand(
       "detect", "Detect the bundle in images: tag ids and the pad pose in the camera");
-  det->add_option("--camera", o->camera, "Camera YAML (Kalibr)")->required();
+  det->add_option("--camera", o->camera, "Camera YAML (Kalibr camchain)")->required();
+  det->add_option("--camera-id", o->camera_id, "Camera of the camchain to use (cam0, cam1, ...)")
+      ->capture_default_str();
   det->add_option("--bundle", o->bundle, "Bundle YAML")->required();
   det->add_flag("--json", o->json, "One JSON object per image");
   det->add_option("IMAGE", o->images, "Raw camera images")->required();
@@ -265,7 +284,9 @@ void add_vision_commands(CLI::App& app) {
   bundle->require_subcommand(1);
   CLI::App* bc =
       bundle->add_subcommand("calibrate", "Calibrate a bundle's layout from images (paper §4.1.1)");
-  bc->add_option("--camera", o->camera, "Camera YAML (Kalibr)")->required();
+  bc->add_option("--camera", o->camera, "Camera YAML (Kalibr camchain)")->required();
+  bc->add_option("--camera-id", o->camera_id, "Camera of the camchain to use (cam0, cam1, ...)")
+      ->capture_default_str();
   bc->add_option("--bundle", o->bundle, "Bundle YAML: tag ids and sizes (poses are calibrated)")
       ->required();
   bc->add_option("--master", o->master, "Id of the master tag (defines the pad frame)")->required();
@@ -275,8 +296,10 @@ void add_vision_commands(CLI::App& app) {
   CLI::App* bs =
       bundle->add_subcommand("study", "Bundle detection-noise study vs height (paper §8.1.1)");
   bs->add_option("BUNDLE", o->bundles, "Bundle YAML files")->required();
-  bs->add_option("--heights", o->heights, "FROM:STEP:TO [m]");
-  bs->add_option("--samples", o->samples, "Noisy renders per height")->check(CLI::Range(2, 10000));
+  bs->add_option("--heights", o->heights, "FROM:STEP:TO [m]")->capture_default_str();
+  bs->add_option("--samples", o->samples, "Noisy renders per height")
+      ->check(CLI::Range(2, 10000))
+      ->capture_default_str();
   bs->add_option("--out", o->out, "Output directory")->required();
   bs->callback([o] { run_study(*o); });
 }

@@ -13,7 +13,9 @@ aerie_add_library(vision
     src/bundle_calibration.cpp
     src/landing_vision.cpp
     src/pad_drawing.cpp
-  DEPS aerie::geometry aerie::core opencv_core opencv_imgproc opencv_calib3d apriltag::apriltag
+    src/image_file.cpp
+  DEPS aerie::geometry aerie::core opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d
+       apriltag::apriltag
        apriltag-utils)
 target_include_directories(aerie_vision SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 
@@ -21,6 +23,6 @@ if(AERIE_BUILD_TESTS)
   aerie_add_test(vision_test LABELS vision
     SOURCES test/camera_model_test.cpp test/vision_files_test.cpp test/pad_filter_test.cpp
             test/calibration_math_test.cpp test/real_photos_test.cpp
-            test/corner_refiner_test.cpp
+            test/corner_refiner_test.cpp test/camchain_test.cpp test/image_file_test.cpp
     DEPS aerie::vision opencv_imgcodecs)
 endif()

@@ -15,6 +15,10 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// The f450 log's site (Colorado, December 2014): the field's declination and
+// inclination there, which the replay needs for the magnetometer.
+const std::string kF450Site = " --declination-deg 8.5 --inclination-deg 66";
+
 fs::path shared_log(const std::string& name) {
   return fs::path(AERIE_SOURCE_DIR) / ".." / "shared" / "data" / "flight-logs" / name;
 }
@@ -41,8 +45,8 @@ TEST(EstimateCli, ReplaysTheF450GlitchLogWithinTheTargets) {
   const fs::path dir = unzip_log("f450_glitch_log.zip");
   ASSERT_FALSE(dir.empty()) << "could not unzip the log";
   const fs::path track = dir.string() + "_track.csv";
-  const auto r = run_aerie("estimate replay --format inertialnav '" + dir.string() +
-                           "' --json --track '" + track.string() + "'");
+  const auto r = run_aerie("estimate replay --format inertialnav" + kF450Site + " '" +
+                           dir.string() + "' --json --track '" + track.string() + "'");
   fs::remove_all(dir);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   {  // the track: a header, then one row per IMU step with our state and the reference's
@@ -97,7 +101,8 @@ TEST(EstimateCli, TruncatedLogNamesFileAndLine) {
   std::ofstream(d / "IMU.txt") << "0 0 0 0 0 0 0 -9.8\n25 25 0 0 0\n";
   std::ofstream(d / "GPS.txt") << "0 3 0 0 0 0 39.8 -105.2 1800 1800 0 0 0 0\n";
   std::ofstream(d / "MAG.txt") << "0 0 300 -90 300 0 0 0\n";
-  const auto r = run_aerie("estimate replay --format inertialnav '" + d.string() + "'");
+  const auto r =
+      run_aerie("estimate replay --format inertialnav" + kF450Site + " '" + d.string() + "'");
   fs::remove_all(d);
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("IMU.txt:2: expected at least 8 columns, got 5"), std::string::npos)
@@ -124,7 +129,8 @@ TEST(EstimateCli, AValueBeyondItsRangeNamesFileLineAndColumn) {
     std::ofstream(d / "IMU.txt") << "0 0 0 0 0 0 0 -9.8\n" << c.imu_row2 << "\n";
     std::ofstream(d / "GPS.txt") << c.gps_row1 << "\n";
     std::ofstream(d / "MAG.txt") << "0 0 300 -90 300 0 0 0\n";
-    const auto r = run_aerie("estimate replay --format inertialnav '" + d.string() + "'");
+    const auto r =
+        run_aerie("estimate replay --format inertialnav" + kF450Site + " '" + d.string() + "'");
     fs::remove_all(d);
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_NE(r.err.find(c.expect), std::string::npos) << r.err;

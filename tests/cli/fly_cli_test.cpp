@@ -101,6 +101,9 @@ TEST(FlyCli, AFailedFlightExitsTwoWithTheReason) {
       {"--set wind.mean_kmh=150 --set wind.turbulence=5", "aerie: the vehicle crashed ("},
       {"--set imu.noise_scale=100",
        "aerie: the flight did not end on the ground: did not take off in 3600 s"},
+      // Fixes 100 times noisier: the mission is flown, the landing tens of
+      // metres from home.
+      {"--set gps.noise_scale=100", "aerie: it landed "},
       {"", ""},  // the control: the default scenario flies the mission
   };
   for (const Case& c : cases) {

@@ -77,9 +77,9 @@ TEST(MissionCli, InvalidMissionsExitNonZeroWithOneClearSentence) {
       {head + "  - {p: [0, 0, 10]}\n  - {p: [5, 0, 0.2]}\n", "below the minimum of 0.5 m"},
       {"name: t\ncruise_speed_mps: 4.0\nrepeat: once\ncorner_tolerance_m: 0.01\nwaypoints:\n"
        "  - {p: [0, 0, 10]}\n  - {p: [20, 0, 10]}\n  - {p: [20, 20, 10]}\n",
-       "the turn within corner_tolerance_m = 0.01 m"},
+       ":7: waypoints[1]: the turn within corner_tolerance_m = 0.01 m"},
       {head + "  - {p: [0, 0, 10], speed_mps: 9}\n  - {p: [50, 0, 10]}\n",
-       "exceeds the vehicle limit of 5 m/s"},
+       ":5: waypoints[0]: segment speed 9 m/s exceeds the vehicle limit of 5 m/s"},
   };
   int i = 0;
   for (const auto& c : cases) {
@@ -91,6 +91,22 @@ TEST(MissionCli, InvalidMissionsExitNonZeroWithOneClearSentence) {
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
     std::filesystem::remove(path);
   }
+}
+
+TEST(MissionCli, AnOutputThatCannotBeReplacedSaysWhy) {
+  // The reason survives the clean-up of the temporary file (it had read
+  // "(Success)").
+  const auto dir =
+      std::filesystem::temp_directory_path() / ("aerie_plan_dir_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir / "inside");
+  const auto r = run_aerie("mission plan " + source_path("config/missions/field-survey.yaml") +
+                           " --out " + dir.string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find(dir.string() + ": cannot replace the file (Is a directory)"),
+            std::string::npos)
+      << r.err;
+  EXPECT_FALSE(std::filesystem::exists(dir.string() + ".tmp"));
+  std::filesystem::remove_all(dir);
 }
 
 TEST(MissionCli, BadVehicleFileAndMissingFiles) {

@@ -24,14 +24,15 @@ inline std::string slurp(const std::filesystem::path& p) {
   return ss.str();
 }
 
-/// `args` is passed to the shell as is (quote paths with spaces yourself).
-inline RunResult run_aerie(const std::string& args) {
+/// `args` is passed to the shell as is (quote paths with spaces yourself);
+/// `shell_prefix` runs before the program in the same shell (e.g. ulimit).
+inline RunResult run_aerie(const std::string& args, const std::string& shell_prefix = "") {
   static int counter = 0;
   const auto dir = std::filesystem::temp_directory_path() /
                    ("aerie_cli_" + std::to_string(::getpid()) + "_" + std::to_string(counter++));
   std::filesystem::create_directories(dir);
-  const std::string cmd = std::string(AERIE_BINARY_DIR) + "/bin/aerie " + args + " >" +
-                          (dir / "out").string() + " 2>" + (dir / "err").string();
+  const std::string cmd = shell_prefix + std::string(AERIE_BINARY_DIR) + "/bin/aerie " + args +
+                          " >" + (dir / "out").string() + " 2>" + (dir / "err").string();
   const int status = std::system(cmd.c_str());
   RunResult r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;

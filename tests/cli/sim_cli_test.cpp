@@ -124,6 +124,11 @@ TEST(SimCli, JsonSummaryAndSeedOverride) {
   EXPECT_EQ(j["flights"], 1);
   EXPECT_EQ(j["emergency_landings"], 1);
   EXPECT_EQ(j["final_state"], "landed_away");
+  // A scenario after a --set is the scenario, not a second override.
+  const auto after = run_aerie("sim --seed 3 --set wind.mean_kmh=10 " +
+                               source_path("config/scenarios/estimator-loss.yaml") + " --json");
+  ASSERT_EQ(after.exit_code, 0) << after.err;
+  EXPECT_EQ(nlohmann::json::parse(after.out)["emergency_landings"], 1);
 }
 
 TEST(SimCli, BadInputFailsWithOneSentence) {
@@ -205,14 +210,27 @@ TEST(SimCli, APackShortOfChargeIsChargedBeforeTheFirstTakeoff) {
 // exits 0 (docs/outputs.md).
 TEST(SimCli, ACrashExitsTwoAfterWritingTheRun) {
   TempDir out;
-  const auto r = run_aerie("sim --duration 10m --set wind.mean_kmh=150 --set wind.turbulence=5 "
+  // A wind that crashes the vehicle in the air, after its takeoff.
+  const auto r = run_aerie("sim --duration 10m --set wind.mean_kmh=70 --set wind.turbulence=3 "
                            "--json --out " + out.path.string());
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_EQ(r.err.rfind("aerie: 1 crash (", 0), 0u) << r.err;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_EQ(j["crashes"], 1);
   EXPECT_TRUE(fs::exists(out.path / "summary.json"));
-  EXPECT_TRUE(fs::exists(out.path / "flights.csv"));
+  ASSERT_TRUE(fs::exists(out.path / "flights.csv"));
+  // The crashed flight's lowest charge is what the battery reached, not the
+  // record's initial 1.0.
+  std::istringstream rows(slurp(out.path / "flights.csv"));
+  std::string header, row, last;
+  std::getline(rows, header);
+  while (std::getline(rows, row)) last = row;
+  std::vector<std::string> cols;
+  std::istringstream fields(last);
+  for (std::string c; std::getline(fields, c, ',');) cols.push_back(c);
+  ASSERT_GT(cols.size(), 9u) << last;
+  EXPECT_EQ(cols[3], "crash") << last;
+  EXPECT_LT(std::stod(cols[9]), 1.0) << "min_soc of a crashed flight: " << last;
 }
 
 }  // namespace

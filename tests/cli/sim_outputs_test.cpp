@@ -287,4 +287,51 @@ TEST(SimOutputs, ResumeIsRefusedWithAReasonWhenItCannotContinue) {
   EXPECT_EQ(cut.exit_code, 1);
 }
 
+// Python's csv module, an RFC 4180 reader we did not write, reads every
+// output CSV back: each row with the header's number of fields, and the
+// messages that hold commas intact (the motor check's "abort N, retry in").
+TEST(SimOutputs, EveryCsvReadsBackWithPythonsCsvModule) {
+  TempDir d;
+  ASSERT_EQ(
+      run_aerie("sim " + aerie::testing::source_path("config/scenarios/motor-check-fails.yaml") +
+                " --duration 40m --out " + d.path.string())
+          .exit_code,
+      0);
+  const std::string script =
+      "import csv, sys\n"
+      "for name in sys.argv[2:]:\n"
+      "    rows = list(csv.reader(open(sys.argv[1] + '/' + name, newline='')))\n"
+      "    widths = sorted(set(len(r) for r in rows[1:]))\n"
+      "    commas = sum(1 for r in rows[1:] for f in r if ',' in f)\n"
+      "    print(name, len(rows[0]), len(rows) - 1, widths, commas)\n";
+  { std::ofstream(d.path / "read.py") << script; }
+  const std::string cmd = "python3 " + (d.path / "read.py").string() + " " + d.path.string() +
+                          " events.csv flights.csv resources.csv > " +
+                          (d.path / "read.out").string() + " 2>&1";
+  ASSERT_EQ(std::system(cmd.c_str()), 0) << slurp(d.path / "read.out");
+  std::istringstream lines(slurp(d.path / "read.out"));
+  int files = 0;
+  for (std::string name, widths; lines >> name;) {
+    int header = 0, rows = 0, commas = 0;
+    lines >> header >> rows;
+    std::getline(lines >> std::ws, widths);
+    std::istringstream rest(widths.substr(widths.find(']') + 1));
+    rest >> commas;
+    widths = widths.substr(0, widths.find(']') + 1);
+    ++files;
+    if (name != "flights.csv") {  // its takeoffs never left the pad
+      EXPECT_GT(rows, 0) << name;
+    }
+    if (rows > 0) {
+      char one_width[32];
+      std::snprintf(one_width, sizeof one_width, "[%d]", header);
+      EXPECT_EQ(widths, one_width) << name << ": rows of other widths";
+    }
+    if (name == "events.csv") {
+      EXPECT_GT(commas, 0) << "no message with a comma was read back";
+    }
+  }
+  EXPECT_EQ(files, 3);
+}
+
 }  // namespace

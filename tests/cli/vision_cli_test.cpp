@@ -9,6 +9,7 @@
 #include "run_aerie.hpp"
 
 using aerie::testing::run_aerie;
+using aerie::testing::slurp;
 using aerie::testing::source_path;
 namespace fs = std::filesystem;
 
@@ -50,13 +51,29 @@ TEST(VisionCli, RenderThenDetectRecoversThePose) {
                      frame.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   std::ofstream(d / "junk.png") << "not an image";
+  // A PNG whose header claims 60000 x 60000 pixels (3.6 GB decoded).
+  {
+    std::string png = slurp(frame);
+    for (const int at : {16, 20}) {
+      png[at] = 0, png[at + 1] = 0, png[at + 2] = static_cast<char>(0xea),
+      png[at + 3] = static_cast<char>(0x60);
+    }
+    std::ofstream(d / "bomb.png", std::ios::binary) << png;
+  }
+  fs::copy_file(frame, d / "last.png", fs::copy_options::overwrite_existing);
   r = run_aerie("detect" + kCam + kBundle + " --json " + frame.string() + " " +
-                (d / "junk.png").string());
-  EXPECT_NE(r.exit_code, 0);  // one file was bad...
-  EXPECT_NE(r.err.find("junk.png: not a readable image"), std::string::npos) << r.err;
-  std::istringstream lines(r.out);  // ...the good one was still processed
-  std::string line;
+                (d / "junk.png").string() + " " + (d / "bomb.png").string() + " " +
+                (d / "last.png").string());
+  EXPECT_EQ(r.exit_code, 1);  // two files were bad...
+  EXPECT_NE(r.err.find("junk.png: not a PNG or JPEG image"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("bomb.png: image is 60000x60000, the camera's resolution is 752x480"),
+            std::string::npos)
+      << r.err;
+  std::istringstream lines(r.out);  // ...the good ones, before and after, were processed
+  std::string line, last;
   ASSERT_TRUE(std::getline(lines, line));
+  ASSERT_TRUE(std::getline(lines, last));
+  EXPECT_NE(last.find("last.png"), std::string::npos) << last;
   const auto j = nlohmann::json::parse(line);
   EXPECT_TRUE(j["detected"].get<bool>());
   EXPECT_EQ(j["ids"].size(), 4u);
@@ -80,6 +97,31 @@ TEST(VisionCli, BadCameraOrPoseFailsWithOneSentence) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("--pose: number 1 must be finite and within"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(VisionCli, OutputsThatWouldMisleadOrExhaustMemoryAreRefusedAtOnce) {
+  const fs::path d = temp_dir();
+  // 1200 dpi is allowed, but the flight bundle would be 3 gigapixels.
+  auto r = run_aerie("pad render " + source_path("config/bundles/flight.yaml") +
+                     " --dpi 1200 --out " + (d / "big.png").string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("--dpi 1200: at 1200 dpi the pad would be"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("use at most"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(d / "big.png"));
+  r = run_aerie("camera render" + kCam + kBundle + " --pose 0 0 3 180 0 0 --out " +
+                (d / "x.jpg").string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("x.jpg: expected an output file ending in .png"), std::string::npos)
+      << r.err;
+  // 1.4e10 heights would never finish.
+  r = run_aerie("bundle study " + source_path("config/bundles/flight.yaml") +
+                " --heights 1:1e-9:15 --out " + (d / "study").string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("at most 1000 heights"), std::string::npos) << r.err;
+  r = run_aerie("detect" + kCam + " --camera-id cam3" + kBundle + " " + (d / "x.png").string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("camera 'cam3' is not in this camchain (it has cam0)"), std::string::npos)
+      << r.err;
 }
 
 }  // namespace

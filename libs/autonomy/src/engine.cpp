@@ -103,6 +103,12 @@ void Engine::end_flight(const VehicleInputs& in, const char* outcome) {
   f.min_soc = battery_.min_soc();
 }
 
+FlightRecord Engine::last_flight() const {
+  FlightRecord f = flights_.back();
+  if (f.touchdown_s < 0.0) f.min_soc = battery_.min_soc();
+  return f;
+}
+
 void Engine::log(const VehicleInputs& in, const std::string& event, MasterState from,
                  MasterState to, std::string detail) {
   events_.push_back({in.t.seconds(), event, std::string(to_string(from)),

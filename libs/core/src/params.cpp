@@ -9,6 +9,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "aerie/core/text.hpp"
+
 namespace aerie::params {
 
 struct Source {
@@ -28,7 +30,7 @@ std::string describe_value(const YAML::Node& n) {
   if (!n.IsDefined() || n.IsNull()) return "nothing";
   if (n.IsMap()) return "a section";
   if (n.IsSequence()) return "a list";
-  return "'" + n.Scalar() + "'";
+  return "'" + printable(n.Scalar()) + "'";
 }
 
 int line_of(const YAML::Node& n, int fallback) {
@@ -300,7 +302,8 @@ std::vector<double> Reader::read_numbers(std::string_view key, size_t min_count,
     if (!item.IsScalar() || !YAML::convert<double>::decode(item, v) || !std::isfinite(v)) {
       type_error(key, what);
     }
-    if (!b.contains(v)) fail(key, "expected numbers " + b.describe() + ", got '" + item.Scalar() + "'");
+    if (!b.contains(v))
+      fail(key, "expected numbers " + b.describe() + ", got '" + printable(item.Scalar()) + "'");
     out.push_back(v);
   }
   return out;
@@ -384,7 +387,7 @@ void Reader::finish() const {
     if (used_->count(k) != 0) continue;
     std::string known;
     for (const auto& u : *used_) known += (known.empty() ? "" : ", ") + u;
-    const std::string full = full_key(k);
+    const std::string full = full_key(printable(k));
     const std::string where =
         src_->overridden.count(full) != 0
             ? "--set " + full

@@ -1,11 +1,14 @@
 #include "aerie/estimation/inertialnav_log.hpp"
 
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "aerie/core/text.hpp"
 #include "aerie/geometry/frames.hpp"
 #include "aerie/geometry/rotation.hpp"
 
@@ -36,13 +39,29 @@ constexpr ColumnRange kGroundSpeed{10, 10, 0.0, 200.0, "a ground speed in m/s"};
 constexpr ColumnRange kRawVelocity{4, 6, -200.0, 200.0, "a velocity in m/s"};
 constexpr ColumnRange kMagMg{2, 7, -20000.0, 20000.0, "a field in milligauss"};
 
+// The largest table read: 256 MiB, about ten hours of IMU rows at 200 Hz.
+constexpr uintmax_t kMaxTableBytes = uintmax_t{256} << 20;
+
 // Rows of whitespace-separated numbers; every row must have at least
 // `min_cols` finite numbers, each column within its range.
 Result<std::vector<std::vector<double>>> read_table(const fs::path& path, size_t min_cols,
                                                     std::initializer_list<ColumnRange> ranges,
                                                     bool time_ordered = true) {
+  // Only regular files, and of bounded size: the rows are held in memory.
+  std::error_code ec;
+  if (!fs::exists(path, ec)) return Error{path.string() + ": no such file in the log folder"};
+  if (!fs::is_regular_file(path, ec)) {
+    return Error{path.string() + ": not a regular file (a log table must be a text file)"};
+  }
+  if (fs::file_size(path, ec) > kMaxTableBytes) {
+    return Error{path.string() + ": larger than " + std::to_string(kMaxTableBytes >> 20) +
+                 " MiB, more than a log table of many hours"};
+  }
   std::ifstream in(path);
-  if (!in) return Error{path.string() + ": cannot open the file for reading"};
+  if (!in) {
+    return Error{path.string() + ": cannot open the file for reading (" + std::strerror(errno) +
+                 ")"};
+  }
   std::vector<std::vector<double>> rows;
   std::string line;
   int n = 0;
@@ -56,7 +75,8 @@ Result<std::vector<std::vector<double>>> read_table(const fs::path& path, size_t
       char* end = nullptr;
       const double v = std::strtod(tok.c_str(), &end);
       if (end == tok.c_str() || *end != '\0' || !std::isfinite(v)) {
-        return Error{path.string() + ":" + std::to_string(n) + ": '" + tok + "' is not a number"};
+        return Error{path.string() + ":" + std::to_string(n) + ": '" + printable(tok) +
+                     "' is not a number"};
       }
       row.push_back(v);
     }

@@ -240,6 +240,7 @@ ReplayReport replay(const FlightLog& log_in, const EstimatorParams& params,
   auto rms = [](double ss, int n) { return n > 0 ? std::sqrt(ss / n) : 0.0; };
   rep.compared = before.n;
   rep.has_reference = before.n > 0;
+  rep.log_has_reference = !log.reference.empty();
   rep.pos_h_rms_m = rms(before.h2, before.n);
   rep.pos_v_rms_m = rms(before.v2, before.n);
   rep.vel_rms_mps = rms(before.vel2, before.n);

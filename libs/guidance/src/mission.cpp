@@ -34,10 +34,18 @@ std::optional<double> pick_duration(double nominal, double t_min, double t_max) 
   return std::clamp(nominal, t_min, t_max);
 }
 
-Error infeasible(int waypoint, const std::string& what, double t_min, double t_max) {
-  return Error{"waypoints[" + std::to_string(waypoint) + "]: " + what + " would need " +
-               fmt(t_min) + " s under the vehicle's acceleration, jerk and tilt limits but only " +
-               fmt(t_max) +
+// "waypoints[k]", after "FILE:LINE: " when the mission was read from a file.
+std::string waypoint_key(const MissionSpec& spec, int k) {
+  const int line = spec.waypoints[static_cast<size_t>(k)].line;
+  const std::string at =
+      spec.source.empty() || line <= 0 ? "" : spec.source + ":" + std::to_string(line) + ": ";
+  return at + "waypoints[" + std::to_string(k) + "]";
+}
+
+Error infeasible(const MissionSpec& spec, int waypoint, const std::string& what, double t_min,
+                 double t_max) {
+  return Error{waypoint_key(spec, waypoint) + ": " + what + " would need " + fmt(t_min) +
+               " s under the vehicle's acceleration, jerk and tilt limits but only " + fmt(t_max) +
                " s fit; lower the speed, add a hover there or move the waypoints "
                "apart"};
 }
@@ -119,7 +127,7 @@ Result<Trajectory> plan_path(const MissionSpec& spec, const VehicleLimits& limit
     leg.u = (leg.to - leg.from) / leg.length;
     leg.speed = w[k].speed_mps.value_or(spec.cruise_speed_mps);
     if (leg.speed > limits.max_speed_mps) {
-      return Error{"waypoints[" + std::to_string(k) + "]: segment speed " + fmt(leg.speed) +
+      return Error{waypoint_key(spec, k) + ": segment speed " + fmt(leg.speed) +
                    " m/s exceeds the vehicle limit of " + fmt(limits.max_speed_mps) + " m/s"};
     }
   }
@@ -137,7 +145,8 @@ Result<Trajectory> plan_path(const MissionSpec& spec, const VehicleLimits& limit
         const double t_max = in.length / in.speed;
         const auto t =
             pick_duration(blend_nominal_duration(in.velocity(), zero, planner), t_min, t_max);
-        if (!t) return infeasible(wp, "stopping from " + fmt(in.speed) + " m/s", t_min, t_max);
+        if (!t)
+          return infeasible(spec, wp, "stopping from " + fmt(in.speed) + " m/s", t_min, t_max);
         t_in[node] = *t;
       }
       if (node < m) {
@@ -147,7 +156,7 @@ Result<Trajectory> plan_path(const MissionSpec& spec, const VehicleLimits& limit
         const auto t =
             pick_duration(blend_nominal_duration(zero, out.velocity(), planner), t_min, t_max);
         if (!t) {
-          return infeasible(wp, "accelerating to " + fmt(out.speed) + " m/s", t_min, t_max);
+          return infeasible(spec, wp, "accelerating to " + fmt(out.speed) + " m/s", t_min, t_max);
         }
         t_out[node] = *t;
       }
@@ -164,7 +173,7 @@ Result<Trajectory> plan_path(const MissionSpec& spec, const VehicleLimits& limit
     const auto t = pick_duration(blend_nominal_duration(v1, v2, planner), t_min, t_max);
     if (!t) {
       return infeasible(
-          wp,
+          spec, wp,
           t_tol < fit
               ? "the turn within corner_tolerance_m = " + fmt(spec.corner_tolerance_m) + " m"
               : "the turn between its segments",

@@ -1,5 +1,7 @@
 #include "aerie/guidance/mission_file.hpp"
 
+#include <cstdio>
+
 #include "aerie/geometry/rotation.hpp"
 
 namespace aerie::guidance {
@@ -14,6 +16,21 @@ constexpr double kMinSpeedMps = 0.1, kMaxSpeedMps = 100.0;
 constexpr double kMaxHoverS = 3600.0;        // an hour: beyond any battery here
 constexpr double kMaxExtentM = 10000.0;      // waypoints within 10 km of home
 constexpr size_t kMaxWaypoints = 10000;
+constexpr double kMaxLapS = 4.0 * 3600.0;  // one pass (a lap if cyclic): 4 h at most
+
+// One pass of the mission at its speeds, hovers included (a lower bound of
+// the planned duration: the plan adds the accelerations).
+double nominal_lap_s(const MissionSpec& spec) {
+  const auto& w = spec.waypoints;
+  const size_t n = w.size();
+  const size_t legs = spec.repeat == Repeat::kCyclic ? n : n - 1;
+  double t = 0.0;
+  for (size_t k = 0; k < n; ++k) t += w[k].hover_s;
+  for (size_t k = 0; k < legs; ++k) {
+    t += (w[(k + 1) % n].p_W - w[k].p_W).norm() / w[k].speed_mps.value_or(spec.cruise_speed_mps);
+  }
+  return t;
+}
 
 MissionSpec read_mission(const params::Reader& r) {
   MissionSpec spec;
@@ -34,6 +51,7 @@ MissionSpec read_mission(const params::Reader& r) {
     wp.p_W = Eigen::Vector3d(p[0], p[1], p[2]);
     wp.hover_s = item.number_or("hover_s", 0.0, Bounds::closed(0, kMaxHoverS));
     wp.speed_mps = item.optional_number("speed_mps", Bounds::closed(kMinSpeedMps, kMaxSpeedMps));
+    wp.line = item.line();
     item.finish();
     spec.waypoints.push_back(wp);
   }
@@ -42,11 +60,24 @@ MissionSpec read_mission(const params::Reader& r) {
     if (problem->waypoint >= 0) items[problem->waypoint].fail(problem->key, problem->message);
     r.fail(problem->key, problem->message);
   }
+  // Bounds the planner's and `mission check`'s work, which grows with it.
+  if (const double lap = nominal_lap_s(spec); lap > kMaxLapS) {
+    char why[160];
+    std::snprintf(why, sizeof why,
+                  "one pass of the mission takes at least %.1f h at its speeds, over the %.0f h "
+                  "that any flight could last",
+                  lap / 3600.0, kMaxLapS / 3600.0);
+    r.fail("waypoints", why);
+  }
   return spec;
 }
 
 Result<MissionSpec> load_mission_file(const std::string& path) {
-  return params::load<MissionSpec>(path, [](params::Reader& r) { return read_mission(r); });
+  return params::load<MissionSpec>(path, [&](params::Reader& r) {
+    MissionSpec spec = read_mission(r);
+    spec.source = path;
+    return spec;
+  });
 }
 
 }  // namespace aerie::guidance

@@ -61,6 +61,10 @@ TEST(MissionFile, HoverAndExtentAreBounded) {
             "m.yaml:5: waypoints[0].hover_s: expected a number in [0, 3600], got '1e6'");
   EXPECT_EQ(error_of(kHead + "  - {p: [0, 0, 10]}\n  - {p: [1e300, 0, 10]}\n"),
             "m.yaml:6: waypoints[1].p: expected numbers in [-10000, 10000], got '1e300'");
+  // Each value within its bounds, together a pass of 28 h: 20 km at 0.2 m/s.
+  EXPECT_EQ(error_of(kHead + "  - {p: [-10000, 0, 10], speed_mps: 0.2}\n  - {p: [10000, 0, 10]}\n"),
+            "m.yaml:4: waypoints: one pass of the mission takes at least 27.8 h at its "
+            "speeds, over the 4 h that any flight could last");
 }
 
 TEST(MissionFile, WaypointBelowHalfAMetre) {

@@ -133,7 +133,12 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
                                        const guidance::MissionSpec& mission,
                                        const AutonomyRunOptions& options) {
   auto planned = guidance::build_mission_trajectory(mission, vehicle.limits, vehicle.planner);
-  if (!planned) return Error{"mission " + mission.name + ": " + planned.error().message};
+  if (!planned) {
+    // A mission read from a file is named by the message with its line.
+    return mission.source.empty()
+               ? Error{"mission " + mission.name + ": " + planned.error().message}
+               : planned.error();
+  }
   auto bundle = vision::load_bundle_file(scenario.bundle_path);
   if (!bundle) return bundle.error();
 
@@ -380,7 +385,7 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
   pass_events();
   // The flight in the air when the run ended (a crash, or the end of time).
   if (!engine->flights().empty() && engine->flights().back().number > last_scored) {
-    end_flight(engine->flights().back(), sim.crash().has_value());
+    end_flight(engine->last_flight(), sim.crash().has_value());
   } else if (continued) {
     end_flight(*continued, sim.crash().has_value());
   }

@@ -15,7 +15,8 @@ namespace aerie::runtime {
 
 std::vector<StudyRow> run_bundle_study(const VehicleConfig& vehicle, const sim::Scenario& scenario,
                                        const vision::TagBundle& bundle, double from, double step,
-                                       double to, int samples) {
+                                       double to, int samples,
+                                       const std::function<void(const StudyRow&)>& progress) {
   auto family = vision::TagFamily::create(bundle.family).value();
   sim::PadParams pad;  // the pad at the world origin
   const sim::GroundScene scene(bundle, *family, pad, scenario.seed);
@@ -63,6 +64,7 @@ std::vector<StudyRow> run_bundle_study(const VehicleConfig& vehicle, const sim::
       row.height_bias_m = mean[2] - h;
     }
     rows.push_back(row);
+    if (progress) progress(row);
   }
   return rows;
 }

@@ -12,7 +12,12 @@ namespace aerie::runtime {
 Result<FlightReport> fly(const VehicleConfig& vehicle, const sim::Scenario& scenario,
                          const guidance::MissionSpec& mission, const FlyOptions& options) {
   auto planned = guidance::build_mission_trajectory(mission, vehicle.limits, vehicle.planner);
-  if (!planned) return Error{"mission " + mission.name + ": " + planned.error().message};
+  if (!planned) {
+    // A mission read from a file is named by the message with its line.
+    return mission.source.empty()
+               ? Error{"mission " + mission.name + ": " + planned.error().message}
+               : planned.error();
+  }
 
   const auto wall_start = std::chrono::steady_clock::now();
   Scheduler scheduler;
@@ -103,6 +108,7 @@ Result<FlightReport> fly(const VehicleConfig& vehicle, const sim::Scenario& scen
     report.failure = why;
   }
   report.touchdown_error_m = (sim.state().p_WB - pilot.home()).head<2>().norm();
+  report.landed_home = report.landed && report.touchdown_error_m <= options.max_touchdown_error_m;
   return report;
 }
 

@@ -4,6 +4,7 @@
 
 #include "aerie/core/params.hpp"
 #include "aerie/geometry/rotation.hpp"
+#include "aerie/guidance/spiral_search.hpp"
 
 namespace aerie::runtime {
 
@@ -18,12 +19,22 @@ Result<VehicleConfig> load_vehicle_config(const std::string& path) {
     v.control = control::ControlParams::read(r, geometry::kGravity);
     v.estimator = estimation::EstimatorParams::read(r, geometry::kGravity);
     v.autonomy = autonomy::AutonomyParams::read(r);
+    // The spiral search is planned only when the pad is not found, maybe
+    // weeks into a deployment: a search that cannot be planned is refused here.
+    if (auto s = guidance::build_spiral_search(Eigen::Vector3d::Zero(), 0.0,
+                                               v.autonomy.landing.search, v.limits, v.planner);
+        !s) {
+      r.section("autonomy")
+          .section("landing")
+          .fail("search", "the spiral search cannot be planned within the vehicle's limits (" +
+                              s.error().message + ")");
+    }
     // The motor check expects the controller's idle speed.
     v.autonomy.takeoff.nominal_rpm = v.control.min_rotor_speed_radps * 60.0 / (2.0 * geometry::kPi);
     const std::string cam_path = std::filesystem::path(v.sim.camera_file).is_absolute()
                                      ? v.sim.camera_file
                                      : (dir / v.sim.camera_file).lexically_normal().string();
-    auto cam = vision::load_camera_file(cam_path);
+    auto cam = vision::load_camera_file(cam_path, v.sim.camera_id);
     if (!cam) r.section("camera").fail("file", cam.error().message);
     v.camera = *cam;
     r.finish();

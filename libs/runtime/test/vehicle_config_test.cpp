@@ -100,4 +100,31 @@ TEST(VehicleConfig, RatesAndFilesAreBoundedByWhatTheHardwareCanBe) {
       << v2.error().message;
 }
 
+TEST(VehicleConfig, ASearchThatCanNeverBePlannedIsRefusedWhenLoaded) {
+  // Passes 0.8 m apart at 5 m/s: the corners cannot be flown within the
+  // limits. Found at load time, not weeks later when the pad is missed.
+  const std::string p = write_temp(
+      "aerie_v7.yaml", pelican_with("search: {altitude_m: 6.0, overlap: 0.3, max_radius_m: 12.0, "
+                                    "speed_mps: 1.0}",
+                                    "search: {altitude_m: 6.0, overlap: 0.9, max_radius_m: 12.0, "
+                                    "speed_mps: 5.0}"));
+  auto v = aerie::runtime::load_vehicle_config(p);
+  ASSERT_FALSE(v.ok());
+  EXPECT_NE(v.error().message.find(":282: autonomy.landing.search: the spiral search cannot be "
+                                   "planned within the vehicle's limits"),
+            std::string::npos)
+      << v.error().message;
+}
+
+TEST(VehicleConfig, TheCameraIsPickedFromTheCamchainById) {
+  const std::string p = write_temp(
+      "aerie_v8.yaml",
+      pelican_with("  sensor:\n    full_well_e", "  camera_id: cam1\n  sensor:\n    full_well_e"));
+  auto v = aerie::runtime::load_vehicle_config(p);
+  ASSERT_FALSE(v.ok());
+  EXPECT_NE(v.error().message.find("camera 'cam1' is not in this camchain (it has cam0)"),
+            std::string::npos)
+      << v.error().message;
+}
+
 }  // namespace

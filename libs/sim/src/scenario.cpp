@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "aerie/core/duration_text.hpp"
+#include "aerie/core/text.hpp"
 #include "aerie/geometry/rotation.hpp"
 
 namespace aerie::sim {
@@ -26,11 +27,21 @@ bool PadParams::contains(const Eigen::Vector3d& p_W) const {
 
 namespace {
 
+// The file a path key names, relative to the scenario's folder; refused here,
+// naming the key, when it is a directory (its loader, later, could only say
+// that the folder is not a YAML file). A missing file is left to the loader,
+// whose message names the path.
 std::string resolve(const params::Reader& r, std::string_view key, const std::string& base_dir) {
   const std::string value = r.text(key);
   const std::filesystem::path p(value);
-  if (p.is_absolute() || r.overridden(key)) return value;
-  return (std::filesystem::path(base_dir) / p).lexically_normal().string();
+  const std::string path = p.is_absolute() || r.overridden(key)
+                               ? value
+                               : (std::filesystem::path(base_dir) / p).lexically_normal().string();
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec)) {
+    r.fail(key, "'" + printable(path) + "' is a directory; expected a file");
+  }
+  return path;
 }
 
 double noise_scale(const params::Reader& root, std::string_view section) {
@@ -70,10 +81,12 @@ Scenario read_scenario(const params::Reader& r, const std::string& base_dir) {
   }
   {
     const params::Reader pad = r.section("pad");
-    sc.pad.x_m = pad.number("x");
-    sc.pad.y_m = pad.number("y");
+    // Within the 10 km that missions are bounded to.
+    sc.pad.x_m = pad.number("x", Bounds::closed(-10000, 10000));
+    sc.pad.y_m = pad.number("y", Bounds::closed(-10000, 10000));
     sc.pad.yaw_rad = deg_to_rad(pad.number("yaw_deg", Bounds::closed(-360, 360)));
-    sc.pad.size_m = pad.number_or("size_m", 0.9, Bounds::positive());
+    // The charging surface: at most 5 m across (its texture is drawn at 1.5 mm).
+    sc.pad.size_m = pad.number_or("size_m", 0.9, Bounds::open_closed(0.0, 5.0));
     sc.pad.dust_probability = pad.number_or("dust_probability", 0.0, Bounds::closed(0, 1));
     pad.finish();
   }

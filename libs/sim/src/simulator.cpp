@@ -52,6 +52,7 @@ SimVehicle SimVehicle::read(const params::Reader& root) {
   v.sensors = SensorSuiteParams::read(root.section("sensors"));
   const params::Reader cam = root.section("camera");
   v.camera_file = cam.text("file");
+  v.camera_id = cam.text_or("camera_id", "cam0");
   v.camera_sensor = CameraSensorParams::read(cam.section("sensor"));
   cam.finish();
   return v;

@@ -86,6 +86,9 @@ TEST(Scenario, BadFilesNameFileLineAndKey) {
       write_temp("aerie_s6.yaml", head + "faults:\n  - {type: meteor, at_s: 1}\n");
   EXPECT_NE(error_of(g).find(g + ":9: faults[0].type: expected one of gps_outage"),
             std::string::npos);
+  // A folder where a file belongs is named by the key that points there.
+  EXPECT_EQ(error_of(config("scenarios/default.yaml"), {"vehicle=" + config("vehicles")}),
+            "--set vehicle: '" + config("vehicles") + "' is a directory; expected a file");
 }
 
 TEST(Scenario, FaultsCanCountFromALiftoff) {

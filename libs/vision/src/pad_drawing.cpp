@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
 
@@ -87,11 +88,23 @@ std::string pad_svg(const TagBundle& bundle, const TagFamily& family, double sur
   return os.str();
 }
 
-cv::Mat pad_raster(const TagBundle& bundle, const TagFamily& family, int dpi, double surface_m) {
+Result<cv::Mat> pad_raster(const TagBundle& bundle, const TagFamily& family, int dpi,
+                           double surface_m) {
   const PadExtent e = pad_extent(bundle, family, surface_m, 0.05);
   const double px_per_m = dpi / 0.0254;
-  const int cols = static_cast<int>(std::ceil((e.x1 - e.x0) * px_per_m));
-  const int rows = static_cast<int>(std::ceil((e.y1 - e.y0) * px_per_m));
+  const double cols_d = std::ceil((e.x1 - e.x0) * px_per_m);
+  const double rows_d = std::ceil((e.y1 - e.y0) * px_per_m);
+  if (!(cols_d * rows_d <= kMaxRasterPixels)) {
+    const int most = static_cast<int>(dpi * std::sqrt(kMaxRasterPixels / (cols_d * rows_d)));
+    char why[200];
+    std::snprintf(why, sizeof why,
+                  "at %d dpi the pad would be %.0f x %.0f pixels, over the limit of %.0f "
+                  "megapixels; use at most %d dpi, or the SVG",
+                  dpi, cols_d, rows_d, kMaxRasterPixels / 1e6, most);
+    return Error{why};
+  }
+  const int cols = static_cast<int>(cols_d);
+  const int rows = static_cast<int>(rows_d);
   cv::Mat img(rows, cols, CV_8UC1, cv::Scalar(255));
   const TagPainter painter(bundle, family);
   for (int r = 0; r < rows; ++r) {

@@ -51,8 +51,13 @@ TagBundle read_bundle(const params::Reader& root) {
     BundleTag tag;
     tag.id = static_cast<int>(t.integer("id", Bounds::closed(0, (*family)->count() - 1)));
     if (!ids.insert(tag.id).second) t.fail("id", "tag id appears twice in the bundle");
-    tag.size_m = t.number("size", Bounds::positive());
-    tag.T_PT.p = Eigen::Vector3d(t.number("x"), t.number("y"), t.number("z"));
+    // A landing pad's tags: at most 2 m across, within 2.5 m of the pad
+    // origin. The simulator's pad texture (1.5 mm texels) then stays under
+    // 25 megapixels; a 1e5 m offset had asked for terabytes.
+    tag.size_m = t.number("size", Bounds::open_closed(0.0, 2.0));
+    tag.T_PT.p = Eigen::Vector3d(t.number("x", Bounds::closed(-2.5, 2.5)),
+                                 t.number("y", Bounds::closed(-2.5, 2.5)),
+                                 t.number("z", Bounds::closed(-2.5, 2.5)));
     Eigen::Quaterniond q(t.number("qw"), t.number("qx"), t.number("qy"), t.number("qz"));
     if (std::abs(q.norm() - 1.0) > 1e-3) t.fail("qw", "the quaternion must have unit norm");
     tag.T_PT.q = q.normalized();

@@ -95,7 +95,7 @@ TEST(TagBundle, BadBundleFilesNameFileLineAndKey) {
   auto [p2, e2] = err("b2.yaml",
                       "tag_bundles:\n  - name: x\n    layout:\n"
                       "      - {id: 0, size: -1, x: 0, y: 0, z: 0, qw: 1, qx: 0, qy: 0, qz: 0}\n");
-  EXPECT_EQ(e2, p2 + ":4: tag_bundles[0].layout[0].size: expected a number > 0, got '-1'");
+  EXPECT_EQ(e2, p2 + ":4: tag_bundles[0].layout[0].size: expected a number in (0, 2], got '-1'");
   auto [p3, e3] = err("b3.yaml",
                       "tag_bundles:\n  - name: x\n    layout:\n"
                       "      - {id: 0, size: 1, x: 0, y: 0, z: 0, qw: 1, qx: 0, qy: 0, qz: 0}\n"

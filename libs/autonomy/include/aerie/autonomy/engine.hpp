@@ -78,6 +78,9 @@ class Engine {
   /// them elsewhere (a file, the storage), not in the engine's memory.
   [[nodiscard]] std::vector<EventRecord> take_events();
   [[nodiscard]] const std::vector<FlightRecord>& flights() const { return flights_; }
+  /// The last flight's record, and for one that has not ended (a crash, or
+  /// the end of the run in the air) its lowest charge so far.
+  [[nodiscard]] FlightRecord last_flight() const;
   [[nodiscard]] int flight_count() const { return flight_count_; }
   [[nodiscard]] const Eigen::Vector3d& home() const { return home_; }
   /// Takeoffs aborted on the pad in a row (0 after a liftoff).

@@ -133,6 +133,8 @@ class Reader {
 
   /// The file (or source name) this reader came from.
   [[nodiscard]] const std::string& source_name() const;
+  /// The line this map starts on.
+  [[nodiscard]] int line() const { return line_; }
   /// Dotted path of this map from the document root ("" for the root).
   [[nodiscard]] const std::string& path() const { return path_; }
 

@@ -75,7 +75,8 @@ struct ReplayReport {
   double max_jump_before_glitch_m = 0.0;
   int gps_rejected = 0;
   int gps_used = 0;
-  bool has_reference = false;
+  bool has_reference = false;      ///< some onboard samples were compared with ours
+  bool log_has_reference = false;  ///< the log holds an onboard estimate at all
   bool finite = true;  ///< no NaN anywhere
   int compared = 0;
   std::optional<HardIronFit> hard_iron;  ///< when fitted [uT]

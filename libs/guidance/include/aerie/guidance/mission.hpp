@@ -32,6 +32,7 @@ struct Waypoint {
   double hover_s = 0.0;                           ///< time at rest here [s]
   /// Speed of the segment that leaves this waypoint [m/s]; cruise speed if unset.
   std::optional<double> speed_mps;
+  int line = 0;  ///< its line in the mission file; 0 when not read from one
 };
 
 enum class Repeat { kOnce, kCyclic };
@@ -43,6 +44,9 @@ struct MissionSpec {
   std::vector<Waypoint> waypoints;
   double corner_tolerance_m = 1.0;  ///< max closest-approach distance at a corner [m]
   double yaw_rad = 0.0;             ///< heading held during the mission [rad]
+  /// The file it was read from, named with the waypoint's line in planning
+  /// errors; empty for a mission built in code.
+  std::string source;
 };
 
 /// Lowest altitude a waypoint may have [m].

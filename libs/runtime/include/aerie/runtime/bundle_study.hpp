@@ -4,6 +4,7 @@
 /// fraction of frames in which the bundle was detected and the spread of the
 /// pad pose measured from them.
 
+#include <functional>
 #include <opencv2/core.hpp>
 #include <string>
 #include <vector>
@@ -23,11 +24,12 @@ struct StudyRow {
   double height_bias_m = 0.0;  ///< mean measured minus true height
 };
 
-/// `samples` renders per height from `from` to `to` in steps of `step` [m].
-[[nodiscard]] std::vector<StudyRow> run_bundle_study(const VehicleConfig& vehicle,
-                                                     const sim::Scenario& scenario,
-                                                     const vision::TagBundle& bundle, double from,
-                                                     double step, double to, int samples);
+/// `samples` renders per height from `from` to `to` in steps of `step` [m];
+/// `progress`, when given, is called with each row as it is done.
+[[nodiscard]] std::vector<StudyRow> run_bundle_study(
+    const VehicleConfig& vehicle, const sim::Scenario& scenario, const vision::TagBundle& bundle,
+    double from, double step, double to, int samples,
+    const std::function<void(const StudyRow&)>& progress = {});
 
 [[nodiscard]] std::string study_csv(const std::vector<StudyRow>& rows);
 /// Height std and detected fraction vs height, as an image.

@@ -21,6 +21,9 @@ struct FlyOptions {
   ScriptedFlightParams script;
   StateSourceKind state = StateSourceKind::kEkf;
   double timeout_s = 3600.0;  ///< give up if the flight has not landed by then
+  /// A landing farther than this from home is not the landing asked for
+  /// (`aerie fly` lands on GPS alone, a few metres at most with a healthy fix).
+  double max_touchdown_error_m = 10.0;
   /// Keep the truth/reference trace (sampled at the translation rate).
   bool record_trace = false;
   /// Declare the state estimate lost at this time (tests the emergency
@@ -72,6 +75,7 @@ struct FlightReport {
   bool landed = false;
   bool position_held = true;  ///< false: it could not, and landed where it was
   bool mission_flown = false;  ///< the mission's last waypoint was reached
+  bool landed_home = false;    ///< landed within FlyOptions::max_touchdown_error_m of home
   std::string failure;
   std::vector<TraceSample> trace;
 };

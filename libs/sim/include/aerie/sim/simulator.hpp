@@ -42,6 +42,7 @@ struct SimVehicle {
   SensorSuiteParams sensors;
   CameraSensorParams camera_sensor;
   std::string camera_file;  ///< as written in the vehicle file (resolved by the caller)
+  std::string camera_id = "cam0";  ///< which camera of the camchain file
   /// Reads `airframe`, `rotors`, `aero`, `contact`, `battery`, `charger`,
   /// `avionics`, `sensors` and `camera` (the caller finishes the root).
   [[nodiscard]] static SimVehicle read(const params::Reader& root);

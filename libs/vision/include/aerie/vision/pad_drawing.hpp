@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "aerie/core/result.hpp"
 #include "aerie/vision/tag_bundle.hpp"
 #include "aerie/vision/tag_family.hpp"
 
@@ -42,8 +43,13 @@ class TagPainter {
 /// surface's outline, a cross on the landing point.
 [[nodiscard]] std::string pad_svg(const TagBundle& bundle, const TagFamily& family,
                                   double surface_m = 0.9);
-/// The same as an 8-bit image at `dpi`.
-[[nodiscard]] cv::Mat pad_raster(const TagBundle& bundle, const TagFamily& family, int dpi,
-                                 double surface_m = 0.9);
+/// The largest raster drawn: 100 megapixels (the flight bundle at 200 dpi
+/// is about 90).
+inline constexpr double kMaxRasterPixels = 100e6;
+
+/// The same as an 8-bit image at `dpi`; an error, before anything is
+/// allocated, when it would exceed kMaxRasterPixels.
+[[nodiscard]] Result<cv::Mat> pad_raster(const TagBundle& bundle, const TagFamily& family, int dpi,
+                                         double surface_m = 0.9);
 
 }  // namespace aerie::vision

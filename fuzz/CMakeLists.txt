@@ -1,0 +1,22 @@
+# The fuzz targets (fuzz_targets.hpp). The library is part of every build:
+# tests/fuzz_replay_test replays the corpora through it. With AERIE_FUZZ
+# (scripts/fuzz.sh: clang, build-fuzz/), every target also becomes a
+# libFuzzer program build-fuzz/fuzz/fuzz_<name>.
+add_library(aerie_fuzz_targets STATIC
+  fuzz_targets.cpp config_targets.cpp data_targets.cpp scratch.cpp)
+target_include_directories(aerie_fuzz_targets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(aerie_fuzz_targets PUBLIC aerie::runtime aerie::vision aerie::estimation
+                      opencv_imgcodecs)
+target_compile_definitions(aerie_fuzz_targets PRIVATE AERIE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+aerie_compile_options(aerie_fuzz_targets)
+
+if(AERIE_FUZZ)
+  foreach(target mission vehicle scenario camera bundle fault_matrix overrides inertialnav image)
+    add_executable(fuzz_${target} fuzz_main.cpp)
+    target_compile_definitions(fuzz_${target} PRIVATE AERIE_FUZZ_TARGET=${target})
+    target_link_libraries(fuzz_${target} PRIVATE aerie_fuzz_targets)
+    target_link_options(fuzz_${target} PRIVATE -fsanitize=fuzzer)
+    set_target_properties(fuzz_${target} PROPERTIES RUNTIME_OUTPUT_DIRECTORY
+                          ${PROJECT_BINARY_DIR}/fuzz)
+  endforeach()
+endif()

@@ -1,0 +1,80 @@
+// Fuzz targets of the YAML configuration formats. Each writes its input where
+// the real file would be and calls the same loader the program calls; a
+// loaded mission is also planned, as `aerie mission check` would.
+#include <algorithm>
+#include <string>
+
+#include "aerie/core/duration_text.hpp"
+#include "aerie/guidance/mission_file.hpp"
+#include "aerie/runtime/fault_matrix.hpp"
+#include "aerie/runtime/vehicle_config.hpp"
+#include "aerie/sim/scenario.hpp"
+#include "aerie/vision/camera_file.hpp"
+#include "aerie/vision/tag_bundle.hpp"
+#include "fuzz_targets.hpp"
+#include "scratch.hpp"
+
+namespace aerie::fuzz {
+namespace {
+
+const runtime::VehicleConfig& pelican() {
+  static const runtime::VehicleConfig v =
+      runtime::load_vehicle_config(config_file("vehicles/pelican.yaml")).value();
+  return v;
+}
+
+}  // namespace
+
+void mission(const uint8_t* data, size_t size) {
+  const auto spec =
+      guidance::load_mission_file(write_input("missions", "fuzz-input.yaml", data, size));
+  if (!spec) return;
+  const auto traj = guidance::build_mission_trajectory(*spec, pelican().limits, pelican().planner);
+  if (!traj) return;
+  // A bounded number of samples: the planner's output must be finite everywhere.
+  const double T = traj->duration();
+  for (int i = 0; i <= 64; ++i) {
+    const auto p = traj->sample(T * i / 64.0);
+    if (!p.p_WB.allFinite() || !p.v_WB.allFinite()) __builtin_trap();
+  }
+}
+
+void vehicle(const uint8_t* data, size_t size) {
+  (void)runtime::load_vehicle_config(write_input("vehicles", "fuzz-input.yaml", data, size));
+}
+
+void scenario(const uint8_t* data, size_t size) {
+  (void)sim::load_scenario(write_input("scenarios", "fuzz-input.yaml", data, size));
+}
+
+void camera(const uint8_t* data, size_t size) {
+  const std::string path = write_input("cameras", "fuzz-input.yaml", data, size);
+  (void)vision::load_camera_file(path, "cam0");
+  (void)vision::load_camera_file(path, "cam1");
+}
+
+void bundle(const uint8_t* data, size_t size) {
+  (void)vision::load_bundle_file(write_input("bundles", "fuzz-input.yaml", data, size));
+}
+
+void fault_matrix(const uint8_t* data, size_t size) {
+  // The matrix names its base scenario relative to itself, as config/ does.
+  (void)runtime::load_fault_matrix(write_input("", "fuzz-matrix.yaml", data, size));
+}
+
+void overrides(const uint8_t* data, size_t size) {
+  // First line: a duration as `--duration` takes it; every further line one
+  // `--set KEY=VALUE`, applied to the default scenario.
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  const size_t eol = std::min(text.find('\n'), text.size());
+  (void)parse_duration(std::string_view(text).substr(0, eol));
+  std::vector<std::string> sets;
+  for (size_t at = eol + 1; at < text.size() && sets.size() < 16;) {
+    const size_t end = std::min(text.find('\n', at), text.size());
+    sets.push_back(text.substr(at, end - at));
+    at = end + 1;
+  }
+  (void)sim::load_scenario(config_file("scenarios/default.yaml"), sets);
+}
+
+}  // namespace aerie::fuzz

@@ -1,0 +1,14 @@
+#include "fuzz_targets.hpp"
+
+namespace aerie::fuzz {
+
+const std::vector<NamedTarget>& targets() {
+  static const std::vector<NamedTarget> all = {
+      {"mission", mission},     {"vehicle", vehicle},         {"scenario", scenario},
+      {"camera", camera},       {"bundle", bundle},           {"fault_matrix", fault_matrix},
+      {"overrides", overrides}, {"inertialnav", inertialnav}, {"image", image},
+  };
+  return all;
+}
+
+}  // namespace aerie::fuzz
