@@ -72,14 +72,15 @@ export seconds
 printf '%s\n' "${targets[@]}" | xargs -P "$jobs" -I{} bash -c 'fuzz_one {}'
 
 status=0
-printf '%-13s %8s %12s %6s %8s  %s\n' target seconds runs cov corpus findings
+printf '%-13s %8s %12s %6s %8s %7s %9s  %s\n' target seconds runs cov corpus rss_mb slowest_s findings
 for t in "${targets[@]}"; do
   log="build-fuzz/logs/$t.log"
-  runs="$(sed -nE 's/^stat::number_of_executed_units: *([0-9]+).*/\1/p' "$log" | tail -1)"
+  stat() { sed -nE "s/^stat::$1: *([0-9]+).*/\1/p" "$log" | tail -1; }
   cov="$(grep -oE 'cov: [0-9]+' "$log" | tail -1 | cut -d' ' -f2)"
   findings="$(find "build-fuzz/artifacts/$t" -type f | sed 's|.*/||' | tr '\n' ' ')"
   [[ -n "$findings" ]] && status=1
-  printf '%-13s %8s %12s %6s %8s  %s\n' "$t" "$seconds" "${runs:-?}" "${cov:-?}" \
-    "$(find "fuzz/corpus/$t" -type f | wc -l)" "${findings:-none}"
+  printf '%-13s %8s %12s %6s %8s %7s %9s  %s\n' "$t" "$seconds" "$(stat number_of_executed_units)" \
+    "${cov:-?}" "$(find "fuzz/corpus/$t" -type f | wc -l)" "$(stat peak_rss_mb)" \
+    "$(stat slowest_unit_time_sec)" "${findings:-none}"
 done
 exit "$status"
