@@ -5,6 +5,12 @@
 function(aerie_compile_options target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion
                          -Wno-sign-conversion -Werror)
+  # The sanitizers' instrumentation makes GCC's flow analysis report
+  # uninitialised uses inside libstdc++ that are not there (GCC's manual
+  # warns of such false positives under -fsanitize).
+  if(AERIE_SANITIZE AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(${target} PRIVATE -Wno-maybe-uninitialized)
+  endif()
 endfunction()
 
 # aerie_add_library(<name> [SOURCES ...] [DEPS ...])

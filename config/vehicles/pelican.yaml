@@ -171,6 +171,7 @@ control:
 # range (full well ~10 ke-, read noise ~18 e-).
 camera:
   file: ../cameras/downward.yaml
+  # camera_id: cam0                  # which camera of a multi-camera camchain (default cam0)
   sensor:
     full_well_e: 10000
     read_noise_e: 18

@@ -110,7 +110,7 @@ TEST(VehicleConfig, ASearchThatCanNeverBePlannedIsRefusedWhenLoaded) {
                                     "speed_mps: 5.0}"));
   auto v = aerie::runtime::load_vehicle_config(p);
   ASSERT_FALSE(v.ok());
-  EXPECT_NE(v.error().message.find(":282: autonomy.landing.search: the spiral search cannot be "
+  EXPECT_NE(v.error().message.find(":283: autonomy.landing.search: the spiral search cannot be "
                                    "planned within the vehicle's limits"),
             std::string::npos)
       << v.error().message;
