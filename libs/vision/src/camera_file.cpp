@@ -20,7 +20,6 @@ struct CamSection {
   double timeshift_s = 0.0;
   double rate_hz = 10.0;
   double latency_s = 0.05;
-  int line = 1;
 };
 
 geometry::Pose rigid_transform(const params::Reader& cam, const char* key) {
