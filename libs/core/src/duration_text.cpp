@@ -31,10 +31,7 @@ Result<Duration> parse_duration(std::string_view text) {
     scale = 86400.0;
   else
     return bad();
-  // Ten years of simulated time is far beyond any study, and well inside
-  // what int64 nanoseconds can count.
-  constexpr double kMaxS = 10.0 * 365.25 * 86400.0;
-  if (value * scale > kMaxS) {
+  if (value * scale > kMaxRunSeconds) {
     return Error{"'" + shown + "' is longer than the longest run (10 years, 3652d)"};
   }
   return Duration::seconds(value * scale);

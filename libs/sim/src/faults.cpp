@@ -1,5 +1,7 @@
 #include "aerie/sim/faults.hpp"
 
+#include "aerie/core/duration_text.hpp"
+
 namespace aerie::sim {
 
 using params::Bounds;
@@ -38,8 +40,8 @@ SensorId read_sensor(const params::Reader& r) {
 
 }  // namespace
 
-// A fault's times within the longest run (parse_duration's ten years).
-constexpr double kMaxFaultS = 10.0 * 365.25 * 86400.0;
+// A fault's times lie within the longest run.
+constexpr double kMaxFaultS = kMaxRunSeconds;
 
 Fault read_fault(const params::Reader& r) {
   Fault f;

@@ -10,6 +10,11 @@
 
 namespace aerie {
 
+/// The longest run, and so the latest time anything in a run can happen:
+/// ten years, far beyond any study and well inside int64 nanoseconds.
+inline constexpr double kMaxRunSeconds = 10.0 * 365.25 * 86400.0;
+
+/// At most kMaxRunSeconds.
 [[nodiscard]] Result<Duration> parse_duration(std::string_view text);
 /// "1h 02m 03.5s" style.
 [[nodiscard]] std::string format_duration(Duration d);
