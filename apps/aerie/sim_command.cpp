@@ -86,6 +86,11 @@ std::string failed_run(const runtime::AutonomyRunReport& r, bool faults_injected
   return "";
 }
 
+// null where there is no value (e.g. a 2-sigma ellipse of fewer than two touchdowns).
+nlohmann::json optional_json(const std::optional<double>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+
 nlohmann::json summary_json(const runtime::AutonomyRunReport& r, double start_s) {
   nlohmann::json times = nlohmann::json::object();
   for (const auto& [state, s] : r.time_in_state_s) times[state] = s;
@@ -101,8 +106,8 @@ nlohmann::json summary_json(const runtime::AutonomyRunReport& r, double start_s)
                       {"aborted_approaches", r.aborted_approaches},
                       {"charge_failures", r.charge_failures},
                       {"time_in_state_s", times},
-                      {"landing_error_2sigma_major_m", r.landing_error_2sigma_major_m},
-                      {"landing_error_2sigma_minor_m", r.landing_error_2sigma_minor_m},
+                      {"landing_error_2sigma_major_m", optional_json(r.landing_error_2sigma_major_m)},
+                      {"landing_error_2sigma_minor_m", optional_json(r.landing_error_2sigma_minor_m)},
                       {"data_flight_fraction", r.data_flight_fraction},
                       {"final_state", r.final_state}};
   if (r.crash_reason) j["crash_reason"] = *r.crash_reason;
@@ -248,9 +253,14 @@ void run_sim(const SimOptions& o) {
                 r.crashes);
     std::printf("  searches %d, aborted approaches %d, charge failures %d\n", r.searches,
                 r.aborted_approaches, r.charge_failures);
-    std::printf("  landing error 2-sigma %.3f m x %.3f m; %.1f %% of the time collecting data\n",
-                r.landing_error_2sigma_major_m, r.landing_error_2sigma_minor_m,
-                100.0 * r.data_flight_fraction);
+    if (r.landing_error_2sigma_major_m && r.landing_error_2sigma_minor_m) {
+      std::printf("  landing error 2-sigma %.3f m x %.3f m;", *r.landing_error_2sigma_major_m,
+                  *r.landing_error_2sigma_minor_m);
+    } else {
+      std::printf("  landing error 2-sigma none (%zu touchdowns needed);",
+                  runtime::kMinTouchdownsFor2Sigma);
+    }
+    std::printf(" %.1f %% of the time collecting data\n", 100.0 * r.data_flight_fraction);
     std::printf("  final state %s%s\n", r.final_state.c_str(),
                 r.crash_reason ? (" (crash: " + *r.crash_reason + ")").c_str() : "");
     if (resume)

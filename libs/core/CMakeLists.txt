@@ -6,6 +6,6 @@ aerie_add_library(core
 if(AERIE_BUILD_TESTS)
   aerie_add_test(core_test LABELS core
     SOURCES test/params_test.cpp test/random_test.cpp test/timestamp_test.cpp test/scheduler_test.cpp
-          test/text_test.cpp
+          test/text_test.cpp test/result_test.cpp
     DEPS aerie::core)
 endif()

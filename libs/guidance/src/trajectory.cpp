@@ -1,7 +1,6 @@
 #include "aerie/guidance/trajectory.hpp"
 
 #include <algorithm>
-#include <cassert>
 #include <cmath>
 
 #include "aerie/core/check.hpp"
@@ -12,8 +11,8 @@ namespace aerie::guidance {
 
 void Trajectory::append(const std::array<Polynomial9, 4>& channels, PieceKind kind, int waypoint) {
   for (const auto& c : channels) {
-    assert(std::abs(c.duration() - channels[0].duration()) < 1e-12);
-    (void)c;
+    AERIE_CHECK(std::abs(c.duration() - channels[0].duration()) < 1e-12,
+                "the four channels of a trajectory piece last the same time");
   }
   Piece p;
   p.t0 = duration();

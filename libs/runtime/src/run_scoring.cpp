@@ -59,8 +59,10 @@ void RunScorer::count(const ScoredFlight& f) {
 
 RunTally RunScorer::tally() const {
   RunTally t = tally_;
-  std::tie(t.landing_error_2sigma_major_m, t.landing_error_2sigma_minor_m) =
-      landing_error_2sigma(touchdowns_);
+  if (const auto e = landing_error_2sigma(touchdowns_)) {
+    t.landing_error_2sigma_major_m = e->first;
+    t.landing_error_2sigma_minor_m = e->second;
+  }
   return t;
 }
 
@@ -76,14 +78,15 @@ autonomy::FlightRecord merge(const autonomy::FlightRecord& earlier,
   return f;
 }
 
-std::pair<double, double> landing_error_2sigma(const std::vector<Vector2d>& touchdowns_P) {
-  if (touchdowns_P.empty()) return {0.0, 0.0};
+std::optional<std::pair<double, double>> landing_error_2sigma(
+    const std::vector<Vector2d>& touchdowns_P) {
+  if (touchdowns_P.size() < kMinTouchdownsFor2Sigma) return std::nullopt;
   Eigen::Matrix2d M = Eigen::Matrix2d::Zero();
   for (const auto& p : touchdowns_P) M += p * p.transpose();
   M /= static_cast<double>(touchdowns_P.size());
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(M);
-  return {2.0 * std::sqrt(std::max(0.0, es.eigenvalues()(1))),
-          2.0 * std::sqrt(std::max(0.0, es.eigenvalues()(0)))};
+  return std::pair{2.0 * std::sqrt(std::max(0.0, es.eigenvalues()(1))),
+                   2.0 * std::sqrt(std::max(0.0, es.eigenvalues()(0)))};
 }
 
 }  // namespace aerie::runtime

@@ -9,7 +9,9 @@
 namespace {
 
 using aerie::autonomy::FlightRecord;
+using aerie::runtime::landing_error_2sigma;
 using aerie::runtime::RunScorer;
+using Eigen::Vector2d;
 using Eigen::Vector3d;
 
 aerie::sim::PadParams pad() {
@@ -44,13 +46,23 @@ TEST(RunScoring, TouchdownsAreInThePadFrameAndJudgedAgainstItsSurface) {
   EXPECT_EQ(b.outcome, "off_pad");
   EXPECT_NEAR(b.touchdown_P.y(), -0.5, 1e-12);
   s.count(a);
+  // One touchdown has no spread: no ellipse rather than a minor axis of 0.
+  EXPECT_FALSE(s.tally().landing_error_2sigma_major_m);
+  EXPECT_FALSE(s.tally().landing_error_2sigma_minor_m);
   s.count(b);
   const auto t = s.tally();
   EXPECT_EQ(t.landed_on_pad, 1);
   EXPECT_EQ(t.landed_off_pad, 1);
   // Second moments 0.045 and 0.125 about the landing point: 2 sqrt of each.
-  EXPECT_NEAR(t.landing_error_2sigma_major_m, 2.0 * std::sqrt(0.125), 1e-12);
-  EXPECT_NEAR(t.landing_error_2sigma_minor_m, 2.0 * std::sqrt(0.045), 1e-12);
+  ASSERT_TRUE(t.landing_error_2sigma_major_m && t.landing_error_2sigma_minor_m);
+  EXPECT_NEAR(*t.landing_error_2sigma_major_m, 2.0 * std::sqrt(0.125), 1e-12);
+  EXPECT_NEAR(*t.landing_error_2sigma_minor_m, 2.0 * std::sqrt(0.045), 1e-12);
+}
+
+TEST(RunScoring, NoTouchdownGivesNoEllipse) {
+  EXPECT_FALSE(landing_error_2sigma({}));
+  EXPECT_FALSE(landing_error_2sigma({Vector2d(0.1, 0.0)}));
+  EXPECT_TRUE(landing_error_2sigma({Vector2d(0.1, 0.0), Vector2d(0.0, 0.1)}));
 }
 
 TEST(RunScoring, OnlyAFlightsFirstTouchdownCounts) {

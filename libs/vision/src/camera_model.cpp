@@ -1,7 +1,6 @@
 #include "aerie/vision/camera_model.hpp"
 
 #include <Eigen/LU>
-#include <cassert>
 #include <cmath>
 
 namespace aerie::vision {

@@ -27,12 +27,24 @@ PadExtent pad_extent(const TagBundle& bundle, const TagFamily& family, double su
 TagPainter::TagPainter(const TagBundle& bundle, const TagFamily& family)
     : total_width_(family.total_width()) {
   for (const auto& t : bundle.tags) {
-    tags_.push_back({t.T_PT.inverse(), t.size_m / family.width_at_border(), family.bitmap(t.id)});
+    Tag tag{t.T_PT.inverse(), t.size_m / family.width_at_border(), family.bitmap(t.id)};
+    // Level: the tag's normal is the pad's, so a pad point's distance from
+    // the tag centre in the plane is its distance in the tag frame, and the
+    // bitmap square lies within its circumcircle. The margin covers rounding.
+    const Eigen::Vector3d n_P = t.T_PT.q * Eigen::Vector3d::UnitZ();
+    tag.level = std::abs(n_P.x()) < 1e-12 && std::abs(n_P.y()) < 1e-12;
+    tag.x_P = t.T_PT.p.x();
+    tag.y_P = t.T_PT.p.y();
+    tag.reach_m = 0.5 * tag.cell_m * total_width_ * std::sqrt(2.0) + 1e-9;
+    tags_.push_back(std::move(tag));
   }
 }
 
 std::optional<bool> TagPainter::black_at(double x_P, double y_P) const {
   for (const auto& t : tags_) {
+    if (t.level && (std::abs(x_P - t.x_P) > t.reach_m || std::abs(y_P - t.y_P) > t.reach_m)) {
+      continue;
+    }
     const Eigen::Vector3d q = t.T_TP * Eigen::Vector3d(x_P, y_P, 0.0);
     const double half = 0.5 * t.cell_m * total_width_;
     if (std::abs(q.x()) >= half || std::abs(q.y()) >= half) continue;

@@ -4,10 +4,11 @@
 /// (DESIGN §2 "Errors"); the message is one sentence naming what, where and what
 /// was expected, ready to be shown to a user.
 
-#include <cassert>
 #include <string>
 #include <utility>
 #include <variant>
+
+#include "aerie/core/check.hpp"
 
 namespace aerie {
 
@@ -25,22 +26,22 @@ class [[nodiscard]] Result {
   explicit operator bool() const { return ok(); }
 
   [[nodiscard]] const T& value() const& {
-    assert(ok());
+    AERIE_CHECK(ok(), "the value of a Result that holds an error");
     return std::get<0>(v_);
   }
   [[nodiscard]] T& value() & {
-    assert(ok());
+    AERIE_CHECK(ok(), "the value of a Result that holds an error");
     return std::get<0>(v_);
   }
   [[nodiscard]] T&& value() && {
-    assert(ok());
+    AERIE_CHECK(ok(), "the value of a Result that holds an error");
     return std::get<0>(std::move(v_));
   }
   [[nodiscard]] const T& operator*() const& { return value(); }
   [[nodiscard]] const T* operator->() const { return &value(); }
 
   [[nodiscard]] const Error& error() const {
-    assert(!ok());
+    AERIE_CHECK(!ok(), "the error of a Result that holds a value");
     return std::get<1>(v_);
   }
 
@@ -57,7 +58,7 @@ class [[nodiscard]] Status {
   [[nodiscard]] bool ok() const { return ok_; }
   explicit operator bool() const { return ok_; }
   [[nodiscard]] const Error& error() const {
-    assert(!ok_);
+    AERIE_CHECK(!ok_, "the error of a Status that is ok");
     return error_;
   }
 

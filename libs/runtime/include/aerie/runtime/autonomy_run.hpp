@@ -80,7 +80,8 @@ struct AutonomyRunReport {
   std::map<std::string, double> time_in_state_s;
   int landed_on_pad = 0, landed_off_pad = 0, emergency_landings = 0, crashes = 0;
   int searches = 0, aborted_approaches = 0, charge_failures = 0;
-  double landing_error_2sigma_major_m = 0.0, landing_error_2sigma_minor_m = 0.0;
+  /// None below runtime::kMinTouchdownsFor2Sigma touchdowns.
+  std::optional<double> landing_error_2sigma_major_m, landing_error_2sigma_minor_m;
   double data_flight_fraction = 0.0;
   std::string final_state;
   std::optional<std::string> crash_reason;

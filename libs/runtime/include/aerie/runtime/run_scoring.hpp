@@ -38,7 +38,8 @@ struct ScoredFlight {
 struct RunTally {
   int landed_on_pad = 0, landed_off_pad = 0, emergency_landings = 0, crashes = 0;
   int searches = 0;
-  double landing_error_2sigma_major_m = 0.0, landing_error_2sigma_minor_m = 0.0;
+  /// None below kMinTouchdownsFor2Sigma touchdowns.
+  std::optional<double> landing_error_2sigma_major_m, landing_error_2sigma_minor_m;
 };
 
 class RunScorer {
@@ -82,9 +83,14 @@ class RunScorer {
 [[nodiscard]] autonomy::FlightRecord merge(const autonomy::FlightRecord& earlier,
                                            const autonomy::FlightRecord& later);
 
-/// The 2-sigma half-axes of the touchdown positions about the landing point
-/// (2 sqrt of the eigenvalues of their second-moment matrix, so a bias counts).
-[[nodiscard]] std::pair<double, double> landing_error_2sigma(
+/// Fewer touchdowns than this give no 2-sigma ellipse: one point has no
+/// spread, and none has no error.
+inline constexpr size_t kMinTouchdownsFor2Sigma = 2;
+
+/// The 2-sigma half-axes (major, minor) of the touchdown positions about the
+/// landing point (2 sqrt of the eigenvalues of their second-moment matrix, so
+/// a bias counts); none below kMinTouchdownsFor2Sigma touchdowns.
+[[nodiscard]] std::optional<std::pair<double, double>> landing_error_2sigma(
     const std::vector<Eigen::Vector2d>& touchdowns_P);
 
 }  // namespace aerie::runtime

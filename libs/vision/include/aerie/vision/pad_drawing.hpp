@@ -34,6 +34,11 @@ class TagPainter {
     geometry::Pose T_TP;
     double cell_m;
     cv::Mat bitmap;
+    /// For a tag lying flat in the pad plane: the centre and the half side of
+    /// a square in the pad frame outside which the tag cannot be, so that
+    /// most points skip the tag's pose transform.
+    bool level = false;
+    double x_P = 0.0, y_P = 0.0, reach_m = 0.0;
   };
   std::vector<Tag> tags_;
   int total_width_;
