@@ -12,6 +12,9 @@ find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 # (image_u8_destroy, apriltag_to_image's result) live in libapriltag-utils.
 find_package(apriltag REQUIRED)
 find_package(SQLite3 REQUIRED)
+# Camera images are decoded with libpng and libjpeg directly (vision/src/image_codecs.cpp).
+find_package(PNG REQUIRED)
+find_package(JPEG REQUIRED)
 if(AERIE_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)

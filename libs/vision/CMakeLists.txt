@@ -14,9 +14,10 @@ aerie_add_library(vision
     src/landing_vision.cpp
     src/pad_drawing.cpp
     src/image_file.cpp
+    src/image_codecs.cpp
   DEPS aerie::geometry aerie::core opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d
        apriltag::apriltag
-       apriltag-utils)
+       apriltag-utils PNG::PNG JPEG::JPEG)
 target_include_directories(aerie_vision SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
 
 if(AERIE_BUILD_TESTS)

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -60,15 +61,25 @@ TEST(VisionCli, RenderThenDetectRecoversThePose) {
     }
     std::ofstream(d / "bomb.png", std::ios::binary) << png;
   }
+  {
+    const std::string png = slurp(frame);  // cut off half-way through its image data
+    std::ofstream(d / "cut.png", std::ios::binary) << png.substr(0, png.size() / 2);
+  }
   fs::copy_file(frame, d / "last.png", fs::copy_options::overwrite_existing);
   r = run_aerie("detect" + kCam + kBundle + " --json " + frame.string() + " " +
                 (d / "junk.png").string() + " " + (d / "bomb.png").string() + " " +
-                (d / "last.png").string());
-  EXPECT_EQ(r.exit_code, 1);  // two files were bad...
+                (d / "cut.png").string() + " " + (d / "last.png").string());
+  EXPECT_EQ(r.exit_code, 1);  // three files were bad...
   EXPECT_NE(r.err.find("junk.png: not a PNG or JPEG image"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("bomb.png: image is 60000x60000, the camera's resolution is 752x480"),
             std::string::npos)
       << r.err;
+  EXPECT_NE(r.err.find("cut.png: the image data cannot be decoded"), std::string::npos) << r.err;
+  // ...each in one line of ours, then the batch's own line, and nothing from
+  // the decoding libraries.
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 4) << r.err;
+  EXPECT_NE(r.err.find("some images could not be processed"), std::string::npos) << r.err;
+  EXPECT_EQ(r.err.find("libpng"), std::string::npos) << r.err;
   std::istringstream lines(r.out);  // ...the good ones, before and after, were processed
   std::string line, last;
   ASSERT_TRUE(std::getline(lines, line));

@@ -5,8 +5,9 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <opencv2/imgcodecs.hpp>
 #include <vector>
+
+#include "image_codecs.hpp"
 
 namespace aerie::vision {
 namespace {
@@ -89,22 +90,10 @@ Result<cv::Mat> decode_gray_image(std::span<const uint8_t> bytes, const std::str
                  std::to_string(header->height) + ", the camera's resolution is " +
                  std::to_string(width) + "x" + std::to_string(height)};
   }
-  cv::Mat gray;
-  try {
-    // imdecode reads from a Mat header over the bytes; it does not modify them.
-    const cv::Mat buffer(1, static_cast<int>(bytes.size()), CV_8UC1,
-                         const_cast<uint8_t*>(bytes.data()));
-    gray = cv::imdecode(buffer, cv::IMREAD_GRAYSCALE);
-  } catch (const cv::Exception& e) {
-    return Error{name + ": the image data cannot be decoded (" + e.err + ")"};
-  }
-  if (gray.empty())
-    return Error{name + ": the image data cannot be decoded (corrupt or truncated)"};
-  if (gray.cols != width || gray.rows != height || gray.type() != CV_8UC1) {
-    return Error{name + ": decoded to " + std::to_string(gray.cols) + "x" +
-                 std::to_string(gray.rows) + " pixels, although its header said " +
-                 std::to_string(width) + "x" + std::to_string(height)};
-  }
+  cv::Mat gray(height, width, CV_8UC1);
+  const auto failure = header->format == ImageFormat::kPng ? detail::decode_png_gray(bytes, gray)
+                                                           : detail::decode_jpeg_gray(bytes, gray);
+  if (failure) return Error{name + ": the image data cannot be decoded (" + *failure + ")"};
   return gray;
 }
 

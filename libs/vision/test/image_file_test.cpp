@@ -49,6 +49,26 @@ TEST(ImageFile, PngAndJpegOfTheCamerasSizeDecodeToGray) {
   EXPECT_TRUE(v::decode_gray_image(jpg, "a.jpg", 752, 480).ok());
 }
 
+// The decoders (libpng and libjpeg called directly) give what OpenCV's
+// imdecode(IMREAD_GRAYSCALE) gave, for the layouts a camera image comes in.
+TEST(ImageFile, DecodesAsOpenCvDidForEveryLayout) {
+  const cv::Mat g = gradient(752, 480);
+  cv::Mat bgr, bgra, g16;
+  cv::merge(std::vector<cv::Mat>{g, 255 - g, g / 2}, bgr);
+  cv::merge(std::vector<cv::Mat>{g, 255 - g, g / 2, g}, bgra);
+  g.convertTo(g16, CV_16UC1, 257.0);
+  const std::vector<std::pair<std::string, cv::Mat>> cases = {
+      {".png", g}, {".png", bgr}, {".png", bgra}, {".png", g16}, {".jpg", g}, {".jpg", bgr}};
+  for (const auto& [ext, img] : cases) {
+    const auto bytes = encode(ext, img);
+    const cv::Mat expected = cv::imdecode(bytes, cv::IMREAD_GRAYSCALE);
+    auto got = v::decode_gray_image(bytes, "a" + ext, 752, 480);
+    ASSERT_TRUE(got.ok()) << got.error().message;
+    EXPECT_EQ(cv::norm(*got, expected, cv::NORM_INF), 0.0)
+        << ext << " with " << img.channels() << " channels of depth " << img.depth();
+  }
+}
+
 TEST(ImageFile, AHeaderClaimingAHugeImageIsRefusedBeforeDecoding) {
   auto png = encode(".png", gradient(16, 16));
   put_big_endian(png, 16, 60000);
@@ -77,6 +97,13 @@ TEST(ImageFile, CorruptTruncatedOrForeignBytesGiveOneSentence) {
   auto s = v::decode_gray_image(stub, "stub.png", 752, 480);
   ASSERT_FALSE(s.ok());
   EXPECT_EQ(s.error().message, "stub.png: a PNG file without its IHDR header chunk");
+  // libjpeg finishes a cut JPEG with grey and a warning: refused, not guessed at.
+  auto jpg = encode(".jpg", gradient(752, 480));
+  jpg.resize(jpg.size() / 2);
+  auto cut = v::decode_gray_image(jpg, "half.jpg", 752, 480);
+  ASSERT_FALSE(cut.ok());
+  EXPECT_EQ(cut.error().message.rfind("half.jpg: the image data cannot be decoded (", 0), 0u)
+      << cut.error().message;
   const std::vector<uint8_t> soi = {0xff, 0xd8, 0xff, 0xe0, 0x00};
   auto j = v::decode_gray_image(soi, "stub.jpg", 752, 480);
   ASSERT_FALSE(j.ok());

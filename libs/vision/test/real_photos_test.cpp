@@ -7,8 +7,10 @@
 #include <filesystem>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
+#include <iterator>
 #include <regex>
 
+#include "aerie/vision/image_file.hpp"
 #include "aerie/vision/tag_detector.hpp"
 
 namespace v = aerie::vision;
@@ -58,8 +60,20 @@ TEST(RealPhotos, EveryAnnotatedTagFoundWithCornersWithinOnePixel) {
   double worst = 0.0;
   for (const auto& entry : fs::directory_iterator(photos_dir())) {
     if (entry.path().extension() != ".jpg") continue;
-    const cv::Mat gray = cv::imread(entry.path().string(), cv::IMREAD_GRAYSCALE);
-    ASSERT_FALSE(gray.empty()) << entry.path();
+    // Through aerie's own reader (what `detect` uses), which must agree with OpenCV's.
+    std::ifstream in(entry.path(), std::ios::binary);
+    const std::vector<uint8_t> bytes((std::istreambuf_iterator<char>(in)),
+                                     std::istreambuf_iterator<char>());
+    const auto header = v::read_image_header(bytes, entry.path().string());
+    ASSERT_TRUE(header.ok()) << header.error().message;
+    const auto decoded =
+        v::decode_gray_image(bytes, entry.path().string(), header->width, header->height);
+    ASSERT_TRUE(decoded.ok()) << decoded.error().message;
+    const cv::Mat gray = *decoded;
+    EXPECT_EQ(cv::norm(gray, cv::imread(entry.path().string(), cv::IMREAD_GRAYSCALE),
+                       cv::NORM_INF),
+              0.0)
+        << entry.path();
     const auto truth = read_annotations(fs::path(entry.path()).replace_extension(".txt"));
     ASSERT_FALSE(truth.empty());
     const auto found = detector.detect(gray);

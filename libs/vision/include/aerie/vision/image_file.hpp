@@ -4,8 +4,10 @@
 ///
 /// An image file is input from outside, so its header is checked before any
 /// pixel is decoded: a PNG whose IHDR claims 60000 x 60000 would otherwise
-/// make the decoder allocate gigabytes. Every failure, the decoder's
-/// exceptions included, becomes one sentence naming the file.
+/// make the decoder allocate gigabytes. Every failure becomes one sentence
+/// naming the file, and nothing else reaches stderr: libpng and libjpeg are
+/// called with error handlers of our own (src/image_codecs.cpp). A JPEG that
+/// libjpeg can only finish with made-up data (truncated, corrupt) is refused.
 
 #include <cstdint>
 #include <opencv2/core.hpp>
