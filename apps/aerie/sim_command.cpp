@@ -94,22 +94,23 @@ nlohmann::json optional_json(const std::optional<double>& v) {
 nlohmann::json summary_json(const runtime::AutonomyRunReport& r, double start_s) {
   nlohmann::json times = nlohmann::json::object();
   for (const auto& [state, s] : r.time_in_state_s) times[state] = s;
-  nlohmann::json j = {{"sim_s", r.sim_s},
-                      {"wall_s", r.wall_s},
-                      {"real_time_factor", (r.sim_s - start_s) / std::max(r.wall_s, 1e-9)},
-                      {"flights", r.total_flights()},
-                      {"landed_on_pad", r.landed_on_pad},
-                      {"landed_off_pad", r.landed_off_pad},
-                      {"emergency_landings", r.emergency_landings},
-                      {"crashes", r.crashes},
-                      {"searches", r.searches},
-                      {"aborted_approaches", r.aborted_approaches},
-                      {"charge_failures", r.charge_failures},
-                      {"time_in_state_s", times},
-                      {"landing_error_2sigma_major_m", optional_json(r.landing_error_2sigma_major_m)},
-                      {"landing_error_2sigma_minor_m", optional_json(r.landing_error_2sigma_minor_m)},
-                      {"data_flight_fraction", r.data_flight_fraction},
-                      {"final_state", r.final_state}};
+  nlohmann::json j = {
+      {"sim_s", r.sim_s},
+      {"wall_s", r.wall_s},
+      {"real_time_factor", (r.sim_s - start_s) / std::max(r.wall_s, 1e-9)},
+      {"flights", r.total_flights()},
+      {"landed_on_pad", r.landed_on_pad},
+      {"landed_off_pad", r.landed_off_pad},
+      {"emergency_landings", r.emergency_landings},
+      {"crashes", r.crashes},
+      {"searches", r.searches},
+      {"aborted_approaches", r.aborted_approaches},
+      {"charge_failures", r.charge_failures},
+      {"time_in_state_s", times},
+      {"landing_error_2sigma_major_m", optional_json(r.landing_error_2sigma_major_m)},
+      {"landing_error_2sigma_minor_m", optional_json(r.landing_error_2sigma_minor_m)},
+      {"data_flight_fraction", r.data_flight_fraction},
+      {"final_state", r.final_state}};
   if (r.crash_reason) j["crash_reason"] = *r.crash_reason;
   if (r.storage_error) j["storage_error"] = *r.storage_error;
   if (r.grounded_reason) j["grounded_reason"] = *r.grounded_reason;
@@ -292,7 +293,8 @@ void add_sim_command(CLI::App& app) {
       ->check(CLI::Validator(
           [](const std::string& v) {
             // CLI11 would wrap "-1" to 2^64 - 1 in an unsigned option.
-            const bool digits = !v.empty() && v.find_first_not_of("0123456789") == std::string::npos;
+            const bool digits =
+                !v.empty() && v.find_first_not_of("0123456789") == std::string::npos;
             return digits ? std::string() : "expected a non-negative integer, got '" + v + "'";
           },
           "UINT"));

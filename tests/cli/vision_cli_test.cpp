@@ -103,7 +103,8 @@ TEST(VisionCli, BadCameraOrPoseFailsWithOneSentence) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("the camera must be above the pad"), std::string::npos) << r.err;
   // NaN had rendered an image.
-  const fs::path out = fs::temp_directory_path() / ("aerie_nan_pose_" + std::to_string(::getpid()) + ".png");
+  const fs::path out =
+      fs::temp_directory_path() / ("aerie_nan_pose_" + std::to_string(::getpid()) + ".png");
   r = run_aerie("camera render" + kCam + kBundle + " --pose nan 0 4 180 0 0 --out " + out.string());
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("--pose: number 1 must be finite and within"), std::string::npos) << r.err;

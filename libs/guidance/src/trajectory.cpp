@@ -4,7 +4,6 @@
 #include <cmath>
 
 #include "aerie/core/check.hpp"
-
 #include "aerie/geometry/rotation.hpp"
 
 namespace aerie::guidance {

@@ -6,8 +6,8 @@
 
 #include <filesystem>
 #include <fstream>
-#include <opencv2/imgcodecs.hpp>
 #include <iterator>
+#include <opencv2/imgcodecs.hpp>
 #include <regex>
 
 #include "aerie/vision/image_file.hpp"
@@ -70,8 +70,7 @@ TEST(RealPhotos, EveryAnnotatedTagFoundWithCornersWithinOnePixel) {
         v::decode_gray_image(bytes, entry.path().string(), header->width, header->height);
     ASSERT_TRUE(decoded.ok()) << decoded.error().message;
     const cv::Mat gray = *decoded;
-    EXPECT_EQ(cv::norm(gray, cv::imread(entry.path().string(), cv::IMREAD_GRAYSCALE),
-                       cv::NORM_INF),
+    EXPECT_EQ(cv::norm(gray, cv::imread(entry.path().string(), cv::IMREAD_GRAYSCALE), cv::NORM_INF),
               0.0)
         << entry.path();
     const auto truth = read_annotations(fs::path(entry.path()).replace_extension(".txt"));
