@@ -24,8 +24,10 @@ jobs="${AERIE_JOBS:-$(nproc)}"
 # the same code over seeds and cells) and the seven closed-loop tests that
 # take 15 s or more in Release. Instrumented, the simulator runs about 8 times
 # slower, and these alone would take over an hour on two cores, more than CI
-# has. The code they fly is flown, sanitized, by the other SITL tests;
-# `--sanitize` runs them too.
+# has. The other SITL tests fly, sanitized, takeoffs, missions, vision
+# landings, charging, restarts and some injected faults; the fault kinds that
+# only the matrix injects are not flown sanitized there. `--sanitize` runs
+# everything.
 heavy='^(seed_sweep\.|fault_matrix_test\.Cells/'
 heavy+='|sim_cli_test\.SimCli\.(TheSeedsThatWereGroundedFlyTheirWholeDuration|APackShortOfChargeIsChargedBeforeTheFirstTakeoff)$'
 heavy+='|sim_outputs_test\.SimOutputs\.(AKilledRunResumesFromItsCheckpointToItsEnd|SigkillAtAnyMomentLeavesValidFilesAndAReadableStorage|AFinishedRunIsExtendedByALongerDuration)$'
