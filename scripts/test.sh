@@ -22,7 +22,7 @@ jobs="${AERIE_JOBS:-$(nproc)}"
 # Left out of the sanitizer pass of the README's command: the closed-loop
 # studies (the seed sweep and the fault matrix's cells: many full flights of
 # the same code over seeds and cells) and the seven closed-loop tests that
-# take 15 s or more in Release. Instrumented, the simulator runs about 8 times
+# take 15 s or more in Release. Instrumented, the simulator runs 6 to 8 times
 # slower, and these alone would take over an hour on two cores, more than CI
 # has. The other SITL tests fly, sanitized, takeoffs, missions, vision
 # landings, charging, restarts and some injected faults; the fault kinds that
