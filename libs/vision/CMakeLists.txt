@@ -25,5 +25,6 @@ if(AERIE_BUILD_TESTS)
     SOURCES test/camera_model_test.cpp test/vision_files_test.cpp test/pad_filter_test.cpp
             test/calibration_math_test.cpp test/real_photos_test.cpp
             test/corner_refiner_test.cpp test/camchain_test.cpp test/image_file_test.cpp
+            test/pad_drawing_test.cpp
     DEPS aerie::vision opencv_imgcodecs)
 endif()
