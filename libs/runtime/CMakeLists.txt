@@ -10,6 +10,7 @@ aerie_add_library(runtime
     src/run_scoring.cpp
     src/fault_matrix.cpp
     src/pad_relocalisation.cpp
+    src/landing_frames.cpp
   DEPS aerie::autonomy aerie::control aerie::estimation aerie::guidance aerie::sim aerie::vision aerie::core)
 
 if(AERIE_BUILD_TESTS)

@@ -11,6 +11,7 @@ aerie_add_library(vision
     src/pose_buffer.cpp
     src/pad_filter.cpp
     src/bundle_calibration.cpp
+    src/tag_tracker.cpp
     src/landing_vision.cpp
     src/pad_drawing.cpp
     src/image_file.cpp
@@ -25,6 +26,6 @@ if(AERIE_BUILD_TESTS)
     SOURCES test/camera_model_test.cpp test/vision_files_test.cpp test/pad_filter_test.cpp
             test/calibration_math_test.cpp test/real_photos_test.cpp
             test/corner_refiner_test.cpp test/camchain_test.cpp test/image_file_test.cpp
-            test/pad_drawing_test.cpp
+            test/pad_drawing_test.cpp test/tag_tracker_test.cpp
     DEPS aerie::vision opencv_imgcodecs)
 endif()

@@ -8,9 +8,11 @@
 #include "aerie/core/random.hpp"
 #include "aerie/geometry/rotation.hpp"
 #include "aerie/runtime/bundle_study.hpp"
+#include "aerie/runtime/landing_frames.hpp"
 #include "aerie/sim/camera_renderer.hpp"
 #include "aerie/vision/bundle_calibration.hpp"
 #include "aerie/vision/bundle_pose.hpp"
+#include "aerie/vision/landing_vision.hpp"
 #include "aerie/vision/tag_detector.hpp"
 #include "aerie/vision/undistorter.hpp"
 #include "sitl_support.hpp"
@@ -379,6 +381,52 @@ TEST(VisionSitl, CornerFitBeatsLibapriltagOnSmallTagsAlsoAfterJpeg) {
   }
   std::printf("fitted tags' centres: worst %.3f px from the true centre\n", worst_centre);
   EXPECT_LT(worst_centre, 0.15);
+}
+
+// The tracker's windowed search against a whole-frame search of the same
+// frame, over a rendered final approach from 6 m to 0.5 m, with the vehicle
+// pose the tracker predicts from off by an estimator-like error (a random
+// walk of a few centimetres and a degree): the same tags, with the same
+// corners, and most frames searched in windows only.
+TEST(VisionSitl, TrackedSearchFindsTheTagsAndCornersOfAWholeFrameSearch) {
+  const aerie::runtime::VehicleConfig vehicle = t::vehicle();
+  const v::TagBundle bundle = flight_bundle();
+  const auto frames = aerie::runtime::render_landing_frames(vehicle, bundle, {});
+  v::LandingVision vision(vehicle.camera, bundle, vehicle.vision);
+  aerie::Rng rng(7);
+  Vector3d p_err = Vector3d::Zero(), th_err = Vector3d::Zero();
+  size_t tracked = 0, with_tags = 0, tags = 0;
+  double worst_px = 0.0;
+  for (size_t k = 0; k < frames.size(); ++k) {
+    const auto& f = frames[k];
+    for (int i = 0; i < 3; ++i) {
+      p_err[i] = 0.9 * p_err[i] + rng.normal(0.0, 0.01);
+      th_err[i] = 0.9 * th_err[i] + rng.normal(0.0, geo::deg_to_rad(0.2));
+    }
+    const geo::Pose T_WB_est{(f.T_WB.q * geo::quat_exp(th_err)).normalized(), f.T_WB.p + p_err};
+    const v::FrameResult r = vision.process(f.raw, f.t, T_WB_est);
+    cv::Mat pinhole;
+    vision.undistorter().undistort(f.raw, pinhole);
+    const auto whole = vision.undistorter().inside(vision.detector().detect(pinhole));
+    tracked += r.tracked ? 1 : 0;
+    with_tags += whole.empty() ? 0 : 1;
+    ASSERT_EQ(r.detections.size(), whole.size()) << "frame " << k;
+    for (const v::TagDetection& w : whole) {
+      const auto same = std::find_if(r.detections.begin(), r.detections.end(),
+                                     [&](const v::TagDetection& d) { return d.id == w.id; });
+      ASSERT_NE(same, r.detections.end()) << "frame " << k << ": tag " << w.id << " missed";
+      for (int c = 0; c < 4; ++c)
+        worst_px = std::max(worst_px, (same->corners[c] - w.corners[c]).norm());
+      ++tags;
+    }
+  }
+  EXPECT_LT(worst_px, 0.01);
+  EXPECT_GT(with_tags, frames.size() * 3 / 4);
+  EXPECT_GT(tags, with_tags);
+  // Every frame with tags but the scheduled whole-frame searches (1 in 8).
+  EXPECT_GE(tracked, with_tags * 4 / 5) << "frames searched in windows only";
+  std::printf("%zu frames, %zu with tags, %zu tracked, %zu tags, worst corner difference %.2g px\n",
+              frames.size(), with_tags, tracked, tags, worst_px);
 }
 
 }  // namespace

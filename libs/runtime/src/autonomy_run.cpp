@@ -152,13 +152,7 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
   const estimation::Site site = site_of(scenario, vehicle.sim.model);
   EkfStateSource ekf(sim, vehicle.estimator, site);
   FlightStack stack(vehicle, sim, scheduler, ekf);
-  // Quad detection on the image decimated by 2: 2.5x faster than full
-  // resolution, the corners still refined on the full image; accuracy is
-  // unchanged up to 7 m and the bundle is still found from 10 m
-  // (docs/autonomy.md) -- the landing flies at 2-6 m.
-  vision::LandingVisionParams vision_params;
-  vision_params.detector.quad_decimate = 2.0f;
-  vision::LandingVision vision(vehicle.camera, *bundle, vision_params);
+  vision::LandingVision vision(vehicle.camera, *bundle, vehicle.vision);
   vision::PoseBuffer poses;
 
   // The station as surveyed: B at rest on the pad centre, the landing point.

@@ -16,13 +16,34 @@ LandingVision::LandingVision(const CameraConfig& camera, const TagBundle& bundle
       params_(params),
       undistorter_(camera.model, camera.model.rectified()),
       detector_(family_of(bundle), params.detector),
-      filter_(params.filter) {}
+      filter_(params.filter),
+      tracker_(bundle, undistorter_.target(), detector_.window_reach_px(), params.tracking) {}
+
+std::vector<TagDetection> LandingVision::detect(const cv::Mat& raw,
+                                                const std::optional<geometry::Pose>& T_WB,
+                                                bool& tracked) {
+  std::optional<geometry::Pose> T_CW;
+  if (T_WB) T_CW = (*T_WB * camera_.T_BC).inverse();
+  const SearchPlan plan = tracker_.plan(T_CW);
+  tracked = false;
+  if (!plan.whole_frame) {
+    for (const cv::Rect& w : plan.windows) undistorter_.undistort(raw, pinhole_image_, w);
+    std::vector<TagDetection> found;
+    if (!plan.windows.empty())
+      found = undistorter_.inside(detector_.detect(pinhole_image_, plan.windows));
+    if (tracker_.confirms(plan, found)) {
+      tracked = true;
+      return found;
+    }
+  }
+  undistorter_.undistort(raw, pinhole_image_);
+  return undistorter_.inside(detector_.detect(pinhole_image_));
+}
 
 FrameResult LandingVision::process(const cv::Mat& raw, Timestamp t,
                                    const std::optional<geometry::Pose>& T_WB) {
   FrameResult r;
-  undistorter_.undistort(raw, pinhole_image_);
-  r.detections = undistorter_.inside(detector_.detect(pinhole_image_));
+  r.detections = detect(raw, T_WB, r.tracked);
   std::optional<Eigen::Vector3d> up_C;
   if (T_WB) {
     // The world's up seen from the camera: the prior of the planar ambiguity.
@@ -33,6 +54,9 @@ FrameResult LandingVision::process(const cv::Mat& raw, Timestamp t,
     r.measurement = pad_in_world(t, *T_WB, camera_.T_BC, *r.bundle);
     filter_.update(*r.measurement);
   }
+  std::optional<geometry::Pose> T_WP;
+  if (r.bundle && T_WB) T_WP = *T_WB * camera_.T_BC * r.bundle->T_CP;
+  tracker_.update(r.detections, !r.tracked, T_WP);
   return r;
 }
 

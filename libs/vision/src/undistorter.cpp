@@ -44,4 +44,13 @@ void Undistorter::undistort(const cv::Mat& raw, cv::Mat& pinhole) const {
             cv::Scalar(0));
 }
 
+void Undistorter::undistort(const cv::Mat& raw, cv::Mat& pinhole, const cv::Rect& window) const {
+  pinhole.create(target_.height(), target_.width(), raw.type());
+  const cv::Rect w = window & cv::Rect(0, 0, target_.width(), target_.height());
+  if (w.area() == 0) return;
+  cv::Mat dst = pinhole(w);
+  cv::remap(raw, dst, map_fixed_(w), map_interp_(w), cv::INTER_LINEAR, cv::BORDER_CONSTANT,
+            cv::Scalar(0));
+}
+
 }  // namespace aerie::vision

@@ -12,6 +12,7 @@
 #include "aerie/guidance/limits.hpp"
 #include "aerie/sim/simulator.hpp"
 #include "aerie/vision/camera_file.hpp"
+#include "aerie/vision/landing_vision.hpp"
 
 namespace aerie::runtime {
 
@@ -23,7 +24,19 @@ struct VehicleConfig {
   estimation::EstimatorParams estimator;
   sim::SimVehicle sim;          ///< the physical model the simulator flies
   vision::CameraConfig camera;  ///< the navigation camera (`camera.file`)
+  /// The landing vision's settings (not yet in the vehicle file).
+  vision::LandingVisionParams vision = flight_vision_params();
   autonomy::AutonomyParams autonomy;
+
+  /// What the flight stack runs: quad detection on the image decimated by 2,
+  /// 2.5x faster than full resolution, the corners still refined on the
+  /// full image; accuracy is unchanged up to 7 m and the bundle is still
+  /// found from 10 m (docs/autonomy.md) -- the landing flies at 2-6 m.
+  [[nodiscard]] static vision::LandingVisionParams flight_vision_params() {
+    vision::LandingVisionParams p;
+    p.detector.quad_decimate = 2.0f;
+    return p;
+  }
 };
 
 [[nodiscard]] Result<VehicleConfig> load_vehicle_config(const std::string& path);

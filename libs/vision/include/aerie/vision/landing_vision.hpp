@@ -12,6 +12,7 @@
 #include "aerie/vision/pad_filter.hpp"
 #include "aerie/vision/tag_bundle.hpp"
 #include "aerie/vision/tag_detector.hpp"
+#include "aerie/vision/tag_tracker.hpp"
 #include "aerie/vision/undistorter.hpp"
 
 namespace aerie::vision {
@@ -20,12 +21,16 @@ struct LandingVisionParams {
   DetectorParams detector;
   BundlePoseParams pose;
   PadFilterParams filter;
+  TrackingParams tracking;
 };
 
 struct FrameResult {
   std::vector<TagDetection> detections;  ///< in rectified (pinhole) pixels
   std::optional<BundlePose> bundle;
   std::optional<PadMeasurement> measurement;  ///< when the vehicle pose was known
+  /// Searched in windows around the predicted tags only (TagTracker), not
+  /// the whole frame.
+  bool tracked = false;
 };
 
 class LandingVision {
@@ -35,6 +40,7 @@ class LandingVision {
 
   /// Processes one raw frame exposed at `t`; `T_WB` is the vehicle pose at
   /// that time (from a pose buffer). Feeds the filter with the measurement.
+  /// Only the part of the frame the tracker searches is undistorted.
   FrameResult process(const cv::Mat& raw, Timestamp t, const std::optional<geometry::Pose>& T_WB);
 
   [[nodiscard]] PadFilter& filter() { return filter_; }
@@ -46,12 +52,18 @@ class LandingVision {
   [[nodiscard]] const Undistorter& undistorter() const { return undistorter_; }
 
  private:
+  // The tags of one raw frame: in the tracker's windows, or in the whole
+  // frame when it plans so or the windows miss a tag they should hold.
+  std::vector<TagDetection> detect(const cv::Mat& raw, const std::optional<geometry::Pose>& T_WB,
+                                   bool& tracked);
+
   CameraConfig camera_;
   TagBundle bundle_;
   LandingVisionParams params_;
   Undistorter undistorter_;
   TagDetector detector_;
   PadFilter filter_;
+  TagTracker tracker_;
   cv::Mat pinhole_image_;
 };
 

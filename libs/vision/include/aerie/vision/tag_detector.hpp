@@ -60,17 +60,35 @@ class TagDetector {
   TagDetector(const TagDetector&) = delete;
   TagDetector& operator=(const TagDetector&) = delete;
 
-  /// Detects tags in an 8-bit single-channel image (continuous or not).
+  /// Detects tags in an 8-bit single-channel image (continuous or not). The
+  /// image is never modified.
   [[nodiscard]] std::vector<TagDetection> detect(const cv::Mat& gray) const;
+  /// How far around a tag libapriltag looks [px]: a pixel's threshold comes
+  /// from the extremes of the 3 x 3 tiles of 4 decimated pixels around its
+  /// own tile (apriltag_quad_thresh.c), up to 11 decimated pixels away.
+  [[nodiscard]] double window_reach_px() const;
+  /// Detects tags inside `windows` of `gray` only: nothing outside them is
+  /// read. A tag whose box lies window_reach_px() inside a window gets
+  /// exactly the corners a search of the whole image gives, because the windows are searched in
+  /// place in an image of the whole size that is flat grey elsewhere: libapriltag's arithmetic is
+  /// not exactly translation-invariant (a cut-out search moves corners by up to 0.06 px), and flat
+  /// pixels cost it almost nothing.
+  [[nodiscard]] std::vector<TagDetection> detect(const cv::Mat& gray,
+                                                 const std::vector<cv::Rect>& windows);
 
   [[nodiscard]] const TagFamily& family() const { return *family_; }
   [[nodiscard]] const DetectorParams& params() const { return params_; }
 
  private:
+  // The bitmap fit of one detection's corners (in `gray`'s pixels).
+  void refine(const cv::Mat& gray, TagDetection& d) const;
+
   std::shared_ptr<TagFamily> family_;
   DetectorParams params_;
   std::vector<cv::Mat> bitmaps_;  // by id, for the corner refinement
   apriltag_detector* detector_;
+  cv::Mat canvas_;                 // the windowed search's image
+  std::vector<cv::Rect> painted_;  // the windows copied into it last time
 };
 
 }  // namespace aerie::vision

@@ -16,6 +16,10 @@ class Undistorter {
   Undistorter(const CameraModel& raw, const CameraModel& target);
 
   void undistort(const cv::Mat& raw, cv::Mat& pinhole) const;
+  /// Only the pixels of `window` of the pinhole image, each exactly as the
+  /// whole-image call gives it; `pinhole` is (re)allocated to the whole size,
+  /// and what lies outside the window is left as it was.
+  void undistort(const cv::Mat& raw, cv::Mat& pinhole, const cv::Rect& window) const;
 
   [[nodiscard]] const CameraModel& target() const { return target_; }
   /// True when a target pixel samples the raw image at least `margin_px`
