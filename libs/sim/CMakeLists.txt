@@ -9,7 +9,11 @@ aerie_add_library(sim
     src/scenario.cpp
     src/simulator.cpp
     src/camera_renderer.cpp
+    src/ground_shader.cpp
   DEPS aerie::msgs aerie::vision aerie::geometry aerie::core ${GeographicLib_LIBRARIES})
+# The shader's AVX2 and scalar paths must give the same bits: no fused
+# multiply-adds, whatever -march a build adds (src/ground_shader.hpp).
+set_source_files_properties(src/ground_shader.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 target_include_directories(aerie_sim SYSTEM PUBLIC ${GeographicLib_INCLUDE_DIRS})
 
 if(AERIE_BUILD_TESTS)
@@ -21,5 +25,6 @@ if(AERIE_BUILD_TESTS)
       test/sensors_test.cpp
       test/scenario_test.cpp
       test/simulator_test.cpp
+      test/ground_shader_test.cpp
     DEPS aerie::sim)
 endif()

@@ -255,7 +255,9 @@ TEST(SimOutputs, AFinishedRunIsExtendedByALongerDuration) {
   const auto r = run_aerie("sim --resume --duration 60m --json --out " + d.path.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto j = nlohmann::json::parse(r.out);
-  EXPECT_EQ(j["sim_s"].get<double>(), 3600.0);
+  // To the new duration, or to the end of a flight still in the air then.
+  EXPECT_GE(j["sim_s"].get<double>(), 3600.0);
+  EXPECT_LT(j["sim_s"].get<double>(), 3600.0 + 900.0);
   EXPECT_GT(j["flights"].get<int>(), first["flights"].get<int>());
   EXPECT_EQ(j["landed_on_pad"], j["flights"]);
   expect_one_run(d.path);

@@ -5,6 +5,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "aerie/vision/pad_drawing.hpp"
+#include "ground_shader.hpp"
 
 namespace aerie::sim {
 
@@ -31,54 +32,34 @@ CameraSensorParams CameraSensorParams::read(const params::Reader& r) {
 
 namespace {
 
+// The per-pixel loops below are also compiled for AVX2 and picked at load
+// time: 8 floats a step instead of SSE2's 4. AVX2 alone does not enable FMA,
+// so no multiply-add is fused and both versions give the same bits.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define AERIE_SIMD_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define AERIE_SIMD_CLONES
+#endif
+
 // Clamp by value (std::clamp's references keep the loop from vectorising).
 inline float clampf(float x, float lo, float hi) {
   x = x < lo ? lo : x;
   return x > hi ? hi : x;
 }
 
-// The per-pixel ray/ground intersection and texture coordinates, in a
-// function of plain arguments so that the compiler vectorises it.
-struct GroundMapArgs {
-  float r00, r01, r02, r10, r11, r12, r20, r21, r22;      // R_WC
-  float cx, cyy, cz;                                      // camera position
-  float g_x0, g_y0, g_scale, g_span, g_size, g_inv_size;  // ground texture
-  float pad_x, pad_y, cy, sy, ox, oy, p_off, p_scale;     // pad texture
-};
-
-void ground_maps(int n, const float* __restrict rays_x, const float* __restrict rays_y,
-                 const float* __restrict valid, const GroundMapArgs a, float* __restrict gx,
-                 float* __restrict gy, float* __restrict px, float* __restrict py) {
-  const float r00 = a.r00, r01 = a.r01, r02 = a.r02, r10 = a.r10, r11 = a.r11, r12 = a.r12,
-              r20 = a.r20, r21 = a.r21, r22 = a.r22, cx = a.cx, cyy = a.cyy, cz = a.cz,
-              g_x0 = a.g_x0, g_y0 = a.g_y0, g_scale = a.g_scale, g_span = a.g_span,
-              g_size = a.g_size, g_inv_size = a.g_inv_size, pad_x = a.pad_x, pad_y = a.pad_y,
-              cy = a.cy, sy = a.sy, ox = a.ox, oy = a.oy, p_off = a.p_off, p_scale = a.p_scale;
-  // Rays that miss the ground (above the horizon, or outside the lens model)
-  // get no texture coordinates here and are painted as sky below. The loop is
-  // branch-free so that it vectorises.
+// Albedo -> DN through per-level mean and noise tables, one pooled normal
+// sample per pixel.
+AERIE_SIMD_CLONES void expose(int n, const uint8_t* __restrict albedo, const float* __restrict mean,
+                              const float* __restrict sigma, const float* __restrict noise,
+                              uint8_t* __restrict out) {
   for (int i = 0; i < n; ++i) {
-    const float rx = rays_x[i], ry = rays_y[i];
-    const float wx = r00 * rx + r01 * ry + r02;
-    const float wy = r10 * rx + r11 * ry + r12;
-    const float wz = r20 * rx + r21 * ry + r22;
-    // Arithmetic, not branches, so that the loop vectorises.
-    const float hit = (wz < -1e-6f ? 1.0f : 0.0f) * valid[i];
-    const float wz_safe = hit * wz + (hit - 1.0f);  // wz where used, -1 elsewhere
-    const float s = hit * (-cz / wz_safe);
-    const float x = cx + s * wx, y = cyy + s * wy;
-    // Ground texel coordinates, shifted to be positive near the camera (far
-    // grazing rays are clamped), then wrapped into the tile by truncation.
-    const float u_g = clampf((x - g_x0) * g_scale, 0.0f, g_span);
-    const float v_g = clampf((y - g_y0) * g_scale, 0.0f, g_span);
-    gx[i] = u_g - g_size * static_cast<float>(static_cast<int>(u_g * g_inv_size));
-    gy[i] = v_g - g_size * static_cast<float>(static_cast<int>(v_g * g_inv_size));
-    // Into the pad frame, then texel units of the pad texture.
-    const float dx = x - pad_x, dy = y - pad_y;
-    const float u = cy * dx + sy * dy, v = -sy * dx + cy * dy;
-    px[i] = hit * (u - ox - p_off) * p_scale - (1.0f - hit) * 1e6f;
-    py[i] = hit * (v - oy - p_off) * p_scale - (1.0f - hit) * 1e6f;
+    const float v = mean[albedo[i]] + sigma[albedo[i]] * noise[i];
+    out[i] = static_cast<uint8_t>(clampf(v + 0.5f, 0.0f, 255.0f));
   }
+}
+
+detail::Texture8 texture8(const cv::Mat& level) {
+  return {level.ptr<uint8_t>(0), static_cast<int>(level.step[0]), level.cols, level.rows};
 }
 
 std::vector<cv::Mat> pyramid(const cv::Mat& base) {
@@ -148,8 +129,7 @@ GroundScene::GroundScene(const vision::TagBundle& bundle, const vision::TagFamil
   ground_.texel_m = 0.01;
   ground_.levels = pyramid(ground_texture(rng, 2048));
   // The renderer wraps ground coordinates into the tile itself; one extra
-  // wrapped row and column let bilinear sampling cross the seam exactly, and
-  // keep OpenCV's remap on its fast path.
+  // wrapped row and column let bilinear sampling cross the seam exactly.
   for (cv::Mat& level : ground_.levels) {
     cv::Mat padded;
     cv::copyMakeBorder(level, padded, 0, 1, 0, 1, cv::BORDER_WRAP);
@@ -211,8 +191,6 @@ CameraRenderer::CameraRenderer(const vision::CameraModel& model, const GroundSce
   }
   noise_pool_.resize(static_cast<size_t>(n) * 6);
   for (auto& x : noise_pool_) x = static_cast<float>(rng_.normal());
-  for (cv::Mat* m : {&map_gx_, &map_gy_, &map_px_, &map_py_})
-    m->create(model.height(), model.width(), CV_32FC1);
   exposure_s_ =
       std::clamp(p_.target_mean_dn / 255.0 * p_.full_well_e / (0.35 * p_.daylight_e_per_s),
                  p_.exposure_min_s, p_.exposure_max_s);
@@ -255,19 +233,36 @@ void CameraRenderer::sample_scene(const geometry::Pose& T_WC, cv::Mat& albedo) {
   const float ox = static_cast<float>(pad.origin_m.x()), oy = static_cast<float>(pad.origin_m.y());
 
   const int n = model_.width() * model_.height();
-  float* __restrict gx = map_gx_.ptr<float>(0);
-  float* __restrict gy = map_gy_.ptr<float>(0);
-  float* __restrict px = map_px_.ptr<float>(0);
-  float* __restrict py = map_py_.ptr<float>(0);
-  const float* __restrict rays_x = ray_x_.data();
-  const float* __restrict rays_y = ray_y_.data();
-  const float r00 = R(0, 0), r01 = R(0, 1), r02 = R(0, 2), r10 = R(1, 0), r11 = R(1, 1),
-              r12 = R(1, 2), r20 = R(2, 0), r21 = R(2, 1), r22 = R(2, 2);
-  const float cx = c.x(), cyy = c.y(), cz = c.z();
-  GroundMapArgs args{r00,   r01,   r02, r10,  r11,  r12,     r20,    r21,    r22,
-                     cx,    cyy,   cz,  g_x0, g_y0, g_scale, g_span, g_size, g_inv_size,
-                     pad_x, pad_y, cy,  sy,   ox,   oy,      p_off,  p_scale};
-  ground_maps(n, rays_x, rays_y, ray_valid_.data(), args, gx, gy, px, py);
+  const float* rays_x = ray_x_.data();
+  const float* rays_y = ray_y_.data();
+  const detail::ShadeArgs args{R(0, 0),
+                               R(0, 1),
+                               R(0, 2),
+                               R(1, 0),
+                               R(1, 1),
+                               R(1, 2),
+                               R(2, 0),
+                               R(2, 1),
+                               R(2, 2),
+                               c.x(),
+                               c.y(),
+                               c.z(),
+                               g_x0,
+                               g_y0,
+                               g_scale,
+                               g_span,
+                               g_size,
+                               g_inv_size,
+                               pad_x,
+                               pad_y,
+                               cy,
+                               sy,
+                               ox,
+                               oy,
+                               p_off,
+                               p_scale,
+                               texture8(ground.levels[lg]),
+                               texture8(pad.levels[lp])};
   const float* __restrict valid = ray_valid_.data();
   // Sky is possible only if some border ray points above the horizon.
   bool any_sky = false;
@@ -278,7 +273,6 @@ void CameraRenderer::sample_scene(const geometry::Pose& T_WC, cv::Mat& albedo) {
   // Only the pixels that can see the pad need its texture: the box of the
   // projections of points along the texture's outline (the whole image if
   // any of them is not in front of the camera).
-  const cv::Mat& pad_tex = pad.levels[lp];
   int r0 = 0, r1 = model_.height() - 1, c0 = 0, c1 = model_.width() - 1;
   {
     const geometry::Pose T_CW = T_WC.inverse();
@@ -316,11 +310,24 @@ void CameraRenderer::sample_scene(const geometry::Pose& T_WC, cv::Mat& albedo) {
       r1 = std::min(model_.height() - 1, clamp_px(v_hi + margin, model_.height()));
     }
   }
-  cv::remap(ground.levels[lg], albedo, map_gx_, map_gy_, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
-  if (r1 >= r0 && c1 >= c0) {
-    const cv::Rect roi(c0, r0, c1 - c0 + 1, r1 - r0 + 1);
-    cv::Mat dst = albedo(roi);
-    cv::remap(pad_tex, dst, map_px_(roi), map_py_(roi), cv::INTER_LINEAR, cv::BORDER_TRANSPARENT);
+  // Ground alone outside the pad's window, ground and pad inside it.
+  const int w = model_.width();
+  uint8_t* out = albedo.ptr<uint8_t>(0);
+  const auto span = [&](int first, int count, bool with_pad) {
+    if (count > 0)
+      detail::shade(count, rays_x + first, rays_y + first, valid + first, args, with_pad,
+                    out + first);
+  };
+  if (r1 < r0 || c1 < c0) {
+    span(0, n, false);
+  } else {
+    span(0, r0 * w, false);
+    for (int r = r0; r <= r1; ++r) {
+      span(r * w, c0, false);
+      span(r * w + c0, c1 - c0 + 1, true);
+      span(r * w + c1 + 1, w - 1 - c1, false);
+    }
+    span((r1 + 1) * w, n - (r1 + 1) * w, false);
   }
   if (any_sky) {
     uint8_t* a = albedo.ptr<uint8_t>(0);
@@ -373,13 +380,7 @@ void CameraRenderer::apply_radiometry(const cv::Mat& albedo, double illumination
   const size_t offset =
       static_cast<size_t>(rng_.uniform(0.0, static_cast<double>(noise_pool_.size() - n)));
   out.create(albedo.rows, albedo.cols, CV_8UC1);
-  const uint8_t* a = albedo.ptr<uint8_t>(0);
-  uint8_t* o = out.ptr<uint8_t>(0);
-  const float* noise = noise_pool_.data() + offset;
-  for (int i = 0; i < n; ++i) {
-    const float v = mean[a[i]] + sigma[a[i]] * noise[i];
-    o[i] = static_cast<uint8_t>(std::clamp(v + 0.5f, 0.0f, 255.0f));
-  }
+  expose(n, albedo.ptr<uint8_t>(0), mean, sigma, noise_pool_.data() + offset, out.ptr<uint8_t>(0));
 }
 
 cv::Mat CameraRenderer::render(const geometry::Pose& T_WC_open, const geometry::Pose& T_WC_close,

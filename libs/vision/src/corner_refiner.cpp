@@ -149,15 +149,18 @@ class BitmapFit {
     if (!H || !(p[8] > 0.0)) return std::nullopt;
     const Matrix3d Hi = H->inverse();
     set_scale(*H, Hi, p[8]);
-    // d u / d corner coordinate, by differencing the inverse homography.
-    std::array<Matrix3d, 8> Hi_k;
+    // d u / d corner coordinate: the inverse homography's change for a
+    // small step of each coordinate, D_k = (Hi_k - Hi) / eps, taken through
+    // the perspective division to first order: with y = Hi x~ and
+    // u = y_xy / y_z, du = ((D_k x~)_xy - u (D_k x~)_z) / y_z.
+    std::array<Matrix3d, 8> D;
     constexpr double kEps = 1e-4;
     for (int k = 0; k < 8; ++k) {
       Params q = p;
       q[k] += kEps;
       const auto Hk = cells_to_pixels(corners_of(q), w_);
       if (!Hk) return std::nullopt;
-      Hi_k[k] = Hk->inverse();
+      D[k] = (Hk->inverse() - Hi) / kEps;
     }
     jtj.setZero();
     jtr.setZero();
@@ -165,13 +168,16 @@ class BitmapFit {
     double cost = 0.0;
     Params J;
     for (size_t i = 0; i < samples_.size(); ++i) {
-      const Vector2d& x = samples_[i];
-      const Vector2d u = apply(Hi, x);
+      const Vector3d x = samples_[i].homogeneous();
+      const Vector3d y = Hi * x;
+      const double inv_z = 1.0 / y.z();
+      const Vector2d u = y.head<2>() * inv_z;
       const Pattern b = pattern(u, p[11]);
       const double r = p[9] + p[10] * b.value - intensity_[i];
       cost += r * r;
       for (int k = 0; k < 8; ++k) {
-        const Vector2d du = (apply(Hi_k[k], x) - u) / kEps;
+        const Vector3d d = D[k] * x;
+        const Vector2d du = (d.head<2>() - u * d.z()) * inv_z;
         J[k] = p[10] * (b.d_a * du.x() + b.d_b * du.y());
       }
       J[8] = p[10] * (b.d_sa * ka_ + b.d_sb * kb_) * dsigma_eff;
@@ -263,24 +269,25 @@ class BitmapFit {
       out.first = std::max(0, static_cast<int>(std::floor(lo)));
       const int last = std::min(total_ - 1, static_cast<int>(std::floor(hi)));
       out.count = std::clamp(last - out.first + 1, 0, kMaxCells);
-      double z_prev = (out.first - half - centre) / s, cdf_prev, pdf_prev;
+      const double inv_s = 1.0 / s;
+      double z_prev = (out.first - half - centre) * inv_s, cdf_prev, pdf_prev;
       n.at(z_prev, cdf_prev, pdf_prev);
       for (int k = 0; k < out.count; ++k) {
-        const double z = (out.first + k + 1 - half - centre) / s;
+        const double z = (out.first + k + 1 - half - centre) * inv_s;
         double cdf, pdf;
         n.at(z, cdf, pdf);
         out.p[k] = cdf - cdf_prev;
-        out.dp_du[k] = (pdf_prev - pdf) / s;
-        out.dp_ds[k] = (z_prev * pdf_prev - z * pdf) / s;
+        out.dp_du[k] = (pdf_prev - pdf) * inv_s;
+        out.dp_ds[k] = (z_prev * pdf_prev - z * pdf) * inv_s;
         z_prev = z, cdf_prev = cdf, pdf_prev = pdf;
       }
-      const double z0 = (-half - centre) / s, z1 = (half - centre) / s;
+      const double z0 = (-half - centre) * inv_s, z1 = (half - centre) * inv_s;
       double c0, f0, c1, f1;
       n.at(z0, c0, f0);
       n.at(z1, c1, f1);
       out.in = c1 - c0;
-      out.din_du = (f0 - f1) / s;
-      out.din_ds = (z0 * f0 - z1 * f1) / s;
+      out.din_du = (f0 - f1) * inv_s;
+      out.din_ds = (z0 * f0 - z1 * f1) * inv_s;
     };
     Axis a, v;
     axis(u.x(), sa_, a);
@@ -290,8 +297,9 @@ class BitmapFit {
       const uint8_t* row = &black_[(v.first + j) * total_];
       double s = 0.0, s_du = 0.0, s_ds = 0.0;
       for (int i = 0; i < a.count; ++i) {
-        if (!row[a.first + i]) continue;
-        s += a.p[i], s_du += a.dp_du[i], s_ds += a.dp_ds[i];
+        // 0 or 1 as a factor, not a branch: adding 0 changes no bit.
+        const double black = row[a.first + i];
+        s += black * a.p[i], s_du += black * a.dp_du[i], s_ds += black * a.dp_ds[i];
       }
       mass += s * v.p[j];
       dm_da += s_du * v.p[j];

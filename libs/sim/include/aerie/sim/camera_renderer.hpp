@@ -8,7 +8,7 @@
 ///  1. every raw pixel's ray (precomputed through the lens model) meets the
 ///     ground plane; the ground texture and the pad texture are sampled there
 ///     (bilinear, from the mip level that matches the pixel footprint, so
-///     distant tags are anti-aliased, not aliased);
+///     distant tags are anti-aliased, not aliased; src/ground_shader.hpp);
 ///  2. motion blur: a line kernel along the image motion of the exposure
 ///     (vehicle translation and rotation between shutter open and close);
 ///  3. lens blur (Gaussian PSF);
@@ -58,7 +58,7 @@ class GroundScene {
 
   struct Texture {
     std::vector<cv::Mat> levels;  ///< mip pyramid, level 0 finest, CV_8UC1 albedo
-    double texel_m = 0.01;        ///< at level 0
+    double texel_m = 0.01;                               ///< at level 0
     Eigen::Vector2d origin_m = Eigen::Vector2d::Zero();  ///< texture (0,0) in its frame
   };
   [[nodiscard]] const Texture& ground() const { return ground_; }
@@ -104,7 +104,6 @@ class CameraRenderer {
   std::vector<float> ray_valid_;      // 1 where the lens model gives a ray
   std::vector<int> border_rays_;      // pixels on the image border (horizon test)
   std::vector<float> noise_pool_;
-  cv::Mat map_gx_, map_gy_, map_px_, map_py_;
   cv::Mat albedo_, blurred_;
   double exposure_s_ = 1e-3;
   double gain_ = 1.0;

@@ -4,8 +4,10 @@
 /// the bundle has been found the next frame is searched only in windows
 /// around where its tags are predicted: the pad pose in the world from the
 /// last frame, seen from the vehicle pose of this one. The whole frame is
-/// searched every `full_search_every` frames (in case the prediction is
-/// wrong), whenever there is no prediction, and again on the same frame
+/// searched every `full_search_every` frames (32, 4.6 s at the 7 Hz camera:
+/// a net for a wrong prediction that a window still confirms, since a
+/// window that finds nothing where tags were expected already falls back
+/// to the whole frame), whenever there is no prediction, and again on the same frame
 /// whenever the windowed search does not confirm the prediction. Inside a
 /// window the search is exactly the whole-frame search, so a confirmed
 /// tracked frame reports what a whole-frame search would. Where no tag of
@@ -23,8 +25,8 @@
 namespace aerie::vision {
 
 struct TrackingParams {
-  bool enabled = true;        ///< false: every frame is a whole-frame search
-  int full_search_every = 8;  ///< frames; 1 = every frame
+  bool enabled = true;         ///< false: every frame is a whole-frame search
+  int full_search_every = 32;  ///< frames; 1 = every frame
   /// Around each predicted tag, beyond the detector's reach
   /// (TagDetector::window_reach_px): this fraction of its longest side, at
   /// least `margin_px`. The prediction moves with the vehicle's estimated
