@@ -88,13 +88,14 @@ __attribute__((target("avx2"))) inline __m256i bilinear8(const Texture8& t, __m2
   const __m256i w1 =
       _mm256_setr_epi32(pair(r1 + o[0]), pair(r1 + o[1]), pair(r1 + o[2]), pair(r1 + o[3]),
                         pair(r1 + o[4]), pair(r1 + o[5]), pair(r1 + o[6]), pair(r1 + o[7]));
-  const __m256i gx = _mm256_sub_epi32(k256, fx);
-  const __m256i top =
-      _mm256_add_epi32(_mm256_mullo_epi32(_mm256_and_si256(w0, m255), gx),
-                       _mm256_mullo_epi32(_mm256_and_si256(_mm256_srli_epi32(w0, 8), m255), fx));
-  const __m256i bottom =
-      _mm256_add_epi32(_mm256_mullo_epi32(_mm256_and_si256(w1, m255), gx),
-                       _mm256_mullo_epi32(_mm256_and_si256(_mm256_srli_epi32(w1, 8), m255), fx));
+  // Texels and weights as 16-bit pairs, (t0, t1) and (256 - fx, fx): one
+  // multiply-add per row gives t0 (256 - fx) + t1 fx exactly.
+  const __m256i spread =
+      _mm256_setr_epi8(0, -128, 1, -128, 4, -128, 5, -128, 8, -128, 9, -128, 12, -128, 13, -128, 0,
+                       -128, 1, -128, 4, -128, 5, -128, 8, -128, 9, -128, 12, -128, 13, -128);
+  const __m256i wx = _mm256_or_si256(_mm256_sub_epi32(k256, fx), _mm256_slli_epi32(fx, 16));
+  const __m256i top = _mm256_madd_epi16(_mm256_shuffle_epi8(w0, spread), wx);
+  const __m256i bottom = _mm256_madd_epi16(_mm256_shuffle_epi8(w1, spread), wx);
   const __m256i sum =
       _mm256_add_epi32(_mm256_add_epi32(_mm256_mullo_epi32(top, _mm256_sub_epi32(k256, fy)),
                                         _mm256_mullo_epi32(bottom, fy)),

@@ -23,13 +23,17 @@ class NormalTable {
   static constexpr int kPerUnit = 64;
   NormalTable() {
     const int n = static_cast<int>(2 * kZMax * kPerUnit) + 2;
-    cdf_.resize(n);
-    pdf_.resize(n);
+    std::vector<double> cdf(n), pdf(n);
     for (int i = 0; i < n; ++i) {
       const double z = -kZMax + static_cast<double>(i) / kPerUnit;
-      cdf_[i] = 0.5 * std::erfc(-z / std::sqrt(2.0));
-      pdf_[i] = std::exp(-0.5 * z * z) / std::sqrt(2.0 * std::numbers::pi);
+      cdf[i] = 0.5 * std::erfc(-z / std::sqrt(2.0));
+      pdf[i] = std::exp(-0.5 * z * z) / std::sqrt(2.0 * std::numbers::pi);
     }
+    // Each knot with the step to the next, side by side: one cache line
+    // per look-up.
+    knots_.resize(n - 1);
+    for (int i = 0; i + 1 < n; ++i)
+      knots_[i] = {cdf[i], cdf[i + 1] - cdf[i], pdf[i], pdf[i + 1] - pdf[i]};
   }
   // CDF and density at z.
   void at(double z, double& cdf, double& pdf) const {
@@ -44,12 +48,16 @@ class NormalTable {
     const double x = (z + kZMax) * kPerUnit;
     const int i = static_cast<int>(x);
     const double f = x - i;
-    cdf = cdf_[i] + f * (cdf_[i + 1] - cdf_[i]);
-    pdf = pdf_[i] + f * (pdf_[i + 1] - pdf_[i]);
+    const Knot& k = knots_[i];
+    cdf = k.cdf + f * k.d_cdf;
+    pdf = k.pdf + f * k.d_pdf;
   }
 
  private:
-  std::vector<double> cdf_, pdf_;
+  struct Knot {
+    double cdf, d_cdf, pdf, d_pdf;
+  };
+  std::vector<Knot> knots_;
 };
 
 const NormalTable& normal_table() {
