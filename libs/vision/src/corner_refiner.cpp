@@ -192,7 +192,11 @@ class BitmapFit {
       J[9] = 1.0;
       J[10] = b.value;
       J[11] = p[10] * b.d_surround;
-      jtj.selfadjointView<Eigen::Upper>().rankUpdate(J);
+      // The upper triangle of J J^T, by hand: Eigen's rankUpdate is an
+      // out-of-line kernel that costs more than the 78 products here.
+      for (int c = 0; c < kParams; ++c) {
+        for (int row = 0; row <= c; ++row) jtj(row, c) += J[c] * J[row];
+      }
       jtr += J * r;
     }
     jtj = jtj.selfadjointView<Eigen::Upper>();
