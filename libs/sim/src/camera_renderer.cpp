@@ -32,7 +32,7 @@ CameraSensorParams CameraSensorParams::read(const params::Reader& r) {
 
 namespace {
 
-// The per-pixel loops below are also compiled for AVX2 and picked at load
+// The exposure loop below is also compiled for AVX2 and picked at load
 // time: 8 floats a step instead of SSE2's 4. AVX2 alone does not enable FMA,
 // so no multiply-add is fused and both versions give the same bits.
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
