@@ -10,7 +10,8 @@
 #                                  closed-loop tests (`heavy` below)
 #   scripts/test.sh --release   step 1 only
 #   scripts/test.sh --sanitize  the whole default suite in build-sanitize/,
-#                               the heavy tests included (over an hour on two cores)
+#                               the heavy tests included (its tests about 40 minutes
+#                               on two cores)
 #
 # Under the sanitizers any report (an address error, undefined behaviour, a
 # leak) ends the program that made it, so its test fails.
@@ -23,8 +24,8 @@ jobs="${AERIE_JOBS:-$(nproc)}"
 # studies (the seed sweep and the fault matrix's cells: many full flights of
 # the same code over seeds and cells) and the seven closed-loop tests that
 # take 15 s or more in Release. Instrumented, the simulator runs 6 to 8 times
-# slower, and these alone would take over an hour on two cores, more than CI
-# has. The other SITL tests fly, sanitized, takeoffs, missions, vision
+# slower, and these alone take about 33 minutes on two cores: with them the
+# whole command would need about 65 of CI's 90 minutes (docs/reliability.md). The other SITL tests fly, sanitized, takeoffs, missions, vision
 # landings, charging, restarts and some injected faults; the fault kinds that
 # only the matrix injects are not flown sanitized there. `--sanitize` runs
 # everything.
