@@ -41,12 +41,6 @@ namespace {
 #define AERIE_SIMD_CLONES
 #endif
 
-// Clamp by value (std::clamp's references keep the loop from vectorising).
-inline float clampf(float x, float lo, float hi) {
-  x = x < lo ? lo : x;
-  return x > hi ? hi : x;
-}
-
 // Albedo -> DN through per-level mean and noise tables, one pooled normal
 // sample per pixel.
 AERIE_SIMD_CLONES void expose(int n, const uint8_t* __restrict albedo, const float* __restrict mean,
@@ -54,7 +48,7 @@ AERIE_SIMD_CLONES void expose(int n, const uint8_t* __restrict albedo, const flo
                               uint8_t* __restrict out) {
   for (int i = 0; i < n; ++i) {
     const float v = mean[albedo[i]] + sigma[albedo[i]] * noise[i];
-    out[i] = static_cast<uint8_t>(clampf(v + 0.5f, 0.0f, 255.0f));
+    out[i] = static_cast<uint8_t>(detail::clampf(v + 0.5f, 0.0f, 255.0f));
   }
 }
 

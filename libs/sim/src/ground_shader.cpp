@@ -27,11 +27,6 @@ inline int bilinear(const Texture8& t, float u, float v) {
   return (top * (256 - fy) + bottom * fy + 32768) >> 16;
 }
 
-inline float clampf(float x, float lo, float hi) {
-  x = x < lo ? lo : x;
-  return x > hi ? hi : x;
-}
-
 inline uint8_t shade_one(float rx, float ry, float valid, const ShadeArgs& a, bool with_pad) {
   const float wx = a.r00 * rx + a.r01 * ry + a.r02;
   const float wy = a.r10 * rx + a.r11 * ry + a.r12;

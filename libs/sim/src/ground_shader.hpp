@@ -14,6 +14,12 @@
 
 namespace aerie::sim::detail {
 
+/// Clamp by value (std::clamp's references keep loops from vectorising).
+inline float clampf(float x, float lo, float hi) {
+  x = x < lo ? lo : x;
+  return x > hi ? hi : x;
+}
+
 /// An 8-bit texture (a view of one mip level).
 struct Texture8 {
   const uint8_t* data = nullptr;
