@@ -36,6 +36,10 @@ RunDirectory::RunDirectory(const fs::path& dir, bool force) : dir_(dir) {
                        ")");
   }
   if (force) {
+    fs::remove_all(payload_path(), ec);
+    if (ec) {
+      throw CommandError(payload_path() + ": cannot remove it for --force (" + ec.message() + ")");
+    }
     for (const auto& name : run_files()) {
       fs::remove(dir_ / name, ec);
       if (ec) {
@@ -61,6 +65,10 @@ RunDirectory::RunDirectory(const fs::path& dir, const CsvSizes& sizes) : dir_(di
   flights_ = reopen_csv("flights.csv", sizes.flights);
   resources_ = reopen_csv("resources.csv", sizes.resources);
   restore_storage();
+}
+
+std::string RunDirectory::payload_path() const {
+  return (dir_ / "payload").string();
 }
 
 std::string RunDirectory::storage_path() const {

@@ -9,6 +9,7 @@
 ///   scenario.yaml  the effective scenario, at the start
 ///   engine.sqlite  the engine's permanent storage (its own WAL journal)
 ///   checkpoint.sqlite  the latest checkpoint (run_checkpoint.hpp)
+///   payload/       the onboard store's capture files (payload/capture_store.hpp)
 /// A directory that already holds files is refused unless `--force` (its run
 /// files are removed first) or `--resume` (the run is continued from its
 /// checkpoint: the CSV files cut back to it and appended to, the storage
@@ -36,6 +37,8 @@ class RunDirectory {
     return {events_.size(), flights_.size(), resources_.size()};
   }
   [[nodiscard]] std::string storage_path() const;
+  /// The onboard capture store (payload/), indexed in the storage.
+  [[nodiscard]] std::string payload_path() const;
   void write_scenario(const std::string& effective_yaml);
   void event(const autonomy::EventRecord& e);
   void flight(const runtime::ScoredFlight& f);

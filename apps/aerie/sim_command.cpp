@@ -110,11 +110,15 @@ nlohmann::json summary_json(const runtime::AutonomyRunReport& r, double start_s)
       {"landing_error_2sigma_major_m", optional_json(r.landing_error_2sigma_major_m)},
       {"landing_error_2sigma_minor_m", optional_json(r.landing_error_2sigma_minor_m)},
       {"data_flight_fraction", r.data_flight_fraction},
+      {"captures", r.captures},
+      {"capture_bytes", r.capture_bytes},
+      {"captures_refused", r.captures_refused},
       {"final_state", r.final_state}};
   if (r.crash_reason) j["crash_reason"] = *r.crash_reason;
   if (r.storage_error) j["storage_error"] = *r.storage_error;
   if (r.grounded_reason) j["grounded_reason"] = *r.grounded_reason;
   if (r.checkpoint_error) j["checkpoint_error"] = *r.checkpoint_error;
+  if (r.payload_error) j["payload_error"] = *r.payload_error;
   if (start_s > 0.0) j["resumed_from_s"] = start_s;
   return j;
 }
@@ -196,6 +200,7 @@ void run_sim(const SimOptions& o) {
     out = resume ? std::make_unique<RunDirectory>(o.out, resume->sizes)
                  : std::make_unique<RunDirectory>(o.out, o.force);
     ro.storage_path = out->storage_path();
+    ro.payload_dir = out->payload_path();
     if (!resume) out->write_scenario(scenario->effective_yaml);
     ro.on_event = [&](const autonomy::EventRecord& e) { out->event(e); };
     ro.on_flight = [&](const runtime::ScoredFlight& f) { out->flight(f); };
@@ -262,6 +267,13 @@ void run_sim(const SimOptions& o) {
                   runtime::kMinTouchdownsFor2Sigma);
     }
     std::printf(" %.1f %% of the time collecting data\n", 100.0 * r.data_flight_fraction);
+    if (r.captures > 0 || r.captures_refused > 0) {
+      std::printf("  thermal captures %lld (%.1f MB)", static_cast<long long>(r.captures),
+                  static_cast<double>(r.capture_bytes) * 1e-6);
+      if (r.captures_refused > 0)
+        std::printf(", %lld refused by a full store", static_cast<long long>(r.captures_refused));
+      std::printf("\n");
+    }
     std::printf("  final state %s%s\n", r.final_state.c_str(),
                 r.crash_reason ? (" (crash: " + *r.crash_reason + ")").c_str() : "");
     if (resume)
@@ -274,6 +286,7 @@ void run_sim(const SimOptions& o) {
   }
   // The run's files are written; a storage failure still fails the command.
   if (r.storage_error) throw CommandError("storage: " + *r.storage_error);
+  if (r.payload_error) throw CommandError("payload: " + *r.payload_error);
   if (const std::string why = failed_run(r, !scenario->faults.empty()); !why.empty()) {
     throw RunFailed(why);
   }

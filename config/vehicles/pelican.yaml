@@ -184,6 +184,22 @@ camera:
     daylight_e_per_s: 2.0e7
 
 # ---------------------------------------------------------------------------
+# Payload (paper §3, hardware item 2): a FLIR Ax5-series thermal camera
+# looking straight down, here an A35 (320 x 256, 48 x 39 degrees with the
+# 9 mm lens, NETD < 0.05 K), capturing while the mission's data trajectory is
+# flown. At 0.5 Hz, 2 m/s and 8-10 m the captures overlap by about a third
+# along the track. Each capture is a 16-bit PNG (0.01 K per count) kept in
+# the onboard store until the landing station has acknowledged it.
+payload:
+  thermal_camera:
+    rate_hz: 0.5
+    resolution: [320, 256]
+    hfov_deg: 48.0
+    netd_k: 0.05
+  store:
+    quota_mb: 4000               # of the companion computer's storage
+
+# ---------------------------------------------------------------------------
 # State estimation (paper §4.2). Process noise comes from sensors.imu above;
 # these are the aiding sensors' noise as the filter models them, its gates,
 # initialisation and health thresholds.

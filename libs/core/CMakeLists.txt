@@ -1,6 +1,6 @@
 aerie_add_library(core
   SOURCES src/random.cpp src/params.cpp src/scheduler.cpp src/duration_text.cpp src/check.cpp
-          src/text.cpp
+          src/text.cpp src/durable_file.cpp
   DEPS yaml-cpp)
 
 if(AERIE_BUILD_TESTS)

@@ -11,7 +11,8 @@ aerie_add_library(runtime
     src/fault_matrix.cpp
     src/pad_relocalisation.cpp
     src/landing_frames.cpp
-  DEPS aerie::autonomy aerie::control aerie::estimation aerie::guidance aerie::sim aerie::vision aerie::core)
+    src/payload_recorder.cpp
+  DEPS aerie::payload aerie::autonomy aerie::control aerie::estimation aerie::guidance aerie::sim aerie::vision aerie::core)
 
 if(AERIE_BUILD_TESTS)
   aerie_add_test(runtime_test LABELS runtime

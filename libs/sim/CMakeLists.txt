@@ -10,6 +10,8 @@ aerie_add_library(sim
     src/simulator.cpp
     src/camera_renderer.cpp
     src/ground_shader.cpp
+    src/thermal_field.cpp
+    src/thermal_camera.cpp
   DEPS aerie::msgs aerie::vision aerie::geometry aerie::core ${GeographicLib_LIBRARIES})
 # The shader's AVX2 and scalar paths must give the same bits: no fused
 # multiply-adds, whatever -march a build adds (src/ground_shader.hpp).
@@ -26,5 +28,6 @@ if(AERIE_BUILD_TESTS)
       test/scenario_test.cpp
       test/simulator_test.cpp
       test/ground_shader_test.cpp
+      test/thermal_camera_test.cpp
     DEPS aerie::sim)
 endif()

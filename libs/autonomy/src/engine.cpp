@@ -364,6 +364,11 @@ void Engine::charging_step(const VehicleInputs& in, VehicleCommands& cmd) {
 }
 
 void Engine::step(const VehicleInputs& in, VehicleCommands& cmd) {
+  step_state(in, cmd);
+  cmd.set_payload(state() == S::kMission && mission_.collecting());
+}
+
+void Engine::step_state(const VehicleInputs& in, VehicleCommands& cmd) {
   const bool flying = MasterStateMachine::airborne(state());
   battery_.update(in.t, in.battery, in.charger, flying && in.armed);
   if (!started_) {

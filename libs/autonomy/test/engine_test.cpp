@@ -34,6 +34,7 @@ class FakeVehicle final : public VehicleCommands {
   void set_navigation_sensors(bool on) override { nav = on; }
   void set_camera(bool on) override { camera = on; }
   void reset_pad_filter() override {}
+  void set_payload(bool on) override { payload = on; }
 
   // Advances the playing element; fills what the engine reads of it.
   void tick(double t_s, VehicleInputs& in) {
@@ -55,7 +56,7 @@ class FakeVehicle final : public VehicleCommands {
   };
   std::deque<Element> queue;
   uint64_t last_id = 0;
-  bool armed = false, idle = false, emergency = false, nav = true, camera = false;
+  bool armed = false, idle = false, emergency = false, nav = true, camera = false, payload = false;
   int reinits = 0;
 };
 
@@ -227,6 +228,29 @@ TEST(Engine, HealthyMotorsThenReinitialiseClimbAndFlyTheMission) {
   EXPECT_EQ(s.engine->flight_count(), 1);
 }
 
+// The payload captures on the data trajectory only: not on the pad, not in
+// the climb, not in the transfer to the mission's start, not on the way home.
+TEST(Engine, ThePayloadCapturesOnlyWhileTheDataTrajectoryIsFlown) {
+  Script s(config());
+  s.in.rpm = aerie::msgs::RpmSample{};
+  s.in.rpm->rpm = {1432.0, 1500.0, 1400.0, 1432.0};
+  bool on_before_mission = false;
+  s.run(40.0, [&](const Script& x) {
+    on_before_mission = on_before_mission || (x.vehicle.payload && !in(x, MasterState::kMission));
+    return in(x, MasterState::kMission);
+  });
+  EXPECT_FALSE(on_before_mission);
+  ASSERT_TRUE(in(s, MasterState::kMission));
+  EXPECT_FALSE(s.vehicle.payload);  // the transfer to the first point
+  s.run(60.0, [](const Script& x) { return x.vehicle.payload; });
+  EXPECT_TRUE(s.vehicle.payload);
+  const double on_at = s.t;
+  s.run(200.0, [](const Script& x) { return !x.vehicle.payload; });
+  // Off when the line has been flown, and the state has moved on.
+  EXPECT_NEAR(s.t - on_at, config().mission->duration(), 0.11);
+  EXPECT_NE(s.engine->state(), MasterState::kMission);
+}
+
 TEST(Engine, AnEstimatorThatWillNotInitialiseIsRetriedThenTheTakeoffIsAborted) {
   Script s(config());
   s.in.rpm = aerie::msgs::RpmSample{};
@@ -357,7 +381,7 @@ TEST(Engine, ADescentThatEndsWithoutATouchdownIsAbortedAndRetried) {
   s.in.pad = &pad;
   s.in.last_tag_seen = Timestamp::from_seconds(1e6);  // seen at every step
   s.in.state.p_WB = Vector3d(0, 0, 2.12);             // never comes down: no touchdown
-  s.in.thrust_mps2 = s.in.hover_thrust_mps2 = 9.8;     // ... and is not held by the ground
+  s.in.thrust_mps2 = s.in.hover_thrust_mps2 = 9.8;    // ... and is not held by the ground
   double ended = -1.0;
   s.run(s.t + 120.0, [&](const Script& x) {
     const auto ev = x.events();

@@ -11,6 +11,7 @@
 #include "aerie/runtime/flight_stack.hpp"
 #include "aerie/runtime/fly.hpp"
 #include "aerie/runtime/pad_relocalisation.hpp"
+#include "aerie/runtime/payload_recorder.hpp"
 #include "aerie/vision/landing_vision.hpp"
 #include "aerie/vision/pose_buffer.hpp"
 #include "aerie/vision/tag_bundle.hpp"
@@ -55,6 +56,10 @@ class SimVehicleIo final : public autonomy::VehicleCommands {
     camera_on_ = on;
   }
   void reset_pad_filter() override { vision_.filter().reset(); }
+  void set_payload(bool on) override {
+    if (on != payload_on_) sim_.set_payload(on);
+    payload_on_ = on;
+  }
   [[nodiscard]] bool camera_on() const { return camera_on_; }
 
  private:
@@ -63,7 +68,7 @@ class SimVehicleIo final : public autonomy::VehicleCommands {
   EkfStateSource& ekf_;
   vision::LandingVision& vision_;
   double ground_z_m_;
-  bool nav_on_ = true, camera_on_ = false;
+  bool nav_on_ = true, camera_on_ = false, payload_on_ = false;
 };
 
 // Tells the simulator when each flight enters the phases faults can be aimed
@@ -184,6 +189,25 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
   if (!created) return created.error();
   std::unique_ptr<autonomy::Engine> engine = std::move(created).value();
 
+  // The payload: captures while the engine has it on, into the onboard store.
+  const bool keep_payload = !options.payload_dir.empty();
+  const std::string payload_dir = keep_payload ? options.payload_dir : storage_path + ".captures";
+  if (!keep_payload) std::filesystem::remove_all(payload_dir);
+  std::unique_ptr<payload::CaptureStore> captures;
+  auto open_captures = [&]() -> Status {
+    captures.reset();
+    auto s =
+        payload::CaptureStore::open(payload_dir, storage_path, vehicle.payload->store_quota_bytes);
+    if (!s) return s.error();
+    captures = std::move(s).value();
+    return {};
+  };
+  if (vehicle.payload) {
+    if (Status st = open_captures(); !st) return st.error();
+    sim.attach_payload(vehicle.payload->camera);
+  }
+  PayloadRecorder recorder(site);
+
   SimVehicleIo io(stack, sim, ekf, vision, home.z());
   AutonomyRunReport report;
   autonomy::VehicleInputs in;
@@ -287,6 +311,18 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
       frame_times.pop_front();
   });
 
+  // Captures are tagged as they arrive (the camera's task runs just before).
+  if (vehicle.payload) {
+    scheduler.add("payload", Duration::period_of(kGuidanceRateHz), [&](Timestamp t) {
+      for (const msgs::ThermalImage& img : sim.take_thermal(t)) {
+        if (report.payload_error || !captures) continue;
+        if (Status st = recorder.record(*captures, img, ekf.estimate(t), engine->flight_count());
+            !st)
+          report.payload_error = st.error().message;
+      }
+    });
+  }
+
   stack.set_pilot([&](Timestamp t) {
     for (auto& b : sim.take_battery(t)) battery = b;
     for (auto& c : sim.take_charger(t)) charger = c;
@@ -333,6 +369,10 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
         return;
       }
       engine = std::move(again).value();
+      // The payload process restarts too: its store recovers from the disk.
+      if (captures) {
+        if (Status st = open_captures(); !st) report.payload_error = st.error().message;
+      }
     }
     engine->step(in, io);
     pass_events();
@@ -397,6 +437,13 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
   report.engine_flight_count = engine->flight_count();
   if (engine->state() != MasterState::kGrounded) report.grounded_reason.reset();
   if (!report.storage_error) report.storage_error = engine->storage_error();
+  if (captures) {
+    report.captures = captures->count();
+    report.capture_bytes = captures->total_bytes();
+    report.captures_refused = captures->refused();
+    captures.reset();
+  }
+  if (!keep_payload) std::filesystem::remove_all(payload_dir);
   if (options.storage_path.empty()) {
     storage.reset();
     for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(storage_path + suffix);

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -69,8 +70,7 @@ TEST(VehicleConfig, BadVehicleFilesNameFileLineAndKey) {
       << v3.error().message;
 
   // A broken section of the physical model.
-  const std::string p4 =
-      write_temp("aerie_v4.yaml", pelican_with("mass_kg: 1.65", "mass_kg: -1"));
+  const std::string p4 = write_temp("aerie_v4.yaml", pelican_with("mass_kg: 1.65", "mass_kg: -1"));
   auto v4 = aerie::runtime::load_vehicle_config(p4);
   ASSERT_FALSE(v4.ok());
   EXPECT_NE(v4.error().message.find("airframe.mass_kg: expected a number > 0, got '-1'"),
@@ -91,9 +91,9 @@ TEST(VehicleConfig, RatesAndFilesAreBoundedByWhatTheHardwareCanBe) {
             std::string::npos)
       << v1.error().message;
   const std::string p2 = write_temp(
-      "aerie_v6.yaml", pelican_with("file: " + std::string(AERIE_SOURCE_DIR) +
-                                        "/config/cameras/downward.yaml",
-                                    "file: /dev/zero"));
+      "aerie_v6.yaml",
+      pelican_with("file: " + std::string(AERIE_SOURCE_DIR) + "/config/cameras/downward.yaml",
+                   "file: /dev/zero"));
   auto v2 = aerie::runtime::load_vehicle_config(p2);
   ASSERT_FALSE(v2.ok());
   EXPECT_NE(v2.error().message.find("/dev/zero: larger than 1 MiB"), std::string::npos)
@@ -110,10 +110,16 @@ TEST(VehicleConfig, ASearchThatCanNeverBePlannedIsRefusedWhenLoaded) {
                                     "speed_mps: 5.0}"));
   auto v = aerie::runtime::load_vehicle_config(p);
   ASSERT_FALSE(v.ok());
-  EXPECT_NE(v.error().message.find(":283: autonomy.landing.search: the spiral search cannot be "
-                                   "planned within the vehicle's limits"),
-            std::string::npos)
-      << v.error().message;
+  // The message names the line of `search:` in the file.
+  const std::string text = pelican_text();
+  const auto line =
+      1 + std::count(text.begin(), text.begin() + text.find("search: {altitude_m"), '\n');
+  std::string expected = ":";  // appended: GCC 12's -Wrestrict misfires on a + chain
+  expected.append(std::to_string(line));
+  expected.append(
+      ": autonomy.landing.search: the spiral search cannot be planned within the "
+      "vehicle's limits");
+  EXPECT_NE(v.error().message.find(expected), std::string::npos) << v.error().message;
 }
 
 TEST(VehicleConfig, TheCameraIsPickedFromTheCamchainById) {

@@ -186,6 +186,24 @@ void Simulator::camera_tick(Timestamp t) {
   camera_out_.push(t + Duration::seconds(camera_->latency_s), std::move(frame));
 }
 
+void Simulator::attach_payload(const ThermalCameraParams& camera) {
+  ThermalFieldParams field;
+  field.seed = scenario_.seed;  // the site's ground, the same for every run of the seed
+  thermal_ = std::make_unique<ThermalCamera>(camera, field, rng_.derive("thermal"));
+  thermal_task_ = scheduler_.add(
+      "sim.thermal", Duration::period_of(camera.rate_hz), [this](Timestamp t) { thermal_tick(t); },
+      scheduler_.now());
+  scheduler_.set_enabled(*thermal_task_, false);
+}
+
+void Simulator::set_payload(bool on) {
+  if (thermal_task_) scheduler_.set_enabled(*thermal_task_, on);
+}
+
+void Simulator::thermal_tick(Timestamp t) {
+  thermal_out_.push(t, thermal_->capture(t, geometry::Pose{state_.q_WB, state_.p_WB}));
+}
+
 void Simulator::set_navigation_sensors(bool on) {
   if (on == nav_sensors_on_) return;
   nav_sensors_on_ = on;

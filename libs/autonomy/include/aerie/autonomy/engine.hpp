@@ -94,6 +94,7 @@ class Engine {
   [[nodiscard]] const std::optional<std::string>& storage_error() const { return storage_error_; }
 
  private:
+  void step_state(const VehicleInputs& in, VehicleCommands& cmd);
   Engine(EngineConfig config, Storage* storage);
   Status resume();
   void raise(Event e, const VehicleInputs& in, VehicleCommands& cmd, std::string detail = {});

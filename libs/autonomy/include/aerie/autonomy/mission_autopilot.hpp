@@ -21,6 +21,8 @@ class MissionAutopilot final : public Autopilot {
   void step(const VehicleInputs& in, VehicleCommands& cmd) override;
   /// Seconds of the mission trajectory flown (laps included).
   [[nodiscard]] double mission_s() const { return mission_s_; }
+  /// True while the data trajectory itself is flown (not the transfer to it).
+  [[nodiscard]] bool collecting() const { return active() && phase_ == Phase::kMission; }
 
  private:
   enum class Phase { kStart, kTransfer, kMission };

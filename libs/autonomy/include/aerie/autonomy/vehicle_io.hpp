@@ -60,6 +60,9 @@ class VehicleCommands {
   virtual void set_navigation_sensors(bool on) = 0;
   virtual void set_camera(bool on) = 0;
   virtual void reset_pad_filter() = 0;
+  /// The payload (the thermal camera) captures while on: during the
+  /// mission's data segments only (paper §7.4).
+  virtual void set_payload(bool on) = 0;
 };
 
 }  // namespace aerie::autonomy

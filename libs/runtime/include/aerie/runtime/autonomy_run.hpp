@@ -41,6 +41,9 @@ struct AutonomyRunOptions {
   double duration_s = 3600.0;
   /// The engine's permanent storage (empty: a fresh file is not kept).
   std::string storage_path;
+  /// The onboard capture store's directory, for a vehicle with a payload
+  /// (empty: a fresh one is not kept). Its index is in the storage.
+  std::string payload_dir;
   /// A flight still in the air at the end of the duration is flown to its
   /// end, for at most this long [s].
   double finish_flight_s = 900.0;
@@ -91,6 +94,11 @@ struct AutonomyRunReport {
   bool interrupted = false;  ///< ended by stop_requested before its time
   /// The last checkpoint that could not be written (the run went on).
   std::optional<std::string> checkpoint_error;
+  /// The onboard store over the whole deployment (a resumed run's included):
+  /// captures stored, their bytes, and captures refused for a full store.
+  int64_t captures = 0, capture_bytes = 0, captures_refused = 0;
+  /// Why the payload stopped recording (the store failed), if it did.
+  std::optional<std::string> payload_error;
 };
 
 [[nodiscard]] Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle,

@@ -3,6 +3,7 @@
 /// section per subsystem that needs it. Each subsystem reads its own section;
 /// this is the one place that knows the file's layout.
 
+#include <optional>
 #include <string>
 
 #include "aerie/autonomy/autonomy_params.hpp"
@@ -10,6 +11,7 @@
 #include "aerie/core/result.hpp"
 #include "aerie/estimation/estimator.hpp"
 #include "aerie/guidance/limits.hpp"
+#include "aerie/runtime/payload_recorder.hpp"
 #include "aerie/sim/simulator.hpp"
 #include "aerie/vision/camera_file.hpp"
 #include "aerie/vision/landing_vision.hpp"
@@ -27,6 +29,8 @@ struct VehicleConfig {
   /// The landing vision's settings (not yet in the vehicle file).
   vision::LandingVisionParams vision = flight_vision_params();
   autonomy::AutonomyParams autonomy;
+  /// The thermal payload and its onboard store (`payload`; absent: none).
+  std::optional<PayloadParams> payload;
 
   /// What the flight stack runs: quad detection on the image decimated by 2,
   /// 2.5x faster than full resolution, the corners still refined on the

@@ -27,6 +27,7 @@
 #include "aerie/sim/outbox.hpp"
 #include "aerie/sim/scenario.hpp"
 #include "aerie/sim/sensor_models.hpp"
+#include "aerie/sim/thermal_camera.hpp"
 #include "aerie/sim/wind.hpp"
 #include "aerie/vision/camera_file.hpp"
 #include "aerie/vision/tag_bundle.hpp"
@@ -41,7 +42,7 @@ struct SimVehicle {
   double avionics_power_w = 15.0;
   SensorSuiteParams sensors;
   CameraSensorParams camera_sensor;
-  std::string camera_file;  ///< as written in the vehicle file (resolved by the caller)
+  std::string camera_file;         ///< as written in the vehicle file (resolved by the caller)
   std::string camera_id = "cam0";  ///< which camera of the camchain file
   /// Reads `airframe`, `rotors`, `aero`, `contact`, `battery`, `charger`,
   /// `avionics`, `sensors` and `camera` (the caller finishes the root).
@@ -108,6 +109,15 @@ class Simulator {
     return camera_out_.take(now);
   }
 
+  /// Mounts the payload's thermal camera (thermal_camera.hpp) over the
+  /// scenario's ground-temperature field. It captures at its rate while
+  /// switched on (`set_payload`), each capture delivered at once.
+  void attach_payload(const ThermalCameraParams& camera);
+  void set_payload(bool on);
+  [[nodiscard]] std::vector<msgs::ThermalImage> take_thermal(Timestamp now) {
+    return thermal_out_.take(now);
+  }
+
   // Truth, for scoring and tests only.
   [[nodiscard]] const BodyState& state() const { return state_; }
   [[nodiscard]] BodyRates rates() const;
@@ -161,6 +171,7 @@ class Simulator {
   void power_tick(Timestamp t);
   void charger_tick(Timestamp t);
   void camera_tick(Timestamp t);
+  void thermal_tick(Timestamp t);
 
   SimVehicle vehicle_;
   Scenario scenario_;
@@ -212,6 +223,9 @@ class Simulator {
   std::unique_ptr<GroundScene> scene_;
   std::unique_ptr<CameraRenderer> renderer_;
   std::optional<Scheduler::TaskId> camera_task_;
+  Outbox<msgs::ThermalImage> thermal_out_;
+  std::unique_ptr<ThermalCamera> thermal_;
+  std::optional<Scheduler::TaskId> thermal_task_;
   Rng illumination_rng_{0};
   double log_illumination_ = 0.0;
   Rng fault_rng_{0};  ///< draws of the random faults (vibration, multipath)

@@ -1,0 +1,140 @@
+// libpng reports fatal errors by longjmp: every object whose destructor
+// matters lives outside the setjmp frames below (the rows, the output
+// buffer), and the handlers only copy the message.
+#include "aerie/payload/png16.hpp"
+
+#include <csetjmp>
+#include <cstdio>
+#include <cstring>
+
+extern "C" {
+#include <png.h>
+}
+
+namespace aerie::payload {
+namespace {
+
+struct Io {
+  std::vector<uint8_t>* out = nullptr;  // writing
+  const uint8_t* in = nullptr;          // reading
+  size_t left = 0;
+  char message[160] = {};
+};
+
+extern "C" void on_png_error(png_structp png, png_const_charp msg) {
+  auto* io = static_cast<Io*>(png_get_error_ptr(png));
+  std::snprintf(io->message, sizeof io->message, "%s", msg);
+  png_longjmp(png, 1);
+}
+extern "C" void on_png_warning(png_structp, png_const_charp) {}
+
+extern "C" void write_to_vector(png_structp png, png_bytep data, size_t n) {
+  auto* io = static_cast<Io*>(png_get_io_ptr(png));
+  io->out->insert(io->out->end(), data, data + n);
+}
+extern "C" void flush_nothing(png_structp) {}
+
+extern "C" void read_from_memory(png_structp png, png_bytep data, size_t n) {
+  auto* io = static_cast<Io*>(png_get_io_ptr(png));
+  if (n > io->left) png_error(png, "the data ends before the image does");
+  std::memcpy(data, io->in, n);
+  io->in += n;
+  io->left -= n;
+}
+
+}  // namespace
+
+Result<std::vector<uint8_t>> encode_png16(const Gray16& image, int level) {
+  if (image.width_px <= 0 || image.height_px <= 0 ||
+      image.px.size() != static_cast<size_t>(image.width_px) * image.height_px)
+    return Error{"a 16-bit image must have as many pixels as its width times its height"};
+  std::vector<uint8_t> out;
+  out.reserve(image.px.size());
+  std::vector<png_bytep> rows(static_cast<size_t>(image.height_px));
+  for (int r = 0; r < image.height_px; ++r) {
+    // libpng takes non-const rows but only reads them when writing.
+    rows[static_cast<size_t>(r)] = reinterpret_cast<png_bytep>(
+        const_cast<uint16_t*>(image.px.data() + static_cast<size_t>(r) * image.width_px));
+  }
+  Io io;
+  io.out = &out;
+  png_structp png =
+      png_create_write_struct(PNG_LIBPNG_VER_STRING, &io, on_png_error, on_png_warning);
+  if (png == nullptr) return Error{"libpng could not start"};
+  png_infop info = png_create_info_struct(png);
+  if (info == nullptr || setjmp(png_jmpbuf(png))) {
+    png_destroy_write_struct(&png, &info);
+    return Error{std::string("PNG encoding failed (") + io.message + ")"};
+  }
+  png_set_write_fn(png, &io, write_to_vector, flush_nothing);
+  png_set_compression_level(png, level);
+  // Neighbouring pixels of a thermal scene differ little: the Up filter
+  // alone compresses nearly as well as libpng's adaptive choice, faster.
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width_px),
+               static_cast<png_uint_32>(image.height_px), 16, PNG_COLOR_TYPE_GRAY,
+               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_BASE, PNG_FILTER_TYPE_BASE);
+  png_text text{};
+  if (!image.text.empty()) {
+    text.compression = PNG_ITXT_COMPRESSION_NONE;
+    text.key = const_cast<char*>(kMetadataKeyword);
+    text.text = const_cast<char*>(image.text.c_str());
+    text.itxt_length = image.text.size();
+    png_set_text(png, info, &text, 1);
+  }
+  png_write_info(png, info);
+  png_set_swap(png);  // PNG's samples are big-endian; ours are the host's
+  png_write_image(png, rows.data());
+  png_write_end(png, info);
+  png_destroy_write_struct(&png, &info);
+  return out;
+}
+
+Result<Gray16> decode_png16(const std::vector<uint8_t>& bytes, const std::string& what,
+                            int64_t max_pixels) {
+  Gray16 img;
+  std::vector<png_bytep> rows;
+  Io io;
+  io.in = bytes.data();
+  io.left = bytes.size();
+  if (bytes.size() < 8 || png_sig_cmp(bytes.data(), 0, 8) != 0)
+    return Error{what + ": not a PNG file"};
+  png_structp png =
+      png_create_read_struct(PNG_LIBPNG_VER_STRING, &io, on_png_error, on_png_warning);
+  if (png == nullptr) return Error{"libpng could not start"};
+  png_infop info = png_create_info_struct(png);
+  if (info == nullptr || setjmp(png_jmpbuf(png))) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    return Error{what + ": " + io.message};
+  }
+  png_set_read_fn(png, &io, read_from_memory);
+  png_read_info(png, info);
+  const auto w = static_cast<int64_t>(png_get_image_width(png, info));
+  const auto h = static_cast<int64_t>(png_get_image_height(png, info));
+  if (png_get_bit_depth(png, info) != 16 || png_get_color_type(png, info) != PNG_COLOR_TYPE_GRAY ||
+      png_get_interlace_type(png, info) != PNG_INTERLACE_NONE)
+    png_error(png, "expected a 16-bit grayscale image, not interlaced");
+  if (w * h > max_pixels) png_error(png, "the image is larger than a capture can be");
+  img.width_px = static_cast<int>(w);
+  img.height_px = static_cast<int>(h);
+  img.px.resize(static_cast<size_t>(w * h));
+  rows.resize(static_cast<size_t>(h));
+  for (int64_t r = 0; r < h; ++r)
+    rows[static_cast<size_t>(r)] = reinterpret_cast<png_bytep>(img.px.data() + r * w);
+  png_set_swap(png);
+  png_read_image(png, rows.data());
+  png_read_end(png, info);
+  png_textp texts = nullptr;
+  int count = 0;
+  png_get_text(png, info, &texts, &count);
+  for (int i = 0; i < count; ++i) {
+    if (std::strcmp(texts[i].key, kMetadataKeyword) == 0)
+      img.text.assign(texts[i].text, texts[i].compression == PNG_ITXT_COMPRESSION_NONE
+                                         ? texts[i].itxt_length
+                                         : texts[i].text_length);
+  }
+  png_destroy_read_struct(&png, &info, nullptr);
+  return img;
+}
+
+}  // namespace aerie::payload
