@@ -17,6 +17,11 @@ find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)
 # SHA-256 of the payload's captures (libcrypto).
 find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)
+# The landing station's HTTP server and client. Debian builds cpp-httplib as
+# a library with OpenSSL, zlib and Brotli; its pkg-config file carries the
+# matching CPPHTTPLIB_*_SUPPORT definitions, which change its classes' layout.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib>=0.11)
 if(AERIE_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)

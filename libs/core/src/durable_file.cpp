@@ -44,21 +44,25 @@ Status sync_directory(const fs::path& dir) {
   return {};
 }
 
-Status write_durably(const fs::path& target, std::span<const uint8_t> bytes) {
-  const fs::path tmp = durable_temporary(target);
-  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
-  if (fd < 0) return failure(tmp, "cannot create", errno);
+Status write_all(int fd, std::span<const uint8_t> bytes, const fs::path& path) {
   size_t done = 0;
   while (done < bytes.size()) {
     const ssize_t n = ::write(fd, bytes.data() + done, bytes.size() - done);
     if (n < 0 && errno == EINTR) continue;
-    if (n <= 0) {
-      const int err = n < 0 ? errno : EIO;
-      ::close(fd);
-      ::unlink(tmp.c_str());
-      return failure(tmp, "write failed", err);
-    }
+    if (n <= 0) return failure(path, "write failed", n < 0 ? errno : EIO);
     done += static_cast<size_t>(n);
+  }
+  return {};
+}
+
+Status write_durably(const fs::path& target, std::span<const uint8_t> bytes) {
+  const fs::path tmp = durable_temporary(target);
+  const int fd = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+  if (fd < 0) return failure(tmp, "cannot create", errno);
+  if (Status s = write_all(fd, bytes, tmp); !s) {
+    ::close(fd);
+    ::unlink(tmp.c_str());
+    return s;
   }
   if (::fsync(fd) != 0) {
     const int err = errno;

@@ -3,6 +3,8 @@
 // buffer), and the handlers only copy the message.
 #include "aerie/payload/png16.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <csetjmp>
 #include <cstdio>
 #include <cstring>
@@ -44,17 +46,18 @@ extern "C" void read_from_memory(png_structp png, png_bytep data, size_t n) {
 
 }  // namespace
 
-Result<std::vector<uint8_t>> encode_png16(const Gray16& image, int level) {
-  if (image.width_px <= 0 || image.height_px <= 0 ||
-      image.px.size() != static_cast<size_t>(image.width_px) * image.height_px)
-    return Error{"a 16-bit image must have as many pixels as its width times its height"};
+namespace {
+
+// Encodes rows of `depth`-bit gray samples (8 or 16, host order).
+Result<std::vector<uint8_t>> encode_gray(const uint8_t* px, int width, int height, int depth,
+                                         const std::string& meta, int level) {
   std::vector<uint8_t> out;
-  out.reserve(image.px.size());
-  std::vector<png_bytep> rows(static_cast<size_t>(image.height_px));
-  for (int r = 0; r < image.height_px; ++r) {
+  out.reserve(static_cast<size_t>(width) * height * (depth / 8) / 2);
+  const size_t row_bytes = static_cast<size_t>(width) * (depth / 8);
+  std::vector<png_bytep> rows(static_cast<size_t>(height));
+  for (int r = 0; r < height; ++r) {
     // libpng takes non-const rows but only reads them when writing.
-    rows[static_cast<size_t>(r)] = reinterpret_cast<png_bytep>(
-        const_cast<uint16_t*>(image.px.data() + static_cast<size_t>(r) * image.width_px));
+    rows[static_cast<size_t>(r)] = const_cast<png_bytep>(px + static_cast<size_t>(r) * row_bytes);
   }
   Io io;
   io.out = &out;
@@ -71,23 +74,65 @@ Result<std::vector<uint8_t>> encode_png16(const Gray16& image, int level) {
   // Neighbouring pixels of a thermal scene differ little: the Up filter
   // alone compresses nearly as well as libpng's adaptive choice, faster.
   png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(image.width_px),
-               static_cast<png_uint_32>(image.height_px), 16, PNG_COLOR_TYPE_GRAY,
-               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_BASE, PNG_FILTER_TYPE_BASE);
+  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), depth,
+               PNG_COLOR_TYPE_GRAY, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_BASE,
+               PNG_FILTER_TYPE_BASE);
   png_text text{};
-  if (!image.text.empty()) {
+  if (!meta.empty()) {
     text.compression = PNG_ITXT_COMPRESSION_NONE;
     text.key = const_cast<char*>(kMetadataKeyword);
-    text.text = const_cast<char*>(image.text.c_str());
-    text.itxt_length = image.text.size();
+    text.text = const_cast<char*>(meta.c_str());
+    text.itxt_length = meta.size();
     png_set_text(png, info, &text, 1);
   }
   png_write_info(png, info);
-  png_set_swap(png);  // PNG's samples are big-endian; ours are the host's
+  if (depth == 16) png_set_swap(png);  // PNG's samples are big-endian; ours are the host's
   png_write_image(png, rows.data());
   png_write_end(png, info);
   png_destroy_write_struct(&png, &info);
   return out;
+}
+
+}  // namespace
+
+Result<std::vector<uint8_t>> encode_png16(const Gray16& image, int level) {
+  if (image.width_px <= 0 || image.height_px <= 0 ||
+      image.px.size() != static_cast<size_t>(image.width_px) * image.height_px)
+    return Error{"a 16-bit image must have as many pixels as its width times its height"};
+  return encode_gray(reinterpret_cast<const uint8_t*>(image.px.data()), image.width_px,
+                     image.height_px, 16, image.text, level);
+}
+
+Result<std::vector<uint8_t>> encode_png8(const std::vector<uint8_t>& px, int width, int height) {
+  if (width <= 0 || height <= 0 || px.size() != static_cast<size_t>(width) * height)
+    return Error{"an 8-bit image must have as many pixels as its width times its height"};
+  return encode_gray(px.data(), width, height, 8, "", 6);
+}
+
+Result<std::vector<uint8_t>> thumbnail_png(const Gray16& image, int factor) {
+  const int w = image.width_px / factor, h = image.height_px / factor;
+  if (w <= 0 || h <= 0) return Error{"the image is smaller than its thumbnail's step"};
+  // Stretched between the image's 1st and 99th percentiles ("brighter
+  // pixels show higher temperatures", as in the paper's figure).
+  std::vector<uint16_t> sorted = image.px;
+  const size_t lo_i = sorted.size() / 100, hi_i = sorted.size() - 1 - sorted.size() / 100;
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(lo_i), sorted.end());
+  const double lo = sorted[lo_i];
+  std::nth_element(sorted.begin(), sorted.begin() + static_cast<long>(hi_i), sorted.end());
+  const double hi = std::max(static_cast<double>(sorted[hi_i]), lo + 1.0);
+  std::vector<uint8_t> px(static_cast<size_t>(w) * h);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      double sum = 0.0;
+      for (int dy = 0; dy < factor; ++dy)
+        for (int dx = 0; dx < factor; ++dx)
+          sum += image.px[static_cast<size_t>(y * factor + dy) * image.width_px + x * factor + dx];
+      const double v = (sum / (factor * factor) - lo) / (hi - lo) * 255.0;
+      px[static_cast<size_t>(y) * w + x] =
+          static_cast<uint8_t>(std::lround(std::clamp(v, 0.0, 255.0)));
+    }
+  }
+  return encode_png8(px, w, h);
 }
 
 Result<Gray16> decode_png16(const std::vector<uint8_t>& bytes, const std::string& what,

@@ -21,6 +21,10 @@ namespace aerie {
 
 [[nodiscard]] Status write_durably(const std::filesystem::path& target,
                                    std::span<const uint8_t> bytes);
+/// Writes all of `bytes` to the open descriptor `fd` (retrying short writes
+/// and interrupted calls); `path` names it in the message.
+[[nodiscard]] Status write_all(int fd, std::span<const uint8_t> bytes,
+                               const std::filesystem::path& path);
 /// Syncs the directory `dir` (after a rename or an unlink in it).
 [[nodiscard]] Status sync_directory(const std::filesystem::path& dir);
 

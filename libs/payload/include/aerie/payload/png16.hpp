@@ -25,6 +25,13 @@ inline constexpr const char* kMetadataKeyword = "aerie.capture";
 /// within a few per cent of 9).
 [[nodiscard]] Result<std::vector<uint8_t>> encode_png16(const Gray16& image, int level = 1);
 
+/// Encodes 8-bit gray pixels (a thumbnail for a browser).
+[[nodiscard]] Result<std::vector<uint8_t>> encode_png8(const std::vector<uint8_t>& px, int width,
+                                                       int height);
+/// An 8-bit thumbnail of a capture, `factor` times smaller each way, its
+/// contrast stretched between the image's 1st and 99th percentiles.
+[[nodiscard]] Result<std::vector<uint8_t>> thumbnail_png(const Gray16& image, int factor);
+
 /// Decodes a 16-bit grayscale PNG of at most `max_pixels`; `what` names the
 /// data in messages.
 [[nodiscard]] Result<Gray16> decode_png16(const std::vector<uint8_t>& bytes,
