@@ -15,6 +15,11 @@ aerie_add_test(sim_outputs_test LABELS cli sitl
   DEPS aerie::autonomy nlohmann_json::nlohmann_json)
 add_dependencies(sim_outputs_test aerie)
 
+aerie_add_test(station_cli_test LABELS station cli sitl
+  SOURCES cli/station_cli_test.cpp
+  DEPS aerie::payload SQLite::SQLite3 nlohmann_json::nlohmann_json)
+add_dependencies(station_cli_test aerie)
+
 aerie_add_test(sim_long_test LABELS cli sitl long
   SOURCES cli/sim_long_test.cpp
   DEPS aerie::autonomy nlohmann_json::nlohmann_json)

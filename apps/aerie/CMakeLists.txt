@@ -6,11 +6,13 @@ add_executable(aerie
   vision_commands.cpp
   estimate_command.cpp
   sim_command.cpp
+  station_commands.cpp
   run_directory.cpp
   run_checkpoint.cpp)
-target_link_libraries(aerie PRIVATE aerie::runtime aerie::vision opencv_imgcodecs aerie::guidance aerie::core CLI11::CLI11
+target_link_libraries(aerie PRIVATE aerie::station aerie::runtime aerie::vision opencv_imgcodecs aerie::guidance aerie::core CLI11::CLI11
                       nlohmann_json::nlohmann_json)
 # Default configuration files are looked up in AERIE_CONFIG_DIR, else in the
 # source tree's config/ this binary was built from.
-target_compile_definitions(aerie PRIVATE AERIE_DEFAULT_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config")
+target_compile_definitions(aerie PRIVATE AERIE_DEFAULT_CONFIG_DIR="${PROJECT_SOURCE_DIR}/config"
+                           AERIE_DEFAULT_CONSOLE_DIR="${PROJECT_SOURCE_DIR}/libs/station/web")
 aerie_compile_options(aerie)

@@ -9,6 +9,7 @@
 #include "fly_command.hpp"
 #include "mission_commands.hpp"
 #include "sim_command.hpp"
+#include "station_commands.hpp"
 #include "vision_commands.hpp"
 
 int main(int argc, char** argv) {
@@ -19,6 +20,7 @@ int main(int argc, char** argv) {
   aerie::cli::add_vision_commands(app);
   aerie::cli::add_estimate_commands(app);
   aerie::cli::add_sim_command(app);
+  aerie::cli::add_station_commands(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -10,6 +10,7 @@
 #include "aerie/geometry/rotation.hpp"
 #include "aerie/guidance/mission_file.hpp"
 #include "aerie/guidance/transfer.hpp"
+#include "aerie/runtime/mission_check.hpp"
 #include "aerie/runtime/vehicle_config.hpp"
 #include "cli_support.hpp"
 
@@ -24,31 +25,21 @@ struct MissionOptions {
   std::string out;
 };
 
-struct PlannedMission {
-  guidance::MissionSpec spec;
-  guidance::Trajectory trajectory;
-  guidance::VehicleLimits limits;
-};
-
-PlannedMission plan(const MissionOptions& o) {
+runtime::CheckedMission plan(const MissionOptions& o) {
   const std::string vehicle_path =
       o.vehicle.empty() ? config_path("vehicles/pelican.yaml") : o.vehicle;
   auto vehicle = runtime::load_vehicle_config(vehicle_path);
   if (!vehicle) throw CommandError(vehicle.error().message);
   auto spec = guidance::load_mission_file(o.mission);
   if (!spec) throw CommandError(spec.error().message);
-  auto traj = guidance::build_mission_trajectory(*spec, vehicle->limits, vehicle->planner);
-  if (!traj) throw CommandError(traj.error().message);  // names the file and line
-  return {*spec, std::move(traj).value(), vehicle->limits};
+  auto m = runtime::check_mission(*spec, *vehicle);
+  if (!m) throw CommandError(m.error().message);
+  return std::move(m).value();
 }
 
 void run_check(const MissionOptions& o) {
-  const PlannedMission m = plan(o);
-  const guidance::TrajectoryStats s = guidance::measure(m.trajectory, 0.005);
-  if (Status st = guidance::check_limits(s, m.limits); !st) {
-    throw CommandError(o.mission +
-                       ": the planned trajectory breaks a vehicle limit: " + st.error().message);
-  }
+  const runtime::CheckedMission m = plan(o);
+  const guidance::TrajectoryStats& s = m.stats;
   const double tilt_deg = geometry::rad_to_deg(s.max_tilt_rad);
   if (o.json) {
     nlohmann::json j = {{"duration_s", s.duration_s},       {"length_m", s.length_m},
@@ -68,7 +59,7 @@ void run_check(const MissionOptions& o) {
 }
 
 void run_plan(const MissionOptions& o) {
-  const PlannedMission m = plan(o);
+  const runtime::CheckedMission m = plan(o);
   std::ostringstream csv;
   csv << "t,px,py,pz,vx,vy,vz,ax,ay,az,jx,jy,jz,sx,sy,sz,yaw,yaw_rate\n";
   csv.precision(9);

@@ -36,9 +36,9 @@ RunDirectory::RunDirectory(const fs::path& dir, bool force) : dir_(dir) {
                        ")");
   }
   if (force) {
-    fs::remove_all(payload_path(), ec);
-    if (ec) {
-      throw CommandError(payload_path() + ": cannot remove it for --force (" + ec.message() + ")");
+    for (const std::string& sub : {payload_path(), (dir_ / "station").string()}) {
+      fs::remove_all(sub, ec);
+      if (ec) throw CommandError(sub + ": cannot remove it for --force (" + ec.message() + ")");
     }
     for (const auto& name : run_files()) {
       fs::remove(dir_ / name, ec);

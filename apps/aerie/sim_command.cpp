@@ -19,6 +19,7 @@
 #include "cli_support.hpp"
 #include "run_checkpoint.hpp"
 #include "run_directory.hpp"
+#include "station_commands.hpp"
 
 namespace aerie::cli {
 namespace {
@@ -35,6 +36,7 @@ struct SimOptions {
   bool json = false;
   bool force = false;
   bool resume = false;
+  std::string station, station_token;
 };
 
 // SIGINT and SIGTERM end a run cleanly: at the next engine tick, with
@@ -113,12 +115,17 @@ nlohmann::json summary_json(const runtime::AutonomyRunReport& r, double start_s)
       {"captures", r.captures},
       {"capture_bytes", r.capture_bytes},
       {"captures_refused", r.captures_refused},
+      {"downlinked", r.downlinked},
+      {"downlinked_bytes", r.downlinked_bytes},
+      {"downlink_s", r.downlink_s},
+      {"data_lost", r.data_lost},
       {"final_state", r.final_state}};
   if (r.crash_reason) j["crash_reason"] = *r.crash_reason;
   if (r.storage_error) j["storage_error"] = *r.storage_error;
   if (r.grounded_reason) j["grounded_reason"] = *r.grounded_reason;
   if (r.checkpoint_error) j["checkpoint_error"] = *r.checkpoint_error;
   if (r.payload_error) j["payload_error"] = *r.payload_error;
+  if (r.link_error) j["link_error"] = *r.link_error;
   if (start_s > 0.0) j["resumed_from_s"] = start_s;
   return j;
 }
@@ -212,6 +219,24 @@ void run_sim(const SimOptions& o) {
     };
   }
   if (resume) ro.resume = resume->checkpoint;
+  // The landing station: the one given, or one of the run's own.
+  std::unique_ptr<station::Server> embedded;
+  fs::path station_dir;
+  if (!o.station.empty()) {
+    if (o.station_token.empty())
+      throw CommandError("--station: give the vehicle's token file with --station-token");
+    auto token = station::Tokens::read_file(o.station_token);
+    if (!token) throw CommandError(token.error().message);
+    ro.station_url = o.station;
+    ro.station_token = *token;
+  } else if (vehicle->payload) {
+    station_dir = out ? fs::path(o.out) / "station"
+                      : fs::temp_directory_path() / ("aerie_station_" + std::to_string(::getpid()));
+    if (!out) fs::remove_all(station_dir);
+    embedded = start_embedded_station(station_dir, *vehicle);
+    ro.station_url = embedded->url();
+    ro.station_token = embedded->tokens().vehicle();
+  }
   ro.keep_events = false;  // streamed to events.csv; the summary needs only counts
   const StopSignals signals;
   ro.stop_requested = [] { return g_stop_signal != 0; };
@@ -238,6 +263,8 @@ void run_sim(const SimOptions& o) {
     }
   };
   auto report = runtime::run_autonomy(*vehicle, *scenario, *mission, ro);
+  if (embedded) embedded->stop();
+  if (embedded && !out) fs::remove_all(station_dir);
   if (tty) std::fprintf(stderr, "\n");
   if (!report) throw CommandError(scenario_path + ": " + report.error().message);
   const auto& r = *report;
@@ -272,7 +299,10 @@ void run_sim(const SimOptions& o) {
                   static_cast<double>(r.capture_bytes) * 1e-6);
       if (r.captures_refused > 0)
         std::printf(", %lld refused by a full store", static_cast<long long>(r.captures_refused));
-      std::printf("\n");
+      std::printf("; %lld downlinked (%.1f MB in %.0f s on the pad), %lld lost\n",
+                  static_cast<long long>(r.downlinked),
+                  static_cast<double>(r.downlinked_bytes) * 1e-6, r.downlink_s,
+                  static_cast<long long>(r.data_lost));
     }
     std::printf("  final state %s%s\n", r.final_state.c_str(),
                 r.crash_reason ? (" (crash: " + *r.crash_reason + ")").c_str() : "");
@@ -280,6 +310,9 @@ void run_sim(const SimOptions& o) {
       std::printf("  resumed from its checkpoint at %s\n",
                   format_duration(Duration::seconds(start_s)).c_str());
     if (out) std::printf("  written to %s\n", o.out.c_str());
+    if (embedded && out)
+      std::printf("  its landing station's console: aerie station serve --data %s\n",
+                  station_dir.c_str());
     if (r.checkpoint_error)
       std::printf("  last checkpoint not written: %s\n", r.checkpoint_error->c_str());
     if (r.interrupted) std::printf("  stopped early by a signal\n");
@@ -319,12 +352,17 @@ void add_sim_command(CLI::App& app) {
                 "even before the duration");
   s->add_option("--out", o->out,
                 "Directory for summary.json, flights.csv, events.csv, resources.csv, "
-                "scenario.yaml, engine.sqlite and checkpoint.sqlite (refused when it holds "
-                "files)");
+                "scenario.yaml, engine.sqlite, checkpoint.sqlite, payload/ and station/ "
+                "(refused when it holds files)");
   s->add_flag("--force", o->force, "Replace the run files a previous run left in --out");
   s->add_flag("--resume", o->resume,
               "Continue the run in --out from its last checkpoint (the vehicle at rest on the "
               "ground), up to --duration");
+  s->add_option("--station", o->station,
+                "A running landing station to check in with and downlink to, e.g. "
+                "http://127.0.0.1:8620 (default: one of the run's own, under --out/station)");
+  s->add_option("--station-token", o->station_token,
+                "The vehicle's token file of --station (its DATA/tokens/vehicle.token)");
   s->add_flag("--json", o->json, "Print the summary as one JSON object");
   s->callback([o] { run_sim(*o); });
 }

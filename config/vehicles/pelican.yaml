@@ -192,7 +192,7 @@ camera:
 # the onboard store until the landing station has acknowledged it.
 payload:
   thermal_camera:
-    rate_hz: 0.5
+    rate_hz: 0.25
     resolution: [320, 256]
     hfov_deg: 48.0
     netd_k: 0.05

@@ -12,7 +12,9 @@ aerie_add_library(runtime
     src/pad_relocalisation.cpp
     src/landing_frames.cpp
     src/payload_recorder.cpp
-  DEPS aerie::payload aerie::autonomy aerie::control aerie::estimation aerie::guidance aerie::sim aerie::vision aerie::core)
+    src/station_link.cpp
+    src/mission_check.cpp
+  DEPS aerie::station aerie::payload aerie::autonomy aerie::control aerie::estimation aerie::guidance aerie::sim aerie::vision aerie::core)
 
 if(AERIE_BUILD_TESTS)
   aerie_add_test(runtime_test LABELS runtime

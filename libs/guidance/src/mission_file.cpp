@@ -13,8 +13,8 @@ using params::Bounds;
 // or allocate without bound. The vehicle's own limits (speed, endurance) are
 // checked against the plan afterwards.
 constexpr double kMinSpeedMps = 0.1, kMaxSpeedMps = 100.0;
-constexpr double kMaxHoverS = 3600.0;        // an hour: beyond any battery here
-constexpr double kMaxExtentM = 10000.0;      // waypoints within 10 km of home
+constexpr double kMaxHoverS = 3600.0;    // an hour: beyond any battery here
+constexpr double kMaxExtentM = 10000.0;  // waypoints within 10 km of home
 constexpr size_t kMaxWaypoints = 10000;
 constexpr double kMaxLapS = 4.0 * 3600.0;  // one pass (a lap if cyclic): 4 h at most
 
@@ -78,6 +78,19 @@ Result<MissionSpec> load_mission_file(const std::string& path) {
     spec.source = path;
     return spec;
   });
+}
+
+Result<MissionSpec> load_mission_text(const std::string& text, const std::string& source_name) {
+  if (text.size() > params::Reader::kMaxFileBytes)
+    return Error{source_name + ": larger than a mission file can be (1 MiB)"};
+  try {
+    params::Reader r = params::Reader::from_string(text, source_name);
+    MissionSpec spec = read_mission(r);
+    spec.source = source_name;
+    return spec;
+  } catch (const params::ConfigError& e) {
+    return Error{e.what()};
+  }
 }
 
 }  // namespace aerie::guidance

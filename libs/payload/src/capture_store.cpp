@@ -267,6 +267,14 @@ Result<std::vector<StoredCapture>> CaptureStore::pending(size_t limit) const {
   return query("WHERE on_board = 1 AND acknowledged = 0", limit);
 }
 
+Result<int64_t> CaptureStore::lost() const {
+  auto rows = query("WHERE acknowledged = 0", SIZE_MAX);
+  if (!rows) return rows.error();
+  int64_t n = 0;
+  for (const StoredCapture& c : *rows) n += fs::exists(dir_ / c.meta.name) ? 0 : 1;
+  return n;
+}
+
 Result<std::vector<StoredCapture>> CaptureStore::all() const {
   return query("", SIZE_MAX);
 }

@@ -11,6 +11,7 @@
 
 extern "C" {
 #include <png.h>
+#include <zlib.h>
 }
 
 namespace aerie::payload {
@@ -71,6 +72,10 @@ Result<std::vector<uint8_t>> encode_gray(const uint8_t* px, int width, int heigh
   }
   png_set_write_fn(png, &io, write_to_vector, flush_nothing);
   png_set_compression_level(png, level);
+  // After the Up filter a thermal scene's residuals are small numbers:
+  // Huffman coding alone takes most of what deflate's matching would, at a
+  // fraction of its time (measured: docs/performance.md).
+  if (level <= 1) png_set_compression_strategy(png, Z_HUFFMAN_ONLY);
   // Neighbouring pixels of a thermal scene differ little: the Up filter
   // alone compresses nearly as well as libpng's adaptive choice, faster.
   png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);

@@ -12,6 +12,7 @@
 #include "aerie/runtime/fly.hpp"
 #include "aerie/runtime/pad_relocalisation.hpp"
 #include "aerie/runtime/payload_recorder.hpp"
+#include "aerie/runtime/station_link.hpp"
 #include "aerie/vision/landing_vision.hpp"
 #include "aerie/vision/pose_buffer.hpp"
 #include "aerie/vision/tag_bundle.hpp"
@@ -127,6 +128,9 @@ std::optional<sim::SimRestart> restart_of(const std::optional<RunCheckpoint>& cp
   return r;
 }
 
+// How often the vehicle checks in with the station while on the pad.
+constexpr double kCheckInPeriod_s = 30.0;
+
 bool on_the_ground(MasterState s) {
   return s == MasterState::kIdle || s == MasterState::kCharging || s == MasterState::kStandby ||
          s == MasterState::kGrounded || s == MasterState::kLandedAway || s == MasterState::kDone;
@@ -208,6 +212,18 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
   }
   PayloadRecorder recorder(site);
 
+  // The landing station's link: up while the vehicle rests on the pad.
+  std::unique_ptr<StationLink> link;
+  if (captures && !options.station_url.empty()) {
+    auto client = station::StationClient::create(options.station_url, options.station_token, 2.0);
+    if (!client) return client.error();
+    link = std::make_unique<StationLink>(std::move(client).value(), scenario.link_mbps,
+                                         1.0 / kGuidanceRateHz);
+  }
+  const GeographicLib::LocalCartesian geodetic(site.lat_deg, site.lon_deg, site.alt_m);
+  std::deque<station::FlightReport> flight_reports;  // sent at the next check-in
+  Vector2d touchdown_est_P = Vector2d::Zero();       // the vehicle's own view
+
   SimVehicleIo io(stack, sim, ekf, vision, home.z());
   AutonomyRunReport report;
   autonomy::VehicleInputs in;
@@ -249,6 +265,18 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
     continued.reset();
     const ScoredFlight sf = scorer.score(f, crashed);
     scorer.count(sf);
+    if (link) {
+      station::FlightReport r;
+      r.number = f.number;
+      r.takeoff_s = f.takeoff_s;
+      r.touchdown_s = f.touchdown_s;
+      r.outcome = sf.outcome;
+      r.x_m = touchdown_est_P.x();
+      r.y_m = touchdown_est_P.y();
+      r.mission_name = mission.name;
+      r.mission_version = 0;
+      flight_reports.push_back(r);
+    }
     report.flights.push_back(sf);
     last_scored = f.number;
     if (options.on_flight) options.on_flight(sf);
@@ -323,6 +351,35 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
     });
   }
 
+  // The link: downlink and check-ins while on the pad (runs after the pilot).
+  double next_checkin_s = 0.0;
+  auto link_step = [&](Timestamp t) {
+    const MasterState s = engine->state();
+    const Vector3d d = in.state.p_WB - home;
+    const bool on_pad =
+        sim.resting() && on_the_ground(s) && d.head<2>().norm() < 0.5 * scenario.pad.size_m + 0.5;
+    const bool up = on_pad && !sim.faults().active(sim::FaultType::kLinkDown, t) &&
+                    !sim.faults().active(sim::FaultType::kStationDown, t);
+    link->step(t, up, *captures);
+    if (!up || t.seconds() < next_checkin_s) return;
+    next_checkin_s = t.seconds() + kCheckInPeriod_s;
+    station::CheckIn c;
+    c.t_s = t.seconds();
+    c.state = std::string(autonomy::to_string(s));
+    c.soc = std::clamp(engine->battery().soc(), 0.0, 1.0);
+    c.voltage_v = battery ? std::clamp(battery->voltage_v, 0.0, 100.0) : 0.0;
+    c.flights = engine->flight_count();
+    geodetic.Reverse(in.state.p_WB.x(), in.state.p_WB.y(), in.state.p_WB.z(), c.lat_deg, c.lon_deg,
+                     c.alt_m);
+    c.health = "ok";
+    c.mission_name = mission.name;
+    const auto reply = link->check_in(c);
+    if (reply && reply->campaign == station::Campaign::kEnded) engine->command_mission_end();
+    while (reply && !flight_reports.empty() && link->client().report_flight(flight_reports.front()))
+      flight_reports.pop_front();
+  };
+  if (link) scheduler.add("link", Duration::period_of(kGuidanceRateHz), link_step);
+
   stack.set_pilot([&](Timestamp t) {
     for (auto& b : sim.take_battery(t)) battery = b;
     for (auto& c : sim.take_charger(t)) charger = c;
@@ -369,10 +426,12 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
         return;
       }
       engine = std::move(again).value();
-      // The payload process restarts too: its store recovers from the disk.
+      // The payload process restarts too: its store recovers from the disk,
+      // and the link asks the station where its transfer stood.
       if (captures) {
         if (Status st = open_captures(); !st) report.payload_error = st.error().message;
       }
+      if (link) link->reset();
     }
     engine->step(in, io);
     pass_events();
@@ -387,6 +446,8 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
       // A touchdown: score where the vehicle really is, in the pad frame.
       const autonomy::FlightRecord& f = engine->flights().back();
       scorer.touchdown(f.number, sim.state().p_WB, sim.gps().drift().head<2>().norm());
+      touchdown_est_P = Eigen::Rotation2Dd(-config.surveyed_pad.yaw) *
+                        (in.state.p_WB.head<2>() - config.surveyed_pad.p_WP.head<2>());
       if (f.number > last_scored && f.touchdown_s >= 0.0) end_flight(f, false);
     }
     last_state = s;
@@ -437,7 +498,15 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
   report.engine_flight_count = engine->flight_count();
   if (engine->state() != MasterState::kGrounded) report.grounded_reason.reset();
   if (!report.storage_error) report.storage_error = engine->storage_error();
+  if (link) {
+    report.downlinked = link->tally().downlinked;
+    report.downlinked_bytes = link->tally().downlinked_bytes;
+    report.downlink_s = link->tally().downlink_s;
+    report.link_interruptions = link->tally().interruptions;
+    report.link_error = link->last_error();
+  }
   if (captures) {
+    if (auto lost = captures->lost(); lost) report.data_lost = *lost;
     report.captures = captures->count();
     report.capture_bytes = captures->total_bytes();
     report.captures_refused = captures->refused();

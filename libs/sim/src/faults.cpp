@@ -45,11 +45,26 @@ constexpr double kMaxFaultS = kMaxRunSeconds;
 
 Fault read_fault(const params::Reader& r) {
   Fault f;
-  const std::string type = r.choice(
-      "type", {"gps_outage", "gps_glitch", "sensor_dropout", "sensor_stuck", "mag_disturbance",
-               "motor_degradation", "battery_capacity_loss", "wind_gust", "power_drain",
-               "battery_resistance", "computer_reset", "motor_thrust_loss", "camera_exposure",
-               "imu_bias_jump", "imu_vibration", "baro_drift", "gps_multipath", "storage_full"});
+  const std::string type = r.choice("type", {"gps_outage",
+                                             "gps_glitch",
+                                             "sensor_dropout",
+                                             "sensor_stuck",
+                                             "mag_disturbance",
+                                             "motor_degradation",
+                                             "battery_capacity_loss",
+                                             "wind_gust",
+                                             "power_drain",
+                                             "battery_resistance",
+                                             "computer_reset",
+                                             "motor_thrust_loss",
+                                             "camera_exposure",
+                                             "imu_bias_jump",
+                                             "imu_vibration",
+                                             "baro_drift",
+                                             "gps_multipath",
+                                             "storage_full",
+                                             "link_down",
+                                             "station_down"});
   f.at_s = r.number("at_s", Bounds::closed(0, kMaxFaultS));
   f.after_liftoff = static_cast<int>(r.integer_or("after_liftoff", 0, Bounds::closed(0, 1000000)));
   if (r.optional_text("phase")) {
@@ -115,6 +130,10 @@ Fault read_fault(const params::Reader& r) {
     f.length_s = r.number("length_s", Bounds::open_closed(0, kMaxFaultS));
   } else if (type == "storage_full") {
     f.type = FaultType::kStorageFull;
+  } else if (type == "link_down") {
+    f.type = FaultType::kLinkDown;
+  } else if (type == "station_down") {
+    f.type = FaultType::kStationDown;
   } else {
     f.type = FaultType::kWindGust;
     f.vector = vec3(r, "velocity_mps");

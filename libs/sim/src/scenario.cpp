@@ -123,6 +123,11 @@ Scenario read_scenario(const params::Reader& r, const std::string& base_dir) {
     sc.illumination_walk = cam->number_or("illumination_walk", 0.0, Bounds::closed(0, 1));
     cam->finish();
   }
+  if (auto link = r.optional_section("link")) {
+    // 802.11ac's fastest is a few Gbit/s.
+    sc.link_mbps = link->number("mbps", Bounds::open_closed(0, 10000));
+    link->finish();
+  }
   r.finish();
   sc.effective_yaml = r.dump();
   return sc;

@@ -48,19 +48,34 @@ msgs::ThermalImage ThermalCamera::capture(Timestamp t, const geometry::Pose& T_W
   // so a = NETD * sqrt(3/2); each 64-bit draw gives two such sums.
   const double a = p_.netd_k * std::sqrt(1.5);
   const double scale = 2.0 * a / 65536.0;
+  const double counts_per_k = 1.0 / msgs::kThermalKelvinPerCount;
+  const double sky_counts = p_.sky_k * counts_per_k;
   uint64_t bits = 0;
   int left = 0;
+  // Two passes a row: where each pixel's ray meets the ground (a loop the
+  // compiler vectorises), then the field there and the noise.
+  const int w = p_.width_px;
+  std::vector<double> gx(static_cast<size_t>(w)), gy(static_cast<size_t>(w));
+  std::vector<uint8_t> ground(static_cast<size_t>(w));
+  uint16_t* out = img.counts.data();
   for (int v = 0; v < p_.height_px; ++v) {
     const double yc = (v + 0.5 - cy) / focal_px_;
-    for (int u = 0; u < p_.width_px; ++u) {
+    const Eigen::Vector3d r0 = R_WC.col(1) * yc + R_WC.col(2);
+    const Eigen::Vector3d& dr = R_WC.col(0);
+    for (int u = 0; u < w; ++u) {
       const double xc = (u + 0.5 - cx) / focal_px_;
-      const Eigen::Vector3d ray = R_WC.col(0) * xc + R_WC.col(1) * yc + R_WC.col(2);
-      double temp = p_.sky_k;
+      const double rx = r0.x() + dr.x() * xc, ry = r0.y() + dr.y() * xc, rz = r0.z() + dr.z() * xc;
       // Rays that meet the ground ahead of the camera (the camera above it).
-      if (ray.z() < -1e-6 && p.z() > 0.0) {
-        const double s = -p.z() / ray.z();
-        temp = field_.temperature_at(p.x() + s * ray.x(), p.y() + s * ray.y(), daily);
-      }
+      const bool hit = rz < -1e-6 && p.z() > 0.0;
+      const double s = hit ? -p.z() / rz : 0.0;
+      gx[static_cast<size_t>(u)] = p.x() + s * rx;
+      gy[static_cast<size_t>(u)] = p.y() + s * ry;
+      ground[static_cast<size_t>(u)] = hit ? 1 : 0;
+    }
+    for (int u = 0; u < w; ++u) {
+      const auto k = static_cast<size_t>(u);
+      const double c =
+          ground[k] ? field_.temperature_at(gx[k], gy[k], daily) * counts_per_k : sky_counts;
       if (left == 0) {
         bits = rng_.next_u64();
         left = 2;
@@ -71,9 +86,8 @@ msgs::ThermalImage ThermalCamera::capture(Timestamp t, const geometry::Pose& T_W
           2.0 * a;
       bits >>= 32;
       --left;
-      const double c = std::round((temp + n) / msgs::kThermalKelvinPerCount);
-      img.counts[static_cast<size_t>(v) * p_.width_px + u] =
-          static_cast<uint16_t>(std::clamp(c, 0.0, 65535.0));
+      // Round half up, clamped to the format's range.
+      *out++ = static_cast<uint16_t>(std::clamp(c + n * counts_per_k + 0.5, 0.0, 65535.0));
     }
   }
   return img;

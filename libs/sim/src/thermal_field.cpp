@@ -53,10 +53,6 @@ double fractal(double x_m, double y_m, double scale_m, int octaves, uint64_t see
   return sum / total;
 }
 
-uint64_t tile_key(int64_t tx, int64_t ty) {
-  return (static_cast<uint64_t>(tx) << 32) ^ (static_cast<uint64_t>(ty) & 0xffffffffULL);
-}
-
 }  // namespace
 
 ThermalField::ThermalField(const ThermalFieldParams& p) : p_(p) {}
@@ -76,9 +72,7 @@ std::array<float, 2> ThermalField::layers_at(double x_m, double y_m) const {
   return {static_cast<float>(offset), static_cast<float>(swing)};
 }
 
-const ThermalField::Tile& ThermalField::tile(int64_t tx, int64_t ty) {
-  const uint64_t key = tile_key(tx, ty);
-  if (key == last_key_) return *last_;
+const ThermalField::Tile& ThermalField::find_tile(uint64_t key, int64_t tx, int64_t ty) {
   auto it = tiles_.find(key);
   if (it == tiles_.end()) {
     if (tiles_.size() >= kMaxTiles) tiles_.clear();
@@ -103,28 +97,6 @@ const ThermalField::Tile& ThermalField::tile(int64_t tx, int64_t ty) {
 
 double ThermalField::temperature_k(double x_m, double y_m, double t_s) {
   return temperature_at(x_m, y_m, daily_factor(t_s));
-}
-
-double ThermalField::temperature_at(double x_m, double y_m, double daily) {
-  const double gx = x_m / kCell_m, gy = y_m / kCell_m;
-  const double fx = std::floor(gx), fy = std::floor(gy);
-  const auto cx = static_cast<int64_t>(fx), cy = static_cast<int64_t>(fy);
-  // Floor division: the tile holding cell (cx, cy), and the cell within it.
-  const int64_t tx = cx >= 0 ? cx / kTileCells : -((-cx - 1) / kTileCells) - 1;
-  const int64_t ty = cy >= 0 ? cy / kTileCells : -((-cy - 1) / kTileCells) - 1;
-  const int i = static_cast<int>(cx - tx * kTileCells), j = static_cast<int>(cy - ty * kTileCells);
-  const Tile& t = tile(tx, ty);
-  constexpr int n = kTileCells + 1;
-  const float* c00 = &t.corners[2 * (j * n + i)];
-  const float* c01 = c00 + 2 * n;
-  const double sx = gx - fx, sy = gy - fy;
-  double layer[2];
-  for (int k = 0; k < 2; ++k) {
-    const double lo = c00[k] + (c00[k + 2] - c00[k]) * sx;
-    const double hi = c01[k] + (c01[k + 2] - c01[k]) * sx;
-    layer[k] = lo + (hi - lo) * sy;
-  }
-  return p_.mean_k + layer[0] + layer[1] * daily;
 }
 
 }  // namespace aerie::sim

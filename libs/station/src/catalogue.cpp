@@ -144,10 +144,13 @@ Result<std::unique_ptr<Catalogue>> Catalogue::open(const fs::path& dir) {
 }
 
 Status Catalogue::prepare() {
-  // synchronous=FULL: a capture acknowledged is on the disk, index included.
+  // synchronous=NORMAL: in WAL mode a commit survives the station's process
+  // being killed, and may be lost only with the machine's power. What the
+  // vehicle drops its copy on, a capture's completion, is committed with
+  // FULL (complete()); everything else can be told again.
   for (const char* sql : {
            "PRAGMA journal_mode=WAL;",
-           "PRAGMA synchronous=FULL;",
+           "PRAGMA synchronous=NORMAL;",
            "CREATE TABLE IF NOT EXISTS captures(seq INTEGER PRIMARY KEY, name TEXT NOT NULL "
            "UNIQUE, flight INTEGER NOT NULL, sha256 TEXT NOT NULL, bytes INTEGER NOT NULL, "
            "meta TEXT NOT NULL, state TEXT NOT NULL, received INTEGER NOT NULL DEFAULT 0, "
@@ -194,6 +197,12 @@ Status Catalogue::recover() {
   return {};
 }
 
+CaptureRecord Catalogue::with_partial_size(CaptureRecord c) const {
+  // A partial upload has got as far as its file on disk.
+  if (c.state == UploadState::kPartial) c.received = file_size_or_zero(partial_path(c.meta.seq));
+  return c;
+}
+
 Status Catalogue::set_state(const std::string& name, UploadState s) {
   Sql u(db_, "UPDATE captures SET state = ?, received = 0 WHERE name = ?;");
   if (!u.ok() || !u.text(1, std::string(to_string(s))).text(2, name).done())
@@ -208,7 +217,7 @@ Result<std::optional<CaptureRecord>> Catalogue::capture(const std::string& name)
   if (!q.row()) return std::optional<CaptureRecord>();
   auto c = capture_of(q);
   if (!c) return c.error();
-  return std::optional<CaptureRecord>(std::move(c).value());
+  return std::optional<CaptureRecord>(with_partial_size(std::move(c).value()));
 }
 
 Result<std::vector<CaptureRecord>> Catalogue::captures(int flight) {
@@ -219,7 +228,7 @@ Result<std::vector<CaptureRecord>> Catalogue::captures(int flight) {
   while (q.row()) {
     auto c = capture_of(q);
     if (!c) return c.error();
-    out.push_back(std::move(c).value());
+    out.push_back(with_partial_size(std::move(c).value()));
   }
   return out;
 }
@@ -306,11 +315,8 @@ Result<UploadStep> Catalogue::append(const std::string& name, int64_t offset,
   ::close(fd);
   if (!synced) return Error{part.string() + ": cannot sync"};
   c.received = have + static_cast<int64_t>(data.size());
-  if (!finished) {
-    Sql u(db_, "UPDATE captures SET received = ? WHERE name = ?;");
-    if (!u.ok() || !u.integer(1, c.received).text(2, name).done()) return db_error("update");
-    return step(UploadRefusal::kNone, c, "");
-  }
+  // The partial file's size is how far the upload got: no commit per chunk.
+  if (!finished) return step(UploadRefusal::kNone, c, "");
   return complete(std::move(c));
 }
 
@@ -342,10 +348,13 @@ Result<UploadStep> Catalogue::complete(CaptureRecord c) {
       return Error{target.string() + ": cannot put the capture in place (" + ec.message() + ")"};
     if (Status s = sync_directory(target.parent_path()); !s) return s.error();
   }
+  if (Status s = exec("PRAGMA synchronous=FULL;"); !s) return s.error();
   Sql u(db_,
         "UPDATE captures SET state = 'complete', received = bytes, completed_utc = ? "
         "WHERE name = ?;");
-  if (!u.ok() || !u.text(1, utc_now()).text(2, c.meta.name).done()) return db_error("update");
+  const bool ok = u.ok() && u.text(1, utc_now()).text(2, c.meta.name).done();
+  if (Status s = exec("PRAGMA synchronous=NORMAL;"); !s) return s.error();
+  if (!ok) return db_error("update");
   c.state = UploadState::kComplete;
   return step(UploadRefusal::kNone, c, "");
 }

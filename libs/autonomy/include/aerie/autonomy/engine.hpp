@@ -72,6 +72,8 @@ class Engine {
   void command_mission_end() { end_requested_ = true; }
 
   [[nodiscard]] MasterState state() const { return master_.state(); }
+  /// The engine's view of the pack (charge, voltage).
+  [[nodiscard]] const BatteryMonitor& battery() const { return battery_; }
   /// The events logged and not yet taken (all of them, if none were taken).
   [[nodiscard]] const std::vector<EventRecord>& events() const { return events_; }
   /// Moves out the events logged since the last call: a long run keeps

@@ -23,5 +23,9 @@ namespace aerie::guidance {
 
 /// Loads a mission file.
 [[nodiscard]] Result<MissionSpec> load_mission_file(const std::string& path);
+/// The same from the text of a mission file (an upload to the landing
+/// station); `source_name` stands in for the file's name in messages.
+[[nodiscard]] Result<MissionSpec> load_mission_text(const std::string& text,
+                                                    const std::string& source_name);
 
 }  // namespace aerie::guidance

@@ -81,6 +81,8 @@ class CaptureStore {
   /// The next capture's sequence number.
   [[nodiscard]] int64_t next_seq() const { return last_seq_ + 1; }
   [[nodiscard]] const std::filesystem::path& dir() const { return dir_; }
+  /// Captures lost: indexed, never acknowledged, and their file gone.
+  [[nodiscard]] Result<int64_t> lost() const;
   /// Every capture ever indexed (for the comparison against the station).
   [[nodiscard]] Result<std::vector<StoredCapture>> all() const;
 

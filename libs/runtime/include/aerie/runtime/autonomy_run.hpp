@@ -44,6 +44,9 @@ struct AutonomyRunOptions {
   /// The onboard capture store's directory, for a vehicle with a payload
   /// (empty: a fresh one is not kept). Its index is in the storage.
   std::string payload_dir;
+  /// The landing station the vehicle checks in with and downlinks to while
+  /// it rests on the pad (empty: none), and the vehicle's bearer token.
+  std::string station_url, station_token;
   /// A flight still in the air at the end of the duration is flown to its
   /// end, for at most this long [s].
   double finish_flight_s = 900.0;
@@ -97,6 +100,13 @@ struct AutonomyRunReport {
   /// The onboard store over the whole deployment (a resumed run's included):
   /// captures stored, their bytes, and captures refused for a full store.
   int64_t captures = 0, capture_bytes = 0, captures_refused = 0;
+  /// Downlinked and acknowledged by the station, the simulated seconds spent
+  /// sending, and captures lost (never acknowledged, their file gone).
+  int64_t downlinked = 0, downlinked_bytes = 0, data_lost = 0;
+  double downlink_s = 0.0;
+  int64_t link_interruptions = 0;
+  /// The last refusal the station answered with, if any.
+  std::optional<std::string> link_error;
   /// Why the payload stopped recording (the store failed), if it did.
   std::optional<std::string> payload_error;
 };

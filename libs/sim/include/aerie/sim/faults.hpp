@@ -87,6 +87,8 @@ enum class FaultType {
   kBaroDrift,
   kGpsMultipath,
   kStorageFull,
+  kLinkDown,     ///< the pad's WiFi link to the station is lost
+  kStationDown,  ///< the base-station computer does not answer
 };
 
 /// The phase of a flight a fault can be aimed at.

@@ -63,6 +63,9 @@ struct Scenario {
   std::string bundle_path;         ///< the landing station's tag bundle
   double illumination = 1.0;       ///< daylight scale (1 = full sun)
   double illumination_walk = 0.0;  ///< log-illumination random walk [1/sqrt(s)] (clouds)
+  /// The landing station's WiFi link, up while the vehicle rests on the pad
+  /// (paper §3): its throughput [Mbit/s] (`link.mbps`).
+  double link_mbps = 20.0;
   /// The scenario as YAML after overrides (the effective configuration).
   std::string effective_yaml;
 };

@@ -58,11 +58,47 @@ class ThermalField {
     // (kTileCells + 1)^2 corners: base offset and swing, interleaved.
     std::vector<float> corners;
   };
-  const Tile& tile(int64_t tx, int64_t ty);
+  /// The tile (tx, ty), computed on first use; the last one is kept at hand.
+  const Tile& tile(int64_t tx, int64_t ty) {
+    const uint64_t key =
+        (static_cast<uint64_t>(tx) << 32) ^ (static_cast<uint64_t>(ty) & 0xffffffffULL);
+    return key == last_key_ ? *last_ : find_tile(key, tx, ty);
+  }
+  const Tile& find_tile(uint64_t key, int64_t tx, int64_t ty);
   ThermalFieldParams p_;
   std::unordered_map<uint64_t, std::unique_ptr<Tile>> tiles_;
   uint64_t last_key_ = ~uint64_t{0};
   const Tile* last_ = nullptr;
 };
+
+// Inline: the camera calls it once per pixel.
+inline double ThermalField::temperature_at(double x_m, double y_m, double daily) {
+  const double gx = x_m * (1.0 / kCell_m), gy = y_m * (1.0 / kCell_m);
+  // Floor by truncation and a correction: std::floor is a libm call on
+  // x86-64's baseline (no SSE4.1 rounding), twice per pixel.
+  auto floor_of = [](double g) {
+    const auto i = static_cast<int64_t>(g);
+    return static_cast<double>(i) > g ? i - 1 : i;
+  };
+  const int64_t cx = floor_of(gx), cy = floor_of(gy);
+  const auto fx = static_cast<double>(cx), fy = static_cast<double>(cy);
+  // kTileCells is 64: the tile by an arithmetic shift (floor division, also
+  // below zero), the cell within it by a mask.
+  static_assert(kTileCells == 64);
+  const int64_t tx = cx >> 6, ty = cy >> 6;
+  const int i = static_cast<int>(cx & 63), j = static_cast<int>(cy & 63);
+  const Tile& t = tile(tx, ty);
+  constexpr int n = kTileCells + 1;
+  const float* c00 = &t.corners[static_cast<size_t>(2 * (j * n + i))];
+  const float* c01 = c00 + 2 * n;
+  const double sx = gx - fx, sy = gy - fy;
+  double layer[2];
+  for (int k = 0; k < 2; ++k) {
+    const double lo = c00[k] + (c00[k + 2] - c00[k]) * sx;
+    const double hi = c01[k] + (c01[k + 2] - c01[k]) * sx;
+    layer[k] = lo + (hi - lo) * sy;
+  }
+  return p_.mean_k + layer[0] + layer[1] * daily;
+}
 
 }  // namespace aerie::sim

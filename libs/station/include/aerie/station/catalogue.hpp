@@ -111,6 +111,7 @@ class Catalogue {
   [[nodiscard]] std::filesystem::path partial_path(int64_t seq) const;
   [[nodiscard]] std::filesystem::path capture_path(const std::string& sha256) const;
   [[nodiscard]] Status set_state(const std::string& name, UploadState s);
+  [[nodiscard]] CaptureRecord with_partial_size(CaptureRecord c) const;
   [[nodiscard]] Result<UploadStep> complete(CaptureRecord c);
 
   sqlite3* db_;

@@ -1,0 +1,31 @@
+#pragma once
+/// The checks every mission passes before it is flown, wherever it comes
+/// from: `aerie mission check`, the landing station's mission upload, and
+/// the vehicle adopting an uploaded mission. The mission is planned within
+/// the vehicle's limits and the planned trajectory measured against them.
+
+#include <string>
+
+#include "aerie/core/result.hpp"
+#include "aerie/guidance/mission.hpp"
+#include "aerie/guidance/transfer.hpp"
+#include "aerie/runtime/vehicle_config.hpp"
+
+namespace aerie::runtime {
+
+struct CheckedMission {
+  guidance::MissionSpec spec;
+  guidance::Trajectory trajectory;
+  guidance::TrajectoryStats stats;
+};
+
+/// Plans `spec` for `vehicle`; the error is one sentence naming the file
+/// (`spec.source`) and line, or the limit broken.
+[[nodiscard]] Result<CheckedMission> check_mission(const guidance::MissionSpec& spec,
+                                                   const VehicleConfig& vehicle);
+/// The same for the text of a mission file named `source_name`.
+[[nodiscard]] Result<CheckedMission> check_mission_text(const std::string& text,
+                                                        const std::string& source_name,
+                                                        const VehicleConfig& vehicle);
+
+}  // namespace aerie::runtime
