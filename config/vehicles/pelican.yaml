@@ -187,9 +187,12 @@ camera:
 # Payload (paper §3, hardware item 2): a FLIR Ax5-series thermal camera
 # looking straight down, here an A35 (320 x 256, 48 x 39 degrees with the
 # 9 mm lens, NETD < 0.05 K), capturing while the mission's data trajectory is
-# flown. At 0.5 Hz, 2 m/s and 8-10 m the captures overlap by about a third
-# along the track. Each capture is a 16-bit PNG (0.01 K per count) kept in
-# the onboard store until the landing station has acknowledged it.
+# flown. At 0.25 Hz and 2 m/s the captures are 8 m apart along the track,
+# against a 6.4 m footprint at 9 m: a time series of the swath, not a
+# mosaic; 0.5 Hz would overlap them by a fifth at twice the cost
+# (docs/performance.md, "Payload and landing station"). Each capture is a
+# 16-bit PNG (0.01 K per count) kept in the onboard store until the landing
+# station has acknowledged it.
 payload:
   thermal_camera:
     rate_hz: 0.25

@@ -18,7 +18,7 @@
 namespace aerie::sim {
 
 struct ThermalCameraParams {
-  double rate_hz = 0.5;
+  double rate_hz = 0.25;
   int width_px = 320, height_px = 256;
   double hfov_deg = 48.0;  ///< horizontal; the vertical follows from square pixels
   double netd_k = 0.05;    ///< noise standard deviation per pixel
