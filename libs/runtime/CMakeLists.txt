@@ -18,6 +18,6 @@ aerie_add_library(runtime
 
 if(AERIE_BUILD_TESTS)
   aerie_add_test(runtime_test LABELS runtime
-    SOURCES test/vehicle_config_test.cpp test/run_scoring_test.cpp
+    SOURCES test/vehicle_config_test.cpp test/run_scoring_test.cpp test/station_link_test.cpp
     DEPS aerie::runtime)
 endif()

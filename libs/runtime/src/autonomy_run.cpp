@@ -371,7 +371,23 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
     c.flights = engine->flight_count();
     geodetic.Reverse(in.state.p_WB.x(), in.state.p_WB.y(), in.state.p_WB.z(), c.lat_deg, c.lon_deg,
                      c.alt_m);
-    c.health = "ok";
+    // What keeps the vehicle from flying, if anything (at most the 256
+    // characters the station takes).
+    if (const auto e = engine->storage_error()) {
+      c.health = "storage: " + *e;
+    } else if (s == MasterState::kGrounded) {
+      c.health = "grounded: " + report.grounded_reason.value_or("no reason recorded");
+    } else {
+      c.health = "ok";
+    }
+    if (c.health.size() > 256) {
+      // Cut at a character's start: JSON must stay valid UTF-8.
+      c.health.resize(256);
+      while (!c.health.empty() && (static_cast<unsigned char>(c.health.back()) & 0xC0) == 0x80)
+        c.health.pop_back();
+      if (!c.health.empty() && static_cast<unsigned char>(c.health.back()) >= 0xC0)
+        c.health.pop_back();
+    }
     c.mission_name = mission.name;
     const auto reply = link->check_in(c);
     if (reply && reply->campaign == station::Campaign::kEnded) engine->command_mission_end();

@@ -7,12 +7,16 @@ namespace aerie::runtime {
 StationLink::StationLink(std::unique_ptr<station::StationClient> client, double mbps, double tick_s)
     : client_(std::move(client)), bytes_per_tick_(mbps * 1e6 / 8.0 * tick_s), tick_s_(tick_s) {}
 
-void StationLink::failed(const std::string& why) {
+void StationLink::failed(const std::string& why, const std::string& name) {
   // No answer is the link or the station gone: the transfer resumes later.
   if (client_->unreachable()) {
     if (current_) ++tally_.interruptions;
   } else {
+    // A refusal (a name the station holds with other bytes, say): that
+    // capture waits for the next time on the pad instead of being offered
+    // again every tick; the others go on.
     last_error_ = why;
+    refused_.insert(name);
   }
   current_.reset();
 }
@@ -21,14 +25,18 @@ bool StationLink::start_next(payload::CaptureStore& store) {
   // The store is asked again only once it has taken a capture since it last
   // had nothing to send (a query every tick on the pad would cost).
   if (idle_at_count_ && *idle_at_count_ == store.count()) return false;
-  auto next = store.pending(1);
-  if (!next || next->empty()) {
+  auto next = store.pending(refused_.size() + 1);
+  if (!next) return false;
+  const auto first = std::find_if(next->begin(), next->end(), [&](const payload::StoredCapture& c) {
+    return refused_.count(c.meta.name) == 0;
+  });
+  if (first == next->end()) {
     idle_at_count_ = store.count();
     return false;
   }
   idle_at_count_.reset();
   Transfer t;
-  t.capture = (*next)[0];
+  t.capture = *first;
   auto bytes = store.read(t.capture);
   if (!bytes) {
     last_error_ = bytes.error().message;
@@ -38,7 +46,7 @@ bool StationLink::start_next(payload::CaptureStore& store) {
   // Where the station's copy ends: nothing, part of it, or all of it.
   auto status = client_->announce(t.capture);
   if (!status) {
-    failed(status.error().message);
+    failed(status.error().message, t.capture.meta.name);
     return false;
   }
   t.offset = status->received;
@@ -62,6 +70,8 @@ void StationLink::step(Timestamp, bool up, payload::CaptureStore& store) {
     if (was_up_ && current_) ++tally_.interruptions;
     was_up_ = false;
     current_.reset();
+    refused_.clear();  // offered again the next time on the pad
+    idle_at_count_.reset();
     credit_ = 0.0;
     return;
   }
@@ -78,7 +88,7 @@ void StationLink::step(Timestamp, bool up, payload::CaptureStore& store) {
         static_cast<size_t>(n));
     auto status = client_->send(current_->capture.meta.name, current_->offset, chunk);
     if (!status) {
-      failed(status.error().message);
+      failed(status.error().message, current_->capture.meta.name);
       break;
     }
     credit_ -= static_cast<double>(n);

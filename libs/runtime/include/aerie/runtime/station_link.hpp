@@ -9,6 +9,7 @@
 
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -54,14 +55,16 @@ class StationLink {
   };
   [[nodiscard]] bool start_next(payload::CaptureStore& store);
   void acknowledge(payload::CaptureStore& store, const std::string& sha256);
-  void failed(const std::string& why);
+  void failed(const std::string& why, const std::string& name);
 
   std::unique_ptr<station::StationClient> client_;
   double bytes_per_tick_;
   double tick_s_;
   double credit_ = 0.0;  ///< bytes the link may still send this tick
   std::optional<Transfer> current_;
-  std::optional<int64_t> idle_at_count_;  ///< the store's count when it had nothing pending
+  std::optional<int64_t> idle_at_count_;
+  std::set<std::string> refused_;  ///< captures the station refused this time on the pad  ///< the
+                                   ///< store's count when it had nothing pending
   bool was_up_ = false;
   LinkTally tally_;
   std::optional<std::string> last_error_;
