@@ -4,9 +4,17 @@ namespace aerie::fuzz {
 
 const std::vector<NamedTarget>& targets() {
   static const std::vector<NamedTarget> all = {
-      {"mission", mission},     {"vehicle", vehicle},         {"scenario", scenario},
-      {"camera", camera},       {"bundle", bundle},           {"fault_matrix", fault_matrix},
-      {"overrides", overrides}, {"inertialnav", inertialnav}, {"image", image},
+      {"mission", mission},
+      {"vehicle", vehicle},
+      {"scenario", scenario},
+      {"camera", camera},
+      {"bundle", bundle},
+      {"fault_matrix", fault_matrix},
+      {"overrides", overrides},
+      {"inertialnav", inertialnav},
+      {"image", image},
+      {"station_request", station_request},
+      {"capture_png", capture_png},
   };
   return all;
 }

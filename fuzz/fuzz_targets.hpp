@@ -25,14 +25,16 @@ struct NamedTarget {
 /// Every target, in a fixed order.
 [[nodiscard]] const std::vector<NamedTarget>& targets();
 
-void mission(const uint8_t* data, size_t size);       ///< mission YAML, then the planner
-void vehicle(const uint8_t* data, size_t size);       ///< vehicle YAML (with its camera)
-void scenario(const uint8_t* data, size_t size);      ///< scenario YAML
-void camera(const uint8_t* data, size_t size);        ///< Kalibr camchain, cam0 and cam1
-void bundle(const uint8_t* data, size_t size);        ///< tag bundle YAML
-void fault_matrix(const uint8_t* data, size_t size);  ///< config/fault-matrix.yaml's format
-void overrides(const uint8_t* data, size_t size);     ///< `--duration` text and `--set` lines
-void inertialnav(const uint8_t* data, size_t size);   ///< an InertialNav log folder, packed
-void image(const uint8_t* data, size_t size);         ///< PNG or JPEG for `aerie detect`
+void mission(const uint8_t* data, size_t size);          ///< mission YAML, then the planner
+void vehicle(const uint8_t* data, size_t size);          ///< vehicle YAML (with its camera)
+void scenario(const uint8_t* data, size_t size);         ///< scenario YAML
+void camera(const uint8_t* data, size_t size);           ///< Kalibr camchain, cam0 and cam1
+void bundle(const uint8_t* data, size_t size);           ///< tag bundle YAML
+void fault_matrix(const uint8_t* data, size_t size);     ///< config/fault-matrix.yaml's format
+void overrides(const uint8_t* data, size_t size);        ///< `--duration` text and `--set` lines
+void inertialnav(const uint8_t* data, size_t size);      ///< an InertialNav log folder, packed
+void image(const uint8_t* data, size_t size);            ///< PNG or JPEG for `aerie detect`
+void station_request(const uint8_t* data, size_t size);  ///< an HTTP request to the station
+void capture_png(const uint8_t* data, size_t size);      ///< a capture file read back
 
 }  // namespace aerie::fuzz

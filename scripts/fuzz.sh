@@ -15,7 +15,8 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
-all=(mission vehicle scenario camera bundle fault_matrix overrides inertialnav image)
+all=(mission vehicle scenario camera bundle fault_matrix overrides inertialnav image station_request
+     capture_png)
 seconds="${1:-600}"
 [[ $# -gt 0 ]] && shift
 targets=("$@")
@@ -48,7 +49,7 @@ seeds_of() {
 }
 max_len_of() {
   case "$1" in
-    image) echo 262144 ;;
+    image | capture_png) echo 262144 ;;
     inertialnav) echo 65536 ;;
     *) echo 32768 ;;
   esac

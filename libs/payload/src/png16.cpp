@@ -98,6 +98,23 @@ Result<std::vector<uint8_t>> encode_gray(const uint8_t* px, int width, int heigh
   return out;
 }
 
+// True when every chunk's length (PNG §5.3: 4 bytes big-endian, then the
+// type, the data and a CRC) fits in the bytes there are: libpng allocates a
+// chunk at the length the file claims, so a 1.8 GB claim in a 367-byte
+// file (fuzz/regressions/capture_png/) must not reach it.
+bool chunks_fit(const std::vector<uint8_t>& b) {
+  size_t at = 8;
+  while (at + 12 <= b.size()) {
+    const uint64_t len = (uint64_t{b[at]} << 24) | (uint64_t{b[at + 1]} << 16) |
+                         (uint64_t{b[at + 2]} << 8) | uint64_t{b[at + 3]};
+    if (len > b.size() - at - 12) return false;
+    const bool end = std::memcmp(&b[at + 4], "IEND", 4) == 0;
+    at += 12 + static_cast<size_t>(len);
+    if (end) return true;
+  }
+  return at == b.size();
+}
+
 }  // namespace
 
 Result<std::vector<uint8_t>> encode_png16(const Gray16& image, int level) {
@@ -149,6 +166,7 @@ Result<Gray16> decode_png16(const std::vector<uint8_t>& bytes, const std::string
   io.left = bytes.size();
   if (bytes.size() < 8 || png_sig_cmp(bytes.data(), 0, 8) != 0)
     return Error{what + ": not a PNG file"};
+  if (!chunks_fit(bytes)) return Error{what + ": a chunk claims more bytes than the file holds"};
   png_structp png =
       png_create_read_struct(PNG_LIBPNG_VER_STRING, &io, on_png_error, on_png_warning);
   if (png == nullptr) return Error{"libpng could not start"};
@@ -158,6 +176,10 @@ Result<Gray16> decode_png16(const std::vector<uint8_t>& bytes, const std::string
     return Error{what + ": " + io.message};
   }
   png_set_read_fn(png, &io, read_from_memory);
+  // Caps on top of chunks_fit: a capture's metadata is a few hundred bytes.
+  png_set_chunk_malloc_max(png, size_t{1} << 20);
+  png_set_chunk_cache_max(png, 64);
+  png_set_user_limits(png, 16384, 16384);
   png_read_info(png, info);
   const auto w = static_cast<int64_t>(png_get_image_width(png, info));
   const auto h = static_cast<int64_t>(png_get_image_height(png, info));

@@ -67,6 +67,33 @@ std::optional<std::string> read_small_file(const fs::path& p, size_t max_bytes) 
   return s;
 }
 
+// RFC 3629 UTF-8: what JSON strings must be, so what an uploaded mission
+// file (whose name and errors go back out as JSON) must be.
+bool valid_utf8(std::string_view s) {
+  size_t i = 0;
+  while (i < s.size()) {
+    const auto c = static_cast<unsigned char>(s[i]);
+    // The sequence's length from its first byte; C0, C1 and F5-FF never start one.
+    size_t n = 0;
+    if (c < 0x80) {
+      n = 0;
+    } else if (c >= 0xC2 && c <= 0xDF) {
+      n = 1;
+    } else if (c >= 0xE0 && c <= 0xEF) {
+      n = 2;
+    } else if (c >= 0xF0 && c <= 0xF4) {
+      n = 3;
+    } else {
+      return false;
+    }
+    if (i + n >= s.size() && n > 0) return false;
+    for (size_t k = 1; k <= n; ++k)
+      if ((static_cast<unsigned char>(s[i + k]) & 0xC0) != 0x80) return false;
+    i += n + 1;
+  }
+  return true;
+}
+
 int status_of(UploadRefusal r) {
   switch (r) {
     case UploadRefusal::kNone:
@@ -246,10 +273,12 @@ void Server::routes() {
            guarded(op, [capture_bytes](const Request& req, Response& res, Role) {
              auto bytes = capture_bytes(req, res);
              if (!bytes) return;
+             // The bytes are what the vehicle sent, checked by their checksum
+             // only: one that is not a 16-bit capture has no thumbnail.
              auto img = payload::decode_png16(*bytes, req.matches[1]);
-             if (!img) return reply_error(res, 500, img.error().message);
+             if (!img) return reply_error(res, 422, img.error().message);
              auto thumb = payload::thumbnail_png(*img, 2);
-             if (!thumb) return reply_error(res, 500, thumb.error().message);
+             if (!thumb) return reply_error(res, 422, thumb.error().message);
              res.set_content(std::string(thumb->begin(), thumb->end()), "image/png");
            }));
   http.Get("/api/v1/captures", guarded(op, [this](const Request& req, Response& res, Role) {
@@ -279,6 +308,8 @@ void Server::routes() {
                   req.has_param("format") ? req.get_param_value("format") : "yaml";
               if (format != "yaml" && format != "plan")
                 return reply_error(res, 400, "'format' must be yaml or plan");
+              if (!valid_utf8(req.body))
+                return reply_error(res, 400, "a mission file must be UTF-8 text");
               if (!options_.validate_mission)
                 return reply_error(res, 500, "this station cannot check missions");
               auto name = options_.validate_mission(req.body, format);

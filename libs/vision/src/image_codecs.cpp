@@ -111,6 +111,10 @@ std::optional<std::string> decode_png_gray(std::span<const uint8_t> bytes, cv::M
     return std::string(src.message);
   }
   png_set_read_fn(png, &src, png_read_memory);
+  // Ancillary chunks are allocated at the length the file gives: capped, as
+  // in payload/src/png16.cpp (a 1.8 GB iTXt chunk was found by fuzzing there).
+  png_set_chunk_malloc_max(png, size_t{1} << 20);
+  png_set_chunk_cache_max(png, 64);
   png_read_info(png, info);
   if (static_cast<int>(png_get_image_width(png, info)) != gray.cols ||
       static_cast<int>(png_get_image_height(png, info)) != gray.rows) {
