@@ -64,6 +64,6 @@ aerie_add_test(fault_matrix_long_test LABELS autonomy sitl long
   DEPS aerie::runtime)
 
 # Every input of fuzz/corpus/ and fuzz/regressions/ through its fuzz target.
-aerie_add_test(fuzz_replay_test LABELS core guidance sim vision estimation runtime
+aerie_add_test(fuzz_replay_test LABELS core guidance sim vision estimation runtime payload station
   SOURCES fuzz_replay_test.cpp
   DEPS aerie_fuzz_targets)
