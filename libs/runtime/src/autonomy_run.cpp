@@ -518,7 +518,6 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
     report.downlinked = link->tally().downlinked;
     report.downlinked_bytes = link->tally().downlinked_bytes;
     report.downlink_s = link->tally().downlink_s;
-    report.link_interruptions = link->tally().interruptions;
     report.link_error = link->last_error();
   }
   if (captures) {

@@ -170,26 +170,20 @@ Status Catalogue::prepare() {
 }
 
 Status Catalogue::recover() {
-  std::vector<std::pair<std::string, int64_t>> partial;
+  int partial = 0;
   std::vector<std::string> gone;
   {
     Sql q(db_, "SELECT name, seq, state, sha256 FROM captures WHERE state != 'absent';");
     if (!q.ok()) return db_error("read");
     while (q.row()) {
       if (q.col_text(2) == "partial") {
-        partial.emplace_back(q.col_text(0), q.col_int(1));
+        ++partial;  // its file says how far it got (with_partial_size)
       } else if (!fs::exists(capture_path(q.col_text(3)))) {
         gone.push_back(q.col_text(0));
       }
     }
   }
-  // The partial file says how far an upload got, whatever the catalogue said.
-  for (const auto& [name, seq] : partial) {
-    Sql u(db_, "UPDATE captures SET received = ? WHERE name = ?;");
-    if (!u.ok() || !u.integer(1, file_size_or_zero(partial_path(seq))).text(2, name).done())
-      return db_error("update");
-    ++resumed_;
-  }
+  resumed_ = partial;
   for (const std::string& name : gone) {
     if (Status s = set_state(name, UploadState::kAbsent); !s) return s;
     ++lost_;

@@ -104,7 +104,6 @@ struct AutonomyRunReport {
   /// sending, and captures lost (never acknowledged, their file gone).
   int64_t downlinked = 0, downlinked_bytes = 0, data_lost = 0;
   double downlink_s = 0.0;
-  int64_t link_interruptions = 0;
   /// The last refusal the station answered with, if any.
   std::optional<std::string> link_error;
   /// Why the payload stopped recording (the store failed), if it did.
