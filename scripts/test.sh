@@ -32,10 +32,20 @@ jobs="${AERIE_JOBS:-$(nproc)}"
 heavy='^(seed_sweep\.|fault_matrix_test\.Cells/'
 heavy+='|sim_cli_test\.SimCli\.(TheSeedsThatWereGroundedFlyTheirWholeDuration|APackShortOfChargeIsChargedBeforeTheFirstTakeoff)$'
 heavy+='|sim_outputs_test\.SimOutputs\.(AKilledRunResumesFromItsCheckpointToItsEnd|SigkillAtAnyMomentLeavesValidFilesAndAReadableStorage|AFinishedRunIsExtendedByALongerDuration)$'
-heavy+='|vision_sitl_test\.VisionSitl\.(DetectionRangeOfEveryTagSizeOfThePapersStudy|PoseNeverFlipsOver1000NoisyFrontoParallelFrames)$)'
+heavy+='|vision_sitl_test\.VisionSitl\.(DetectionRangeOfEveryTagSizeOfThePapersStudy|PoseNeverFlipsOver1000NoisyFrontoParallelFrames)$'
+# The browser test drives the page, not the C++ code: it runs in Release.
+heavy+='|console_browser_test$)'
+
+# The console's browser test needs playwright-core (tests/package.json,
+# pinned by tests/package-lock.json) in tests/node_modules.
+browser_test_tools() {
+  command -v npm >/dev/null || bash scripts/ensure-packages.sh npm
+  npm ci --prefix tests --no-audit --no-fund --loglevel=error
+}
 
 release() {
   bash scripts/build.sh
+  browser_test_tools
   ctest --test-dir build -LE long -j "$jobs" --output-on-failure --timeout 600
 }
 

@@ -67,3 +67,15 @@ aerie_add_test(fault_matrix_long_test LABELS autonomy sitl long
 aerie_add_test(fuzz_replay_test LABELS core guidance sim vision estimation runtime payload station
   SOURCES fuzz_replay_test.cpp
   DEPS aerie_fuzz_targets)
+
+# The operator's console in Debian's chromium (playwright-core from npm,
+# tests/package.json): a station process, a vehicle and the page's buttons.
+# Skipped (exit 77) without chromium or tests/node_modules.
+find_program(AERIE_NODE node)
+if(AERIE_NODE)
+  add_test(NAME console_browser_test
+    COMMAND ${AERIE_NODE} ${PROJECT_SOURCE_DIR}/tests/browser/console_test.mjs
+            $<TARGET_FILE:aerie> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/screenshots)
+  set_tests_properties(console_browser_test PROPERTIES
+    LABELS "station;sitl" SKIP_RETURN_CODE 77 TIMEOUT 600)
+endif()

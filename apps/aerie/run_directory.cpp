@@ -17,7 +17,7 @@ namespace fs = std::filesystem;
 
 const char* const kFlightsHeader =
     "flight,takeoff_s,touchdown_s,outcome,touchdown_x_m,touchdown_y_m,error_m,mission_s,search_s,"
-    "min_soc,gps_error_m,max_distance_m,takeoff_health";
+    "min_soc,gps_error_m,max_distance_m,takeoff_health,mission,mission_version";
 
 const std::vector<std::string>& RunDirectory::run_files() {
   static const std::vector<std::string> kFiles{
@@ -203,7 +203,8 @@ std::string flight_row(const runtime::ScoredFlight& f) {
                   f.engine.takeoff_s, f.outcome.c_str(), f.engine.mission_s, f.engine.search_s,
                   f.engine.min_soc, f.max_distance_m);
   }
-  return line + csv_field(f.engine.takeoff_health) + "\n";
+  return line + csv_field(f.engine.takeoff_health) + "," + csv_field(f.engine.mission_name) + "," +
+         std::to_string(f.engine.mission_version) + "\n";
 }
 
 }  // namespace aerie::cli

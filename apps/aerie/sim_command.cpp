@@ -36,7 +36,7 @@ struct SimOptions {
   bool json = false;
   bool force = false;
   bool resume = false;
-  std::string station, station_token;
+  std::string station, station_token, station_operator_token;
 };
 
 // SIGINT and SIGTERM end a run cleanly: at the next engine tick, with
@@ -88,6 +88,15 @@ std::string failed_run(const runtime::AutonomyRunReport& r, bool faults_injected
   return "";
 }
 
+// Where the vehicle was left: on the pad and its charge.
+std::string final_condition(const runtime::AutonomyRunReport& r) {
+  if (r.crashes > 0) return "";
+  char text[64];
+  std::snprintf(text, sizeof text, ", %s, charge %.0f %%", r.on_pad ? "on the pad" : "off the pad",
+                100.0 * r.final_soc);
+  return text;
+}
+
 // null where there is no value (e.g. a 2-sigma ellipse of fewer than two touchdowns).
 nlohmann::json optional_json(const std::optional<double>& v) {
   return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
@@ -118,8 +127,11 @@ nlohmann::json summary_json(const runtime::AutonomyRunReport& r, double start_s)
       {"downlinked", r.downlinked},
       {"downlinked_bytes", r.downlinked_bytes},
       {"downlink_s", r.downlink_s},
+      {"link_interruptions", r.link_interruptions},
       {"data_lost", r.data_lost},
-      {"final_state", r.final_state}};
+      {"final_state", r.final_state},
+      {"final_soc", r.final_soc},
+      {"on_pad", r.on_pad}};
   if (r.crash_reason) j["crash_reason"] = *r.crash_reason;
   if (r.storage_error) j["storage_error"] = *r.storage_error;
   if (r.grounded_reason) j["grounded_reason"] = *r.grounded_reason;
@@ -229,13 +241,23 @@ void run_sim(const SimOptions& o) {
     if (!token) throw CommandError(token.error().message);
     ro.station_url = o.station;
     ro.station_token = *token;
-  } else if (vehicle->payload) {
+    if (!o.station_operator_token.empty()) {
+      auto op = station::Tokens::read_file(o.station_operator_token);
+      if (!op) throw CommandError(op.error().message);
+      ro.station_operator_token = *op;
+    } else if (!scenario->operator_actions.empty()) {
+      throw CommandError(
+          "--station: the scenario's operator: timeline needs the station's operator token "
+          "(--station-operator-token FILE)");
+    }
+  } else if (vehicle->payload || !scenario->operator_actions.empty()) {
     station_dir = out ? fs::path(o.out) / "station"
                       : fs::temp_directory_path() / ("aerie_station_" + std::to_string(::getpid()));
     if (!out) fs::remove_all(station_dir);
-    embedded = start_embedded_station(station_dir, *vehicle);
+    embedded = start_embedded_station(station_dir, *vehicle, scenario->pad.size_m);
     ro.station_url = embedded->url();
     ro.station_token = embedded->tokens().vehicle();
+    ro.station_operator_token = embedded->tokens().operator_token();
   }
   ro.keep_events = false;  // streamed to events.csv; the summary needs only counts
   const StopSignals signals;
@@ -304,8 +326,9 @@ void run_sim(const SimOptions& o) {
                   static_cast<double>(r.downlinked_bytes) * 1e-6, r.downlink_s,
                   static_cast<long long>(r.data_lost));
     }
-    std::printf("  final state %s%s\n", r.final_state.c_str(),
-                r.crash_reason ? (" (crash: " + *r.crash_reason + ")").c_str() : "");
+    std::printf("  final state %s%s%s\n", r.final_state.c_str(),
+                r.crash_reason ? (" (crash: " + *r.crash_reason + ")").c_str() : "",
+                final_condition(r).c_str());
     if (resume)
       std::printf("  resumed from its checkpoint at %s\n",
                   format_duration(Duration::seconds(start_s)).c_str());
@@ -363,6 +386,9 @@ void add_sim_command(CLI::App& app) {
                 "http://127.0.0.1:8620 (default: one of the run's own, under --out/station)");
   s->add_option("--station-token", o->station_token,
                 "The vehicle's token file of --station (its DATA/tokens/vehicle.token)");
+  s->add_option("--station-operator-token", o->station_operator_token,
+                "The operator's token file of --station (DATA/tokens/operator.token), with which "
+                "the scenario's operator: timeline is carried out");
   s->add_flag("--json", o->json, "Print the summary as one JSON object");
   s->callback([o] { run_sim(*o); });
 }

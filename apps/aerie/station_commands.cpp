@@ -35,6 +35,7 @@ station::MissionValidator validator_for(const runtime::VehicleConfig& vehicle) {
 
 struct StationOptions {
   std::string data, listen = "127.0.0.1:8620", vehicle, tls_cert, tls_key;
+  double pad_size_m = 0.9;
   std::string url, token_file, file, command, out;
 };
 
@@ -64,6 +65,7 @@ void serve(const StationOptions& o) {
   if (!o.tls_key.empty()) so.tls_key = o.tls_key;
   so.console_dir = console_dir();
   so.validate_mission = validator_for(*vehicle);
+  so.pad_size_m = o.pad_size_m;
   auto server = station::Server::create(so);
   if (!server) throw CommandError(server.error().message);
   std::printf("station serving %s at %s\n", o.data.c_str(), (*server)->url().c_str());
@@ -152,8 +154,10 @@ void export_all(const StationOptions& o) {
 }  // namespace
 
 std::unique_ptr<station::Server> start_embedded_station(const fs::path& data_dir,
-                                                        const runtime::VehicleConfig& vehicle) {
+                                                        const runtime::VehicleConfig& vehicle,
+                                                        double pad_size_m) {
   station::ServerOptions so;
+  so.pad_size_m = pad_size_m;
   so.data_dir = data_dir;
   so.port = 0;
   so.console_dir = console_dir();
@@ -175,6 +179,9 @@ void add_station_commands(CLI::App& app) {
   serve_cmd->add_option(
       "--vehicle", o->vehicle,
       "Vehicle YAML missions are checked against (default: vehicles/pelican.yaml)");
+  serve_cmd->add_option("--pad-size", o->pad_size_m, "The charging pad's side [m], for the console")
+      ->capture_default_str()
+      ->check(CLI::Range(0.05, 5.0));
   serve_cmd->add_option("--tls-cert", o->tls_cert, "PEM certificate: serve HTTPS");
   serve_cmd->add_option("--tls-key", o->tls_key, "PEM private key of --tls-cert");
   serve_cmd->callback([o] { serve(*o); });

@@ -14,8 +14,10 @@ namespace aerie::cli {
 void add_station_commands(CLI::App& app);
 
 /// A station serving `data_dir` on an ephemeral loopback port, its campaign
-/// started, checking uploaded missions against `vehicle` (throws CommandError).
+/// started, checking uploaded missions against `vehicle`, its pad
+/// `pad_size_m` across (throws CommandError).
 [[nodiscard]] std::unique_ptr<station::Server> start_embedded_station(
-    const std::filesystem::path& data_dir, const runtime::VehicleConfig& vehicle);
+    const std::filesystem::path& data_dir, const runtime::VehicleConfig& vehicle,
+    double pad_size_m);
 
 }  // namespace aerie::cli

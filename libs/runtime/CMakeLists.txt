@@ -13,11 +13,13 @@ aerie_add_library(runtime
     src/landing_frames.cpp
     src/payload_recorder.cpp
     src/station_link.cpp
+    src/station_session.cpp
     src/mission_check.cpp
   DEPS aerie::station aerie::payload aerie::autonomy aerie::control aerie::estimation aerie::guidance aerie::sim aerie::vision aerie::core)
 
 if(AERIE_BUILD_TESTS)
   aerie_add_test(runtime_test LABELS runtime
     SOURCES test/vehicle_config_test.cpp test/run_scoring_test.cpp test/station_link_test.cpp
+      test/station_session_test.cpp
     DEPS aerie::runtime)
 endif()

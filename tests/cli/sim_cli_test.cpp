@@ -87,7 +87,11 @@ TEST(SimCli, FourFlightsFollowThePapersSequence) {
   ASSERT_EQ(rows.size(), 5u);
   EXPECT_EQ(rows[0], (V{"flight", "takeoff_s", "touchdown_s", "outcome", "touchdown_x_m",
                         "touchdown_y_m", "error_m", "mission_s", "search_s", "min_soc",
-                        "gps_error_m", "max_distance_m", "takeoff_health"}));
+                        "gps_error_m", "max_distance_m", "takeoff_health", "mission",
+                        "mission_version"}));
+  EXPECT_EQ(rows[1][13], rows[4][13]);  // one mission, the one the run started with
+  EXPECT_FALSE(rows[1][13].empty());
+  EXPECT_EQ(rows[1][14], "0");
   EXPECT_EQ(rows[1][3], "pad");
   EXPECT_EQ(rows[2][3], "pad");
   EXPECT_EQ(rows[3][3], "pad");

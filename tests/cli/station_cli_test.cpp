@@ -16,6 +16,7 @@
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <sstream>
 #include <thread>
 
 #include "aerie/payload/sha256.hpp"
@@ -89,27 +90,113 @@ TEST(StationCli, TheRunsOwnStationReceivesEveryCaptureWithItsChecksum) {
       << r.out;
 }
 
+// The rows of a CSV file with no quoted commas (flights.csv's first columns).
+std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
+  std::vector<std::vector<std::string>> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);) {
+    std::vector<std::string> cells;
+    std::istringstream l(line);
+    for (std::string c; std::getline(l, c, ',');) cells.push_back(c);
+    out.push_back(cells);
+  }
+  return out;
+}
+
+// The shipped mission-update scenario with its paths made absolute and the
+// operator's timeline replaced by `timeline`.
+std::string mission_update_scenario(const std::string& timeline) {
+  std::string text = slurp(source_path("config/scenarios/mission-update.yaml"));
+  text = text.substr(0, text.find("\noperator:") + 1);
+  for (size_t at = 0; (at = text.find("../", at)) != std::string::npos;)
+    text.replace(at, 3, source_path("config/"));
+  return text + "operator:\n" + timeline;
+}
+
+TEST(StationCli, AnUploadIsFlownAfterTheNextLandingABadOneIsRefusedAndTheEndLeavesItCharged) {
+  TempDir d;
+  fs::create_directories(d.path);
+  // A negative speed: refused at the station, naming the key.
+  {
+    std::ofstream(d.path / "bad.yaml") << "name: too-fast\ncruise_speed_mps: -1\nrepeat: once\n"
+                                          "corner_tolerance_m: 1.5\nwaypoints:\n"
+                                          "  - {p: [0, 0, 8]}\n  - {p: [20, 0, 8]}\n";
+  }
+  {
+    std::ofstream(d.path / "scenario.yaml") << mission_update_scenario(
+        "  - {at_s: 3600, upload: " + source_path("config/missions/survey-2min.yaml") +
+        "}\n  - {at_s: 4500, upload: " + (d.path / "bad.yaml").string() +
+        "}\n  - {at_s: 7200, command: end}\n");
+  }
+  const auto r = run_aerie("sim " + (d.path / "scenario.yaml").string() + " --out " +
+                           (d.path / "run").string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const std::string events = slurp(d.path / "run" / "events.csv");
+  // The refusal names the key, and the vehicle flies on what it had.
+  const auto refused = events.find("operator_upload_refused");
+  ASSERT_NE(refused, std::string::npos) << events;
+  EXPECT_NE(events.find("cruise_speed_mps", refused), std::string::npos) << events;
+  const auto received = events.find(",mission_received,");
+  ASSERT_NE(received, std::string::npos) << events;
+  const double received_s = std::stod(events.substr(events.rfind('\n', received) + 1));
+  const auto flights = csv_rows(slurp(d.path / "run" / "flights.csv"));
+  ASSERT_GE(flights.size(), 6u);
+  ASSERT_EQ(flights[0][13], "mission");
+  ASSERT_EQ(flights[0][14], "mission_version");
+  int before = 0, after = 0;
+  double last_touchdown_before_s = 0.0;
+  for (size_t i = 1; i < flights.size(); ++i) {
+    const double takeoff_s = std::stod(flights[i][1]);
+    if (takeoff_s < received_s) {
+      ++before;
+      EXPECT_EQ(flights[i][13], "outdoor-minute") << i;
+      EXPECT_EQ(flights[i][14], "0") << i;
+      last_touchdown_before_s = std::stod(flights[i][2]);
+    } else {
+      ++after;
+      EXPECT_EQ(flights[i][13], "survey-2min") << i;
+      EXPECT_EQ(flights[i][14], "1") << i;
+    }
+  }
+  EXPECT_GE(before, 5);
+  EXPECT_GE(after, 2);
+  // Received at the first check-in after the landing that followed the upload.
+  EXPECT_GE(last_touchdown_before_s, 3600.0);
+  EXPECT_LE(received_s - last_touchdown_before_s, 31.0);
+  // The end: done, charged, on the pad.
+  const json s = json::parse(slurp(d.path / "run" / "summary.json"));
+  EXPECT_EQ(s["final_state"], "done");
+  EXPECT_TRUE(s["on_pad"].get<bool>());
+  EXPECT_GE(s["final_soc"].get<double>(), 0.98);  // the charger said full
+  EXPECT_LT(s["sim_s"].get<double>(), 3 * 3600.0);
+  EXPECT_NE(r.out.find("final state done, on the pad, charge"), std::string::npos) << r.out;
+}
+
+// `aerie ARGS` as a process of its own, its output in `log`.
+pid_t spawn_aerie(const std::vector<std::string>& args, const fs::path& log) {
+  std::vector<std::string> all{std::string(AERIE_BINARY_DIR) + "/bin/aerie"};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : all) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&fa, 2, (log.string() + ".err").c_str(),
+                                   O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  pid_t pid = -1;
+  EXPECT_EQ(posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ), 0);
+  posix_spawn_file_actions_destroy(&fa);
+  return pid;
+}
+
 // `aerie station serve` as its own process; its URL read from its first line.
 struct StationProcess {
   pid_t pid = -1;
   std::string url;
-  StationProcess(const fs::path& data, const fs::path& log) {
-    std::vector<std::string> args{std::string(AERIE_BINARY_DIR) + "/bin/aerie",
-                                  "station",
-                                  "serve",
-                                  "--data",
-                                  data.string(),
-                                  "--listen",
-                                  "127.0.0.1:0"};
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    posix_spawn_file_actions_t fa;
-    posix_spawn_file_actions_init(&fa);
-    posix_spawn_file_actions_addopen(&fa, 1, log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    posix_spawn_file_actions_addopen(&fa, 2, "/dev/null", O_WRONLY, 0);
-    EXPECT_EQ(posix_spawn(&pid, argv[0], &fa, nullptr, argv.data(), environ), 0);
-    posix_spawn_file_actions_destroy(&fa);
+  StationProcess(const fs::path& data, const fs::path& log,
+                 const std::string& listen = "127.0.0.1:0") {
+    pid = spawn_aerie({"station", "serve", "--data", data.string(), "--listen", listen}, log);
     for (int i = 0; i < 200 && url.empty(); ++i) {
       std::this_thread::sleep_for(std::chrono::milliseconds(25));
       const std::string text = slurp(log);
@@ -128,6 +215,87 @@ struct StationProcess {
     return status;
   }
 };
+
+// The partial uploads the station holds on disk.
+int partial_uploads(const fs::path& data) {
+  std::error_code ec;
+  int n = 0;
+  for (fs::directory_iterator it(data / "incoming", ec), end; !ec && it != end; it.increment(ec))
+    n += it->path().extension() == ".part" ? 1 : 0;
+  return n;
+}
+
+// The captures the station holds complete.
+int complete_uploads(const fs::path& data) {
+  std::error_code ec;
+  int n = 0;
+  for (fs::recursive_directory_iterator it(data / "captures", ec), end; !ec && it != end;
+       it.increment(ec))
+    n += it->path().extension() == ".png" ? 1 : 0;
+  return n;
+}
+
+// config/scenarios/link-faults.yaml against a real station process that is
+// killed with SIGKILL in the middle of a transfer and restarted on its port:
+// with the scenario's link drops, its unreachable station, its computer
+// reset mid-upload and its 2 MB store, every capture reaches the station
+// once, with its checksum, and none is lost.
+TEST(StationCli, LinkFaultsAndAStationKilledMidTransferLoseNothingAndStoreNothingTwice) {
+  TempDir d;
+  fs::create_directories(d.path);
+  const fs::path data = d.path / "data";
+  auto station = std::make_unique<StationProcess>(data, d.path / "serve1.log");
+  ASSERT_FALSE(station->url.empty()) << slurp(d.path / "serve1.log");
+  const std::string url = station->url;
+  const std::string op = " --token " + (data / "tokens" / "operator.token").string();
+  ASSERT_EQ(run_aerie("station command " + url + op + " start").exit_code, 0);
+
+  const fs::path run = d.path / "run";
+  const pid_t sim = spawn_aerie(
+      {"sim", source_path("config/scenarios/link-faults.yaml"), "--out", run.string(), "--station",
+       url, "--station-token", (data / "tokens" / "vehicle.token").string()},
+      d.path / "sim.log");
+  // Kill the station while it holds a partial upload (mid-transfer), once
+  // the scenario's own faults are over (after flight 4, 44 captures).
+  bool mid_transfer = false;
+  for (int i = 0; i < 60000 && !mid_transfer; ++i) {
+    if (complete_uploads(data) >= 50 && partial_uploads(data) > 0) {
+      const int status = station->stop(SIGKILL);
+      EXPECT_TRUE(WIFSIGNALED(status) && WTERMSIG(status) == SIGKILL);
+      mid_transfer = partial_uploads(data) > 0;  // still there: the kill caught it
+      break;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  }
+  ASSERT_TRUE(mid_transfer) << "no transfer seen to kill the station in";
+  station = std::make_unique<StationProcess>(data, d.path / "serve2.log",
+                                             url.substr(std::string("http://").size()));
+  ASSERT_EQ(station->url, url) << slurp(d.path / "serve2.log");
+
+  int status = 0;
+  ASSERT_EQ(::waitpid(sim, &status, 0), sim);
+  ASSERT_TRUE(WIFEXITED(status));
+  ASSERT_EQ(WEXITSTATUS(status), 0) << slurp(d.path / "sim.log.err");
+  const json s = json::parse(slurp(run / "summary.json"));
+  EXPECT_EQ(s["data_lost"], 0);
+  EXPECT_EQ(s["captures_refused"], 0);
+  EXPECT_GT(s["captures"].get<int>(), 60);
+  EXPECT_EQ(s["downlinked"], s["captures"]);
+  // Five link drops, the unreachable station and the reset (each
+  // mid-transfer, as the scenario times them), and the kill.
+  EXPECT_GE(s["link_interruptions"].get<int>(), 8);
+  // The store reached its quota: what the station holds was dropped on board.
+  int64_t on_board = 0;
+  for (const auto& f : fs::directory_iterator(run / "payload"))
+    on_board += f.path().extension() == ".png" ? static_cast<int64_t>(f.file_size()) : 0;
+  EXPECT_LE(on_board, 2'000'000);
+  EXPECT_GT(s["capture_bytes"].get<int64_t>(), 2 * on_board);
+  // Every capture once at the station, with its checksum; nothing half-done.
+  expect_station_holds_everything(run, data);
+  EXPECT_EQ(complete_uploads(data), s["captures"].get<int>());
+  EXPECT_EQ(partial_uploads(data), 0);
+  EXPECT_TRUE(WIFEXITED(station->stop(SIGTERM)));
+}
 
 TEST(StationCli, AStandAloneStationIsDrivenByTheStationCommandsAndAVehicle) {
   TempDir d;

@@ -199,6 +199,7 @@ void Engine::leave(MasterState s, VehicleCommands& cmd) {
 void Engine::enter(MasterState s, const VehicleInputs& in, VehicleCommands& cmd) {
   switch (s) {
     case S::kTakeoff:
+      adopt_pending_mission(in);
       takeoff_.start({home_, 0.0, false, 0.0}, in.t);
       break;
     case S::kStandby:
@@ -248,6 +249,24 @@ void Engine::enter(MasterState s, const VehicleInputs& in, VehicleCommands& cmd)
     case S::kIdle:
       break;
   }
+}
+
+void Engine::adopt_pending_mission(const VehicleInputs& in) {
+  if (!pending_mission_) return;
+  MissionUpdate m = std::move(*pending_mission_);
+  pending_mission_.reset();
+  c_.mission = std::move(m.mission);
+  c_.cyclic = m.cyclic;
+  c_.mission_name = std::move(m.name);
+  c_.mission_version = m.version;
+  log(in, "mission_adopted", state(), state(),
+      c_.mission_name + " version " + std::to_string(c_.mission_version));
+}
+
+void Engine::log_pause(const VehicleInputs& in) {
+  if (paused_ == paused_logged_) return;
+  paused_logged_ = paused_;
+  log(in, paused_ ? "campaign_paused" : "campaign_resumed", state(), state());
 }
 
 void Engine::collect(Autopilot& a, const VehicleInputs& in, VehicleCommands& cmd) {
@@ -313,6 +332,8 @@ void Engine::lifted_off(const VehicleInputs& in) {
   if (storage_) check(storage_->save_flight_count(flight_count_));
   begin_flight(flight_count_, in.t.seconds());
   flights_.back().takeoff_health = preflight_problems(in.health);
+  flights_.back().mission_name = c_.mission_name;
+  flights_.back().mission_version = c_.mission_version;
   if (takeoff_aborts_ > 0) {
     takeoff_aborts_ = 0;
     if (storage_) check(storage_->save_takeoff_aborts(0));
@@ -322,7 +343,7 @@ void Engine::lifted_off(const VehicleInputs& in) {
 void Engine::standby_step(const VehicleInputs& in, VehicleCommands& cmd) {
   if (end_requested_) {
     raise(E::kMissionEndCommand, in, cmd);
-  } else if (in.t.seconds() >= retry_at_s_) {
+  } else if (!paused_ && in.t.seconds() >= retry_at_s_) {
     go(E::kRetryTakeoff, in, cmd);
   }
 }
@@ -337,12 +358,10 @@ void Engine::charging_step(const VehicleInputs& in, VehicleCommands& cmd) {
   const bool full = in.charger && in.charger->state == msgs::ChargerState::kFull;
   if ((current || full) && !contact_) {
     contact_ = true;
+    contact_soc_ = battery_.soc();
+    contact_t_s_ = in.t.seconds();
     charge_retries_ = 0;
     cmd.set_navigation_sensors(false);  // the estimator restarts at takeoff
-  }
-  if (end_requested_) {
-    raise(E::kMissionEndCommand, in, cmd);
-    return;
   }
   if (!contact_ && in.t.seconds() - touchdown_t_ > p.contact_timeout_s) {
     if (charge_retries_ < p.max_retries) {
@@ -353,13 +372,43 @@ void Engine::charging_step(const VehicleInputs& in, VehicleCommands& cmd) {
     }
     return;
   }
+  // The operator's end: done once the charger says the pack is full (paper
+  // §3: the vehicle stays charged on the pad, the charger on).
+  if (end_requested_) {
+    if (contact_ && full) raise(E::kMissionEndCommand, in, cmd);
+    return;
+  }
+  // Charged enough: the next flight, unless paused (the vehicle waits on
+  // the pad) or the run's last flight has been flown.
   if (contact_ && (full || battery_.soc() >= c_.params.battery.takeoff_soc)) {
     if (c_.max_flights > 0 && flight_count_ >= c_.max_flights) {
       end_requested_ = true;
       raise(E::kMissionEndCommand, in, cmd);
-    } else {
+    } else if (!paused_) {
       raise(E::kChargingComplete, in, cmd);
     }
+  }
+}
+
+double Engine::next_flight_s(Timestamp t) const {
+  if (paused_ || end_requested_) return -1.0;
+  const double now = t.seconds();
+  switch (state()) {
+    case S::kIdle:
+      return 0.0;
+    case S::kStandby:
+      return std::max(0.0, retry_at_s_ - now);
+    case S::kCharging: {
+      const double target = c_.params.battery.takeoff_soc;
+      if (!contact_ || !battery_.known()) return -1.0;
+      if (battery_.soc() >= target) return 0.0;
+      // The charge rate over at least a minute of charging.
+      const double dt = now - contact_t_s_, gained = battery_.soc() - contact_soc_;
+      if (dt < 60.0 || gained <= 0.0) return -1.0;
+      return (target - battery_.soc()) * dt / gained;
+    }
+    default:
+      return -1.0;
   }
 }
 
@@ -395,6 +444,7 @@ void Engine::step_state(const VehicleInputs& in, VehicleCommands& cmd) {
           in, cmd);
   }
   for (const std::string& w : health_.warnings_changed()) log(in, "health:" + w, state(), state());
+  log_pause(in);
 
   auto battery_check = [&](bool may_end_mission) {
     const Eigen::Vector3d d = in.state.p_WB - home_;
@@ -474,7 +524,11 @@ void Engine::step_state(const VehicleInputs& in, VehicleCommands& cmd) {
       if (end_requested_) {
         raise(E::kMissionEndCommand, in, cmd);
       } else if (battery_.known() || in.t.seconds() >= c_.params.battery.report_timeout_s) {
-        go(E::kStart, in, cmd);
+        // The campaign not started, or paused: no takeoff, but a short
+        // charge is charged meanwhile.
+        const bool charge_first =
+            !battery_.known() || battery_.soc() < c_.params.battery.takeoff_soc;
+        if (!paused_ || charge_first) go(E::kStart, in, cmd);
       }
       return;
     case S::kGrounded:

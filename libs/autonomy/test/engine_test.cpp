@@ -471,4 +471,85 @@ TEST(Engine, NoChargeCurrentAfterTouchdownMeansAHopAndARelanding) {
   fs::remove_all(dir);
 }
 
+// A half-empty pack on the charger, the motors healthy: the campaign's
+// gates (pause, end) are exercised on the pad.
+Script charging_script(EngineConfig c = config()) {
+  Script s(std::move(c));
+  s.battery(3 * 3.82, 0.0);  // 50 %
+  s.in.rpm = aerie::msgs::RpmSample{};
+  s.in.rpm->rpm = {1432.0, 1432.0, 1432.0, 1432.0};
+  s.in.charger = aerie::msgs::ChargerStatus{};
+  s.in.charger->state = aerie::msgs::ChargerState::kConstantCurrent;
+  s.in.charger->current_a = 4.0;
+  return s;
+}
+
+TEST(Engine, PausedTheVehicleWaitsChargedOnThePadAndResumedItTakesOff) {
+  Script s = charging_script();
+  s.engine->set_paused(true);
+  s.run(4000.0);
+  EXPECT_EQ(s.engine->state(), MasterState::kCharging);  // charged, waiting
+  EXPECT_GE(s.engine->battery().soc(), 0.95);
+  EXPECT_EQ(s.engine->next_flight_s(s.in.t), -1.0);
+  s.engine->set_paused(false);
+  s.run(4001.0);
+  EXPECT_EQ(s.engine->state(), MasterState::kTakeoff);
+  const auto ev = s.events();
+  EXPECT_EQ(std::count(ev.begin(), ev.end(), "campaign_paused"), 1);
+  EXPECT_EQ(std::count(ev.begin(), ev.end(), "campaign_resumed"), 1);
+}
+
+TEST(Engine, NotStartedTheVehicleDoesNotTakeOff) {
+  Script s(config());
+  s.in.rpm = aerie::msgs::RpmSample{};
+  s.in.rpm->rpm = {1432.0, 1432.0, 1432.0, 1432.0};
+  s.engine->set_paused(true);
+  s.run(60.0);
+  EXPECT_EQ(s.engine->state(), MasterState::kIdle);
+  s.engine->set_paused(false);
+  s.run(61.0);
+  EXPECT_EQ(s.engine->state(), MasterState::kTakeoff);
+}
+
+TEST(Engine, TheEndCommandOnThePadWaitsUntilTheChargerSaysFull) {
+  Script s = charging_script();
+  s.run(10.0);
+  s.engine->command_mission_end();
+  s.run(4000.0, [](const Script& x) { return !in(x, MasterState::kCharging); });
+  EXPECT_EQ(s.engine->state(), MasterState::kCharging);  // above the takeoff level, not full
+  s.in.charger->state = aerie::msgs::ChargerState::kFull;
+  s.in.charger->current_a = 0.0;
+  s.run(4001.0);
+  EXPECT_EQ(s.engine->state(), MasterState::kDone);
+  EXPECT_EQ(s.events().back(), "mission_end_command");
+}
+
+TEST(Engine, TheTimeToTheNextFlightFollowsTheChargeRate) {
+  Script s = charging_script();
+  s.run(30.0);
+  EXPECT_EQ(s.engine->next_flight_s(s.in.t), -1.0);  // the rate not known yet
+  s.run(600.0);
+  // 0.45 of 6.2 Ah at 4 A is 2511 s from the start.
+  EXPECT_NEAR(s.engine->next_flight_s(s.in.t), 2511.0 - 600.0, 60.0);
+}
+
+TEST(Engine, ANewMissionIsFlownFromTheNextTakeoffAndRecordedWithTheFlight) {
+  EngineConfig c = config();
+  c.mission_name = "line";
+  Script s = charging_script(c);
+  MissionUpdate m;
+  m.mission = c.planner.line(Vector3d(0, 0, 3), Vector3d(0, 30, 3), 1.0, 0.0);
+  m.name = "other-line";
+  m.version = 3;
+  s.engine->set_mission(m);
+  EXPECT_EQ(s.engine->mission_name(), "other-line");
+  EXPECT_EQ(s.engine->mission_version(), 3);
+  s.run(4000.0, [](const Script& x) { return x.engine->flight_count() == 1; });
+  ASSERT_EQ(s.engine->flights().size(), 1u);
+  EXPECT_EQ(s.engine->flights()[0].mission_name, "other-line");
+  EXPECT_EQ(s.engine->flights()[0].mission_version, 3);
+  const auto ev = s.events();
+  EXPECT_NE(std::find(ev.begin(), ev.end(), "mission_adopted"), ev.end());
+}
+
 }  // namespace

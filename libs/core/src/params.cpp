@@ -133,7 +133,7 @@ Reader Reader::from_string(std::string_view text, std::string source_name) {
   return Reader(src, std::make_unique<YAML::Node>(root), "", 1);
 }
 
-Reader Reader::from_file(const std::string& path) {
+std::string Reader::read_text_file(const std::string& path) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) {
     throw ConfigError(path + ": is a directory, expected a YAML file");
@@ -158,7 +158,11 @@ Reader Reader::from_file(const std::string& path) {
   if (text.find('\0') != std::string::npos) {
     throw ConfigError(path + ": holds NUL bytes, expected a YAML text file");
   }
-  return from_string(text, path);
+  return text;
+}
+
+Reader Reader::from_file(const std::string& path) {
+  return from_string(read_text_file(path), path);
 }
 
 std::string Reader::full_key(std::string_view key) const {

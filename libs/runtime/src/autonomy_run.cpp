@@ -12,7 +12,7 @@
 #include "aerie/runtime/fly.hpp"
 #include "aerie/runtime/pad_relocalisation.hpp"
 #include "aerie/runtime/payload_recorder.hpp"
-#include "aerie/runtime/station_link.hpp"
+#include "aerie/runtime/station_session.hpp"
 #include "aerie/vision/landing_vision.hpp"
 #include "aerie/vision/pose_buffer.hpp"
 #include "aerie/vision/tag_bundle.hpp"
@@ -136,6 +136,58 @@ bool on_the_ground(MasterState s) {
          s == MasterState::kGrounded || s == MasterState::kLandedAway || s == MasterState::kDone;
 }
 
+// The vehicle's report at a check-in. `health` says what keeps it from
+// flying, if anything, in at most the 256 characters the station takes.
+void fill_check_in(station::CheckIn& c, Timestamp t, const autonomy::Engine& engine,
+                   const Vector3d& p_WB, const std::optional<msgs::BatteryStatus>& battery,
+                   const GeographicLib::LocalCartesian& geodetic,
+                   const std::optional<std::string>& grounded_reason) {
+  const MasterState s = engine.state();
+  c.t_s = t.seconds();
+  c.state = std::string(autonomy::to_string(s));
+  c.soc = std::clamp(engine.battery().soc(), 0.0, 1.0);
+  c.voltage_v = battery ? std::clamp(battery->voltage_v, 0.0, 100.0) : 0.0;
+  c.flights = engine.flight_count();
+  geodetic.Reverse(p_WB.x(), p_WB.y(), p_WB.z(), c.lat_deg, c.lon_deg, c.alt_m);
+  if (const auto e = engine.storage_error()) {
+    c.health = "storage: " + *e;
+  } else if (s == MasterState::kGrounded) {
+    c.health = "grounded: " + grounded_reason.value_or("no reason recorded");
+  } else {
+    c.health = "ok";
+  }
+  if (c.health.size() > 256) {
+    // Cut at a character's start: JSON must stay valid UTF-8.
+    c.health.resize(256);
+    while (!c.health.empty() && (static_cast<unsigned char>(c.health.back()) & 0xC0) == 0x80)
+      c.health.pop_back();
+    if (!c.health.empty() && static_cast<unsigned char>(c.health.back()) >= 0xC0)
+      c.health.pop_back();
+  }
+  c.mission_name = engine.mission_name();
+  c.mission_version = engine.mission_version();
+  c.next_flight_s = engine.next_flight_s(t);
+}
+
+// What the station said, applied: the campaign gates takeoffs (no takeoff
+// before the start, none while paused; the end ends the mission), and a
+// mission that passed the vehicle's checks is flown from the next takeoff,
+// also by an engine restarted after a reset (`config`).
+void apply_station(StationSession& station, autonomy::Engine& engine,
+                   autonomy::EngineConfig& config) {
+  const auto& campaign = station.campaign();
+  engine.set_paused(!campaign || *campaign == station::Campaign::kWaiting ||
+                    *campaign == station::Campaign::kPaused);
+  if (campaign && *campaign == station::Campaign::kEnded) engine.command_mission_end();
+  if (auto m = station.take_mission()) {
+    config.mission = m->mission;
+    config.cyclic = m->cyclic;
+    config.mission_name = m->name;
+    config.mission_version = m->version;
+    engine.set_mission(std::move(*m));
+  }
+}
+
 }  // namespace
 
 Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::Scenario& scenario,
@@ -172,6 +224,7 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
   config.planner = {vehicle.limits, vehicle.planner};
   config.mission = std::make_shared<const guidance::Trajectory>(std::move(planned).value());
   config.cyclic = mission.repeat == guidance::Repeat::kCyclic;
+  config.mission_name = mission.name;
   config.surveyed_home_p_WB = home;
   config.surveyed_pad = {Vector3d(scenario.pad.x_m, scenario.pad.y_m, 0.0), scenario.pad.yaw_rad};
   config.rest_height_m = rest_height;
@@ -200,29 +253,46 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
   std::unique_ptr<payload::CaptureStore> captures;
   auto open_captures = [&]() -> Status {
     captures.reset();
-    auto s =
-        payload::CaptureStore::open(payload_dir, storage_path, vehicle.payload->store_quota_bytes);
+    auto s = payload::CaptureStore::open(
+        payload_dir, storage_path,
+        scenario.payload_store_quota_bytes.value_or(vehicle.payload->store_quota_bytes));
     if (!s) return s.error();
     captures = std::move(s).value();
     return {};
   };
+  if (scenario.payload_store_quota_bytes && !vehicle.payload)
+    return Error{"scenario " + scenario.name + ": payload.store_quota_mb is given, but vehicle " +
+                 vehicle.name + " has no payload"};
   if (vehicle.payload) {
     if (Status st = open_captures(); !st) return st.error();
     sim.attach_payload(vehicle.payload->camera);
   }
   PayloadRecorder recorder(site);
 
-  // The landing station's link: up while the vehicle rests on the pad.
-  std::unique_ptr<StationLink> link;
-  if (captures && !options.station_url.empty()) {
+  // The landing station: the link, up while the vehicle rests on the pad,
+  // and the operator's scripted actions.
+  std::unique_ptr<StationSession> station;
+  std::unique_ptr<OperatorScript> operator_script;
+  if (!options.station_url.empty()) {
     auto client = station::StationClient::create(options.station_url, options.station_token, 2.0);
     if (!client) return client.error();
-    link = std::make_unique<StationLink>(std::move(client).value(), scenario.link_mbps,
-                                         1.0 / kGuidanceRateHz);
+    station = std::make_unique<StationSession>(
+        std::make_unique<StationLink>(std::move(client).value(), scenario.link_mbps,
+                                      1.0 / kGuidanceRateHz),
+        vehicle, kCheckInPeriod_s, 0);
+  }
+  if (!scenario.operator_actions.empty()) {
+    if (!station || options.station_operator_token.empty())
+      return Error{"scenario " + scenario.name +
+                   ": its operator: timeline needs a landing station and its operator's token"};
+    auto client =
+        station::StationClient::create(options.station_url, options.station_operator_token, 2.0);
+    if (!client) return client.error();
+    operator_script =
+        std::make_unique<OperatorScript>(scenario.operator_actions, std::move(client).value());
   }
   const GeographicLib::LocalCartesian geodetic(site.lat_deg, site.lon_deg, site.alt_m);
-  std::deque<station::FlightReport> flight_reports;  // sent at the next check-in
-  Vector2d touchdown_est_P = Vector2d::Zero();       // the vehicle's own view
+  Vector2d touchdown_est_P = Vector2d::Zero();  // the vehicle's own view
 
   SimVehicleIo io(stack, sim, ekf, vision, home.z());
   AutonomyRunReport report;
@@ -265,7 +335,7 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
     continued.reset();
     const ScoredFlight sf = scorer.score(f, crashed);
     scorer.count(sf);
-    if (link) {
+    if (station) {
       station::FlightReport r;
       r.number = f.number;
       r.takeoff_s = f.takeoff_s;
@@ -273,9 +343,9 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
       r.outcome = sf.outcome;
       r.x_m = touchdown_est_P.x();
       r.y_m = touchdown_est_P.y();
-      r.mission_name = mission.name;
-      r.mission_version = 0;
-      flight_reports.push_back(r);
+      r.mission_name = f.mission_name;
+      r.mission_version = f.mission_version;
+      station->report_flight(r);
     }
     report.flights.push_back(sf);
     last_scored = f.number;
@@ -351,50 +421,31 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
     });
   }
 
-  // The link: downlink and check-ins while on the pad (runs after the pilot).
-  double next_checkin_s = 0.0;
-  auto link_step = [&](Timestamp t) {
+  // The station: downlink and check-ins while on the pad (after the pilot).
+  auto note = [&](const StationNote& n) {
+    const std::string st(autonomy::to_string(engine->state()));
+    autonomy::EventRecord e{n.t_s, n.event, st, st, n.detail};
+    if (options.on_event) options.on_event(e);
+    if (options.keep_events) report.events.push_back(std::move(e));
+  };
+  auto station_step = [&](Timestamp t) {
+    if (operator_script) {
+      operator_script->step(t);
+      for (const StationNote& n : operator_script->take_notes()) note(n);
+    }
     const MasterState s = engine->state();
     const Vector3d d = in.state.p_WB - home;
     const bool on_pad =
         sim.resting() && on_the_ground(s) && d.head<2>().norm() < 0.5 * scenario.pad.size_m + 0.5;
     const bool up = on_pad && !sim.faults().active(sim::FaultType::kLinkDown, t) &&
                     !sim.faults().active(sim::FaultType::kStationDown, t);
-    link->step(t, up, *captures);
-    if (!up || t.seconds() < next_checkin_s) return;
-    next_checkin_s = t.seconds() + kCheckInPeriod_s;
-    station::CheckIn c;
-    c.t_s = t.seconds();
-    c.state = std::string(autonomy::to_string(s));
-    c.soc = std::clamp(engine->battery().soc(), 0.0, 1.0);
-    c.voltage_v = battery ? std::clamp(battery->voltage_v, 0.0, 100.0) : 0.0;
-    c.flights = engine->flight_count();
-    geodetic.Reverse(in.state.p_WB.x(), in.state.p_WB.y(), in.state.p_WB.z(), c.lat_deg, c.lon_deg,
-                     c.alt_m);
-    // What keeps the vehicle from flying, if anything (at most the 256
-    // characters the station takes).
-    if (const auto e = engine->storage_error()) {
-      c.health = "storage: " + *e;
-    } else if (s == MasterState::kGrounded) {
-      c.health = "grounded: " + report.grounded_reason.value_or("no reason recorded");
-    } else {
-      c.health = "ok";
-    }
-    if (c.health.size() > 256) {
-      // Cut at a character's start: JSON must stay valid UTF-8.
-      c.health.resize(256);
-      while (!c.health.empty() && (static_cast<unsigned char>(c.health.back()) & 0xC0) == 0x80)
-        c.health.pop_back();
-      if (!c.health.empty() && static_cast<unsigned char>(c.health.back()) >= 0xC0)
-        c.health.pop_back();
-    }
-    c.mission_name = mission.name;
-    const auto reply = link->check_in(c);
-    if (reply && reply->campaign == station::Campaign::kEnded) engine->command_mission_end();
-    while (reply && !flight_reports.empty() && link->client().report_flight(flight_reports.front()))
-      flight_reports.pop_front();
+    station->step(t, up, captures.get(), [&](station::CheckIn& c) {
+      fill_check_in(c, t, *engine, in.state.p_WB, battery, geodetic, report.grounded_reason);
+    });
+    for (const StationNote& n : station->take_notes()) note(n);
+    apply_station(*station, *engine, config);
   };
-  if (link) scheduler.add("link", Duration::period_of(kGuidanceRateHz), link_step);
+  if (station) scheduler.add("station", Duration::period_of(kGuidanceRateHz), station_step);
 
   stack.set_pilot([&](Timestamp t) {
     for (auto& b : sim.take_battery(t)) battery = b;
@@ -447,7 +498,10 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
       if (captures) {
         if (Status st = open_captures(); !st) report.payload_error = st.error().message;
       }
-      if (link) link->reset();
+      if (station) {
+        station->reset();
+        apply_station(*station, *engine, config);
+      }
     }
     engine->step(in, io);
     pass_events();
@@ -490,6 +544,11 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
   });
   scheduler.run_until(Timestamp::from_seconds(end_s + options.finish_flight_s + 1.0));
 
+  // The station hears of the state the run ended in.
+  if (station && !sim.crash()) {
+    station->check_in_next_step();
+    station_step(scheduler.now());
+  }
   report.sim_s = scheduler.now().seconds();
   report.wall_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
@@ -514,12 +573,16 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
   report.engine_flight_count = engine->flight_count();
   if (engine->state() != MasterState::kGrounded) report.grounded_reason.reset();
   if (!report.storage_error) report.storage_error = engine->storage_error();
-  if (link) {
-    report.downlinked = link->tally().downlinked;
-    report.downlinked_bytes = link->tally().downlinked_bytes;
-    report.downlink_s = link->tally().downlink_s;
-    report.link_error = link->last_error();
+  if (station) {
+    const StationLink& link = station->link();
+    report.downlinked = link.tally().downlinked;
+    report.downlinked_bytes = link.tally().downlinked_bytes;
+    report.downlink_s = link.tally().downlink_s;
+    report.link_interruptions = link.tally().interruptions;
+    report.link_error = link.last_error();
   }
+  report.final_soc = sim.battery().state_of_charge();
+  report.on_pad = sim.resting() && !sim.crash() && scenario.pad.contains(sim.state().p_WB);
   if (captures) {
     if (auto lost = captures->lost(); lost) report.data_lost = *lost;
     report.captures = captures->count();

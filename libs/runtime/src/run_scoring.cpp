@@ -72,6 +72,8 @@ autonomy::FlightRecord merge(const autonomy::FlightRecord& earlier,
   if (later.takeoff_s < 0.0) {
     f.takeoff_s = earlier.takeoff_s;
     f.takeoff_health = earlier.takeoff_health;
+    f.mission_name = earlier.mission_name;
+    f.mission_version = earlier.mission_version;
   }
   f.mission_s = std::max(later.mission_s, earlier.mission_s);
   f.min_soc = std::min(later.min_soc, earlier.min_soc);

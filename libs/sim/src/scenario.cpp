@@ -54,6 +54,33 @@ double noise_scale(const params::Reader& root, std::string_view section) {
   return k;
 }
 
+// One entry of `operator:`, e.g. {at_s: 3600, upload: ../missions/square.yaml}
+// or {at_s: 7200, command: end}; entries come in time order.
+OperatorAction read_operator_action(const params::Reader& a, const std::string& base_dir,
+                                    double after_s) {
+  OperatorAction op;
+  op.at_s = a.number("at_s", Bounds::closed(after_s, kMaxRunSeconds));
+  const bool upload = a.has("upload");
+  if (upload == a.has("command")) a.fail("give either upload (a mission file) or command");
+  if (upload) {
+    op.kind = OperatorActionKind::kUploadMission;
+    op.mission_path = resolve(a, "upload", base_dir);
+    try {
+      op.mission_text = params::Reader::read_text_file(op.mission_path);
+    } catch (const params::ConfigError& e) {
+      a.fail("upload", e.what());
+    }
+  } else {
+    const std::string c = a.choice("command", {"start", "end", "pause", "resume"});
+    op.kind = c == "start"   ? OperatorActionKind::kStart
+              : c == "end"   ? OperatorActionKind::kEnd
+              : c == "pause" ? OperatorActionKind::kPause
+                             : OperatorActionKind::kResume;
+  }
+  a.finish();
+  return op;
+}
+
 Scenario read_scenario(const params::Reader& r, const std::string& base_dir) {
   Scenario sc;
   sc.name = r.text("name");
@@ -127,6 +154,16 @@ Scenario read_scenario(const params::Reader& r, const std::string& base_dir) {
     // 802.11ac's fastest is a few Gbit/s.
     sc.link_mbps = link->number("mbps", Bounds::open_closed(0, 10000));
     link->finish();
+  }
+  if (auto p = r.optional_section("payload")) {
+    // As the vehicle file's payload.store.quota_mb: 1 MB to 1 TB.
+    sc.payload_store_quota_bytes =
+        static_cast<int64_t>(p->number("store_quota_mb", Bounds::closed(1, 1e6)) * 1e6);
+    p->finish();
+  }
+  for (const auto& a : r.optional_list("operator")) {
+    const double after = sc.operator_actions.empty() ? 0.0 : sc.operator_actions.back().at_s;
+    sc.operator_actions.push_back(read_operator_action(a, base_dir, after));
   }
   r.finish();
   sc.effective_yaml = r.dump();

@@ -420,7 +420,8 @@ void Server::routes() {
                        {"captures", static_cast<int64_t>(caps->size())},
                        {"captures_complete", complete},
                        {"capture_bytes", bytes},
-                       {"flights", static_cast<int64_t>(flights->size())}};
+                       {"flights", static_cast<int64_t>(flights->size())},
+                       {"pad_size_m", options_.pad_size_m}};
              j["mission"] = *mission
                                 ? json{{"version", (*mission)->version}, {"name", (*mission)->name}}
                                 : json(nullptr);
@@ -439,6 +440,12 @@ void Server::routes() {
     return [p, type](const Request&, Response& res) {
       const auto text = read_small_file(p, size_t{4} << 20);
       if (!text) return reply_error(res, 404, p.filename().string() + " is not installed");
+      // The console runs only the station's own scripts, and shows only
+      // its own data (thumbnails arrive as blobs).
+      res.set_header("Content-Security-Policy",
+                     "default-src 'self'; img-src 'self' blob: data:; object-src 'none'; "
+                     "base-uri 'none'; frame-ancestors 'none'");
+      res.set_header("X-Content-Type-Options", "nosniff");
       res.set_content(*text, type);
     };
   };

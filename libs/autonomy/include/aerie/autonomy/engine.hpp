@@ -28,6 +28,10 @@ struct EngineConfig {
   /// The mission, planned relative to home (placed at home when flown).
   std::shared_ptr<const guidance::Trajectory> mission;
   bool cyclic = false;
+  /// The mission's name and the landing station's version of it (0: the
+  /// mission the vehicle was started with), recorded with every flight.
+  std::string mission_name;
+  int mission_version = 0;
   /// The surveyed station: where B rests on the pad and the landing point,
   /// used when the storage holds none yet (the first start).
   Eigen::Vector3d surveyed_home_p_WB = Eigen::Vector3d::Zero();
@@ -57,6 +61,18 @@ struct FlightRecord {
   /// The estimator's health flags at liftoff that forbid a takeoff ("" when
   /// clear, as the pre-flight check requires).
   std::string takeoff_health;
+  /// The mission flown (EngineConfig::mission_name and mission_version).
+  std::string mission_name;
+  int mission_version = 0;
+};
+
+/// A mission the landing station handed the vehicle, already checked
+/// against the vehicle's limits (runtime::check_mission).
+struct MissionUpdate {
+  std::shared_ptr<const guidance::Trajectory> mission;  ///< relative to home
+  bool cyclic = false;
+  std::string name;
+  int version = 0;
 };
 
 class Engine {
@@ -68,8 +84,27 @@ class Engine {
 
   /// One 20 Hz tick.
   void step(const VehicleInputs& in, VehicleCommands& cmd);
-  /// The operator's mission-end command: honoured on the pad.
+  /// The operator's mission-end command: honoured on the pad, once the
+  /// vehicle is charged (it then stays on the pad, the charger on).
   void command_mission_end() { end_requested_ = true; }
+  /// The operator's pause (and the campaign not yet started): no new
+  /// takeoff; the vehicle waits on the pad, charging.
+  void set_paused(bool paused) { paused_ = paused; }
+  [[nodiscard]] bool paused() const { return paused_; }
+  /// A new mission, flown from the next takeoff on (paper §3: the vehicle
+  /// receives updated mission plans while landed).
+  void set_mission(MissionUpdate m) { pending_mission_ = std::move(m); }
+  /// The mission the next flight flies: its name and version.
+  [[nodiscard]] const std::string& mission_name() const {
+    return pending_mission_ ? pending_mission_->name : c_.mission_name;
+  }
+  [[nodiscard]] int mission_version() const {
+    return pending_mission_ ? pending_mission_->version : c_.mission_version;
+  }
+  /// Seconds to the next takeoff as far as the engine can tell (0: due now;
+  /// while charging, from the charge rate seen so far), or -1 when none is
+  /// in sight (flying, paused, ended, grounded, the charge rate not yet known).
+  [[nodiscard]] double next_flight_s(Timestamp t) const;
 
   [[nodiscard]] MasterState state() const { return master_.state(); }
   /// The engine's view of the pack (charge, voltage).
@@ -126,6 +161,10 @@ class Engine {
   bool run(Autopilot& a, const char* what, Event succeeded, Event failed, const VehicleInputs& in,
            VehicleCommands& cmd);
   [[nodiscard]] LandingGoal landing_goal(double approach_altitude_m) const;
+  /// Takes the pending mission, if any, as the one flown from now on.
+  void adopt_pending_mission(const VehicleInputs& in);
+  /// Logs the pause's changes.
+  void log_pause(const VehicleInputs& in);
 
   EngineConfig c_;
   Storage* storage_;
@@ -143,10 +182,15 @@ class Engine {
   PadPrior pad_;
   int flight_count_ = 0;
   bool started_ = false, end_requested_ = false;
+  bool paused_ = false, paused_logged_ = false;
+  std::optional<MissionUpdate> pending_mission_;
   bool resumed_airborne_ = false;  ///< the storage says the vehicle was flying
   double soc_saved_s_ = -1e9;      ///< when the charge count was last stored
   double touchdown_t_ = 0.0;
   bool contact_ = false;
+  /// The charge when the charger's current was first seen, and when: the
+  /// charge rate for next_flight_s.
+  double contact_soc_ = 0.0, contact_t_s_ = 0.0;
   int charge_retries_ = 0;
   int takeoff_aborts_ = 0;
   bool position_lost_ = false;  ///< this flight could not hold its position

@@ -72,6 +72,8 @@ class Reader {
   /// Parses a YAML file whose top level must be a map: at most
   /// kMaxFileBytes, text, not a directory.
   [[nodiscard]] static Reader from_file(const std::string& path);
+  /// The text of such a file, unparsed (throws ConfigError naming the path).
+  [[nodiscard]] static std::string read_text_file(const std::string& path);
   /// Parses YAML text; `source_name` stands in for the file name in messages.
   [[nodiscard]] static Reader from_string(std::string_view text, std::string source_name);
 

@@ -47,6 +47,9 @@ struct AutonomyRunOptions {
   /// The landing station the vehicle checks in with and downlinks to while
   /// it rests on the pad (empty: none), and the vehicle's bearer token.
   std::string station_url, station_token;
+  /// The station's operator token, with which the scenario's `operator:`
+  /// timeline is carried out (needed when the scenario has one).
+  std::string station_operator_token;
   /// A flight still in the air at the end of the duration is flown to its
   /// end, for at most this long [s].
   double finish_flight_s = 900.0;
@@ -104,10 +107,16 @@ struct AutonomyRunReport {
   /// sending, and captures lost (never acknowledged, their file gone).
   int64_t downlinked = 0, downlinked_bytes = 0, data_lost = 0;
   double downlink_s = 0.0;
+  /// Transfers cut in the middle by a lost link or station (each resumed).
+  int64_t link_interruptions = 0;
   /// The last refusal the station answered with, if any.
   std::optional<std::string> link_error;
   /// Why the payload stopped recording (the store failed), if it did.
   std::optional<std::string> payload_error;
+  /// The pack's charge at the end, and whether the vehicle rests on the pad
+  /// (the operator's end command leaves it there, charged).
+  double final_soc = 0.0;
+  bool on_pad = false;
 };
 
 [[nodiscard]] Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle,

@@ -22,7 +22,7 @@ namespace aerie::runtime {
 struct LinkTally {
   int64_t downlinked = 0, downlinked_bytes = 0;  ///< acknowledged by the station
   double downlink_s = 0.0;                       ///< simulated time spent sending
-  int64_t interruptions = 0;                     ///< transfers cut by a lost link or station
+  int64_t interruptions = 0;  ///< transfers cut by a lost link or station, or a reset
 };
 
 class StationLink {
@@ -38,6 +38,7 @@ class StationLink {
   /// Forgets the transfer in progress (the vehicle's computer reset): the
   /// next step asks the station where it stands.
   void reset() {
+    if (current_) ++tally_.interruptions;
     current_.reset();
     idle_at_count_.reset();
   }

@@ -44,6 +44,17 @@ struct PadParams {
   [[nodiscard]] bool contains(const Eigen::Vector3d& p_W) const;
 };
 
+/// What the landing station's operator does (paper §3: a mission plan, the
+/// start command, the mission-end command), scripted at simulated times.
+enum class OperatorActionKind { kUploadMission, kStart, kEnd, kPause, kResume };
+
+struct OperatorAction {
+  double at_s = 0.0;
+  OperatorActionKind kind = OperatorActionKind::kEnd;
+  std::string mission_path;  ///< an upload's file, as resolved
+  std::string mission_text;  ///< its text, read when the scenario is loaded
+};
+
 struct Scenario {
   std::string name;
   uint64_t seed = 1;
@@ -66,6 +77,11 @@ struct Scenario {
   /// The landing station's WiFi link, up while the vehicle rests on the pad
   /// (paper §3): its throughput [Mbit/s] (`link.mbps`).
   double link_mbps = 20.0;
+  /// The onboard capture store's size in this scenario [bytes]
+  /// (`payload.store_quota_mb`: a smaller card than the vehicle file's).
+  std::optional<int64_t> payload_store_quota_bytes;
+  /// The operator's timeline (`operator:`), in time order.
+  std::vector<OperatorAction> operator_actions;
   /// The scenario as YAML after overrides (the effective configuration).
   std::string effective_yaml;
 };

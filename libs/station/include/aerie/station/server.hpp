@@ -37,8 +37,10 @@ struct ServerOptions {
   /// Where the console's files are (index.html, console.js, console.css).
   std::filesystem::path console_dir;
   /// Where Chart.js is served from (Debian's libjs-chart.js).
-  std::filesystem::path chart_js = "/usr/share/javascript/chart.js/chart.umd.min.js";
+  std::filesystem::path chart_js = "/usr/share/javascript/chart.js/chart.min.js";
   MissionValidator validate_mission;
+  /// The charging pad's side [m], for the console's touchdown plot.
+  double pad_size_m = 0.9;
   /// The campaign's state when the station is first created.
   Campaign initial_campaign = Campaign::kWaiting;
 };
