@@ -288,8 +288,8 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
     auto client =
         station::StationClient::create(options.station_url, options.station_operator_token, 2.0);
     if (!client) return client.error();
-    operator_script =
-        std::make_unique<OperatorScript>(scenario.operator_actions, std::move(client).value());
+    operator_script = std::make_unique<OperatorScript>(
+        scenario.operator_actions, std::move(client).value(), resume ? resume->t : Timestamp{});
   }
   const GeographicLib::LocalCartesian geodetic(site.lat_deg, site.lon_deg, site.alt_m);
   Vector2d touchdown_est_P = Vector2d::Zero();  // the vehicle's own view

@@ -29,7 +29,9 @@ void StationSession::fetch_mission(Timestamp t, int version) {
       notes_.push_back({t.seconds(), "mission_unreadable", m.error().message});
     return;  // asked again at the next check-in
   }
-  // The station may hold a newer one than its check-in said: take that.
+  // The station may hold a newer one than its check-in said: take that;
+  // never an older one than the vehicle has (a station rebuilt from scratch).
+  if (m->version <= mission_version_ || m->version == refused_version_) return;
   const std::string source = "station mission version " + std::to_string(m->version);
   Result<CheckedMission> checked =
       m->format == "yaml" ? check_mission_text(m->text, source, vehicle_)
@@ -71,8 +73,10 @@ std::vector<StationNote> StationSession::take_notes() {
 }
 
 OperatorScript::OperatorScript(std::vector<sim::OperatorAction> actions,
-                               std::unique_ptr<station::StationClient> client)
-    : actions_(std::move(actions)), client_(std::move(client)) {}
+                               std::unique_ptr<station::StationClient> client, Timestamp from)
+    : actions_(std::move(actions)), client_(std::move(client)) {
+  while (next_ < actions_.size() && actions_[next_].at_s < from.seconds()) ++next_;
+}
 
 namespace {
 

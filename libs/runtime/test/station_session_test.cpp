@@ -136,5 +136,27 @@ TEST_F(StationSessionTest, FlightReportsWaitForAnAnswer) {
   EXPECT_NE(operator_->get("/api/v1/flights").body.find("square"), std::string::npos);
 }
 
+TEST_F(StationSessionTest, AResumedRunDoesNotRepeatTheOperatorsEarlierActions) {
+  sim::OperatorAction upload;
+  upload.at_s = 5.0;
+  upload.kind = sim::OperatorActionKind::kUploadMission;
+  upload.mission_path = "square.yaml";
+  upload.mission_text = kGood;
+  sim::OperatorAction start;
+  start.at_s = 15.0;
+  start.kind = sim::OperatorActionKind::kStart;
+  OperatorScript script(
+      {upload, start},
+      std::move(station::StationClient::create(server_->url(), server_->tokens().operator_token()))
+          .value(),
+      Timestamp::from_seconds(10.0));
+  script.step(Timestamp::from_seconds(20.0));
+  const auto notes = script.take_notes();
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_EQ(notes[0].event, "operator_command");
+  EXPECT_EQ(notes[0].detail, "start");
+  EXPECT_EQ(operator_->get("/api/v1/mission").status, 404);  // not uploaded again
+}
+
 }  // namespace
 }  // namespace aerie::runtime

@@ -80,8 +80,9 @@ class StationSession {
 /// command` would.
 class OperatorScript {
  public:
+  /// A run resumed at `from` has carried out the actions before it already.
   OperatorScript(std::vector<sim::OperatorAction> actions,
-                 std::unique_ptr<station::StationClient> client);
+                 std::unique_ptr<station::StationClient> client, Timestamp from = {});
   /// Carries out every action due by `t`.
   void step(Timestamp t);
   [[nodiscard]] std::vector<StationNote> take_notes();
