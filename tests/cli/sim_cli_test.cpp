@@ -29,16 +29,7 @@ struct TempDir {
 };
 
 std::vector<std::vector<std::string>> csv(const std::string& text) {
-  std::vector<std::vector<std::string>> rows;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) {
-    std::vector<std::string> cells;
-    std::istringstream l(line);
-    for (std::string c; std::getline(l, c, ',');) cells.push_back(c);
-    if (!line.empty() && line.back() == ',') cells.emplace_back();
-    rows.push_back(cells);
-  }
-  return rows;
+  return aerie::testing::csv_rows(text);
 }
 
 // Per flight: the master states it went through and the events that moved it.
@@ -85,10 +76,10 @@ TEST(SimCli, FourFlightsFollowThePapersSequence) {
 
   const auto rows = csv(slurp(out.path / "flights.csv"));
   ASSERT_EQ(rows.size(), 5u);
-  EXPECT_EQ(rows[0], (V{"flight", "takeoff_s", "touchdown_s", "outcome", "touchdown_x_m",
-                        "touchdown_y_m", "error_m", "mission_s", "search_s", "min_soc",
-                        "gps_error_m", "max_distance_m", "takeoff_health", "mission",
-                        "mission_version"}));
+  EXPECT_EQ(rows[0],
+            (V{"flight", "takeoff_s", "touchdown_s", "outcome", "touchdown_x_m", "touchdown_y_m",
+               "error_m", "mission_s", "search_s", "min_soc", "gps_error_m", "max_distance_m",
+               "takeoff_health", "mission", "mission_version"}));
   EXPECT_EQ(rows[1][13], rows[4][13]);  // one mission, the one the run started with
   EXPECT_FALSE(rows[1][13].empty());
   EXPECT_EQ(rows[1][14], "0");
@@ -152,7 +143,8 @@ TEST(SimCli, BadInputFailsWithOneSentence) {
   // It had overflowed into "0.0 s simulated".
   r = run_aerie("sim " + s + " --duration 2600000h");
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_EQ(r.err, "aerie: --duration: '2600000h' is longer than the longest run (10 years, 3652d)\n");
+  EXPECT_EQ(r.err,
+            "aerie: --duration: '2600000h' is longer than the longest run (10 years, 3652d)\n");
   // It had wrapped to 2^64 - 1.
   r = run_aerie("sim " + s + " --seed -1");
   EXPECT_EQ(r.exit_code, 1);
@@ -215,8 +207,10 @@ TEST(SimCli, APackShortOfChargeIsChargedBeforeTheFirstTakeoff) {
 TEST(SimCli, ACrashExitsTwoAfterWritingTheRun) {
   TempDir out;
   // A wind that crashes the vehicle in the air, after its takeoff.
-  const auto r = run_aerie("sim --duration 10m --set wind.mean_kmh=70 --set wind.turbulence=3 "
-                           "--json --out " + out.path.string());
+  const auto r = run_aerie(
+      "sim --duration 10m --set wind.mean_kmh=70 --set wind.turbulence=3 "
+      "--json --out " +
+      out.path.string());
   EXPECT_EQ(r.exit_code, 2) << r.err;
   EXPECT_EQ(r.err.rfind("aerie: 1 crash (", 0), 0u) << r.err;
   const auto j = nlohmann::json::parse(r.out);

@@ -52,15 +52,7 @@ namespace fs = std::filesystem;
 
 // Rows of a plain CSV file (no quoted fields in the columns read here).
 std::vector<std::vector<std::string>> rows_of(const fs::path& p) {
-  std::vector<std::vector<std::string>> rows;
-  std::istringstream in(aerie::testing::slurp(p));
-  for (std::string line; std::getline(in, line);) {
-    std::vector<std::string> cells;
-    std::istringstream l(line);
-    for (std::string c; std::getline(l, c, ',');) cells.push_back(c);
-    rows.push_back(cells);
-  }
-  return rows;
+  return aerie::testing::csv_rows(aerie::testing::slurp(p));
 }
 
 // A week of operations (config/scenarios/week.yaml, docs/reliability.md):

@@ -24,6 +24,7 @@
 
 extern char** environ;
 
+using aerie::testing::csv_rows;
 using aerie::testing::run_aerie;
 using aerie::testing::slurp;
 using aerie::testing::source_path;
@@ -88,19 +89,6 @@ TEST(StationCli, TheRunsOwnStationReceivesEveryCaptureWithItsChecksum) {
   EXPECT_NE(r.out.find("aerie station serve --data " + (d.path / "station").string()),
             std::string::npos)
       << r.out;
-}
-
-// The rows of a CSV file with no quoted commas (flights.csv's first columns).
-std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
-  std::vector<std::vector<std::string>> out;
-  std::istringstream in(text);
-  for (std::string line; std::getline(in, line);) {
-    std::vector<std::string> cells;
-    std::istringstream l(line);
-    for (std::string c; std::getline(l, c, ',');) cells.push_back(c);
-    out.push_back(cells);
-  }
-  return out;
 }
 
 // The shipped mission-update scenario with its paths made absolute and the
