@@ -32,10 +32,13 @@ function(aerie_add_library name)
   add_library(aerie::${name} ALIAS ${target})
 endfunction()
 
-# aerie_add_test(<name> LABELS <library> [more labels] SOURCES ... [DEPS ...])
+# aerie_add_test(<name> LABELS <library> [more labels] SOURCES ... [DEPS ...] [FIRST <regex>])
 # One GoogleTest executable; each test case is registered with ctest and carries the labels.
+# FIRST: the tests whose names match take long; ctest starts them before the
+# others even on a tree with no timings yet (COST), so that no long test
+# starts last and runs alone on one core while the other idles.
 function(aerie_add_test name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;DEPS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "FIRST" "SOURCES;DEPS;LABELS" ${ARGN})
   if(NOT ARG_LABELS)
     message(FATAL_ERROR "aerie_add_test(${name}): every test needs a library label")
   endif()
@@ -56,8 +59,13 @@ function(aerie_add_test name)
     set(timeout " TIMEOUT 14400")
   endif()
   set(label_file "${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake")
+  set(first "")
+  if(ARG_FIRST)
+    string(CONCAT first "  foreach(t IN LISTS ${name}_TESTS)\n    if(t MATCHES \"${ARG_FIRST}\")\n"
+                 "      set_tests_properties(\${t} PROPERTIES COST 1000)\n    endif()\n  endforeach()\n")
+  endif()
   file(WRITE "${label_file}"
-       "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${ARG_LABELS}\"${timeout})\nendif()\n")
+       "if(${name}_TESTS)\n  set_tests_properties(\${${name}_TESTS} PROPERTIES LABELS \"${ARG_LABELS}\"${timeout})\n${first}endif()\n")
   set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES "${label_file}")
 endfunction()
 

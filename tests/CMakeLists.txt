@@ -6,16 +6,19 @@ aerie_add_test(cli_test LABELS cli
 add_dependencies(cli_test aerie)
 
 aerie_add_test(sim_cli_test LABELS cli sitl
+  FIRST "TheSeedsThatWereGrounded|APackShortOfCharge"
   SOURCES cli/sim_cli_test.cpp
   DEPS nlohmann_json::nlohmann_json)
 add_dependencies(sim_cli_test aerie)
 
 aerie_add_test(sim_outputs_test LABELS cli sitl
+  FIRST "AKilledRunResumes|SigkillAtAnyMoment|AFinishedRunIsExtended"
   SOURCES cli/sim_outputs_test.cpp
   DEPS aerie::autonomy nlohmann_json::nlohmann_json)
 add_dependencies(sim_outputs_test aerie)
 
 aerie_add_test(station_cli_test LABELS station cli sitl
+  FIRST "AnUploadIsFlown|LinkFaults"
   SOURCES cli/station_cli_test.cpp
   DEPS aerie::payload SQLite::SQLite3 nlohmann_json::nlohmann_json)
 add_dependencies(station_cli_test aerie)
@@ -30,6 +33,7 @@ aerie_add_test(control_sitl_test LABELS control sitl
   DEPS aerie::runtime)
 
 aerie_add_test(vision_sitl_test LABELS vision sitl
+  FIRST "DetectionRangeOfEveryTagSize|PoseNeverFlips"
   SOURCES sitl/vision_sitl_test.cpp
   DEPS aerie::runtime opencv_imgcodecs)
 
@@ -48,7 +52,7 @@ add_test(NAME seed_sweep.TwentySeedsOfHalfAnHour
   COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/seed-sweep.sh --seeds 1001:1020 --duration 30m
     --jobs 2 --out ${PROJECT_BINARY_DIR}/test-seed-sweep-20 --aerie $<TARGET_FILE:aerie>)
 set_tests_properties(seed_sweep.TwentySeedsOfHalfAnHour PROPERTIES
-  LABELS "runtime;sitl" PROCESSORS 2 TIMEOUT 900)
+  LABELS "runtime;sitl" PROCESSORS 2 TIMEOUT 900 COST 2000)
 add_test(NAME seed_sweep.TwoHundredSeedsOfTwoHours
   COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/seed-sweep.sh --seeds 1:200 --duration 2h
     --out ${PROJECT_BINARY_DIR}/test-seed-sweep-200 --aerie $<TARGET_FILE:aerie>)

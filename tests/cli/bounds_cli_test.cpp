@@ -20,8 +20,16 @@ namespace {
 
 // 1 GB of address space (the program maps about 0.3 GB at start) and 10 s of
 // CPU. AddressSanitizer reserves terabytes of address space, so the memory
-// limit is left out under it; the CPU limit still holds.
+// limit is left out under it; the CPU limit still holds. (GCC says so with
+// __SANITIZE_ADDRESS__, clang with __has_feature.)
 #if defined(__SANITIZE_ADDRESS__)
+#define AERIE_UNDER_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define AERIE_UNDER_ASAN 1
+#endif
+#endif
+#if defined(AERIE_UNDER_ASAN)
 const std::string kLimits = "ulimit -t 10; ";
 #else
 const std::string kLimits = "ulimit -v 1000000; ulimit -t 10; ";
