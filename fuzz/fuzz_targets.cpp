@@ -15,6 +15,7 @@ const std::vector<NamedTarget>& targets() {
       {"image", image},
       {"station_request", station_request},
       {"capture_png", capture_png},
+      {"mavlink", mavlink},
   };
   return all;
 }

@@ -16,7 +16,7 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 all=(mission vehicle scenario camera bundle fault_matrix overrides inertialnav image station_request
-     capture_png)
+     capture_png mavlink)
 seconds="${1:-600}"
 [[ $# -gt 0 ]] && shift
 targets=("$@")
@@ -51,6 +51,7 @@ max_len_of() {
   case "$1" in
     image | capture_png) echo 262144 ;;
     inertialnav) echo 65536 ;;
+    mavlink) echo 4096 ;;
     *) echo 32768 ;;
   esac
 }

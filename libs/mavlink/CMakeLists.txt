@@ -1,0 +1,13 @@
+# MAVLink v2 (v1 accepted on input): the messages aerie sends and reads, their
+# encoding derived from one field list per message, framing, a streaming
+# parser that counts and drops what is malformed, and signing (OpenSSL's
+# SHA-256). Written from the MAVLink specification; no generated code.
+aerie_add_library(mavlink
+  SOURCES src/codec.cpp
+  DEPS aerie::core OpenSSL::Crypto)
+
+if(AERIE_BUILD_TESTS)
+  aerie_add_test(mavlink_test LABELS mavlink
+    SOURCES test/codec_test.cpp
+    DEPS aerie::mavlink)
+endif()
