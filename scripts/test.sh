@@ -4,15 +4,15 @@
 #
 #   scripts/test.sh             the README's test command, and what CI runs:
 #                               1. Release build in build/ (everything, the
-#                                  benchmarks too) and the default suite there,
-#                                  less the closed-loop studies (`studies`
-#                                  below), which step 2 flies;
+#                                  benchmarks too) and the whole default suite;
 #                               2. the sanitizer pass: build-sanitize/ built
 #                                  with AddressSanitizer and
-#                                  UndefinedBehaviorSanitizer, and the whole
-#                                  default suite there
-#   scripts/test.sh --release   step 1, the studies included
-#   scripts/test.sh --sanitize  step 2 only
+#                                  UndefinedBehaviorSanitizer, and the default
+#                                  suite there less the closed-loop studies
+#                                  (`studies` below)
+#   scripts/test.sh --release   step 1 only
+#   scripts/test.sh --sanitize  the whole default suite sanitized, the studies
+#                               included (about 50 minutes on two cores)
 #
 # Under the sanitizers any report (an address error, undefined behaviour, a
 # leak) ends the program that made it, so its test fails.
@@ -22,9 +22,13 @@ cd "$root"
 jobs="${AERIE_JOBS:-$(nproc)}"
 
 # The closed-loop studies: the seed sweep, the fault matrix's cells and the
-# closed-loop tests that take 15 s or more in Release. The README's command
-# flies them once, in the sanitizer pass, which checks more than Release does
-# (docs/reliability.md, sanitizers); `--release` flies them in Release too.
+# closed-loop tests that take 15 s or more in Release. Sanitized they take
+# about 35 of the 50 minutes of the whole suite there, and with them the
+# README's command would need about 85 of CI's 90 minutes
+# (docs/reliability.md, sanitizers): the README's command flies them in
+# Release only; `--sanitize` flies them sanitized too. The console's browser
+# test, which drives the page (the station's C++ runs sanitized in the other
+# station tests), also runs in Release only here.
 studies='^(seed_sweep\.|fault_matrix_test\.Cells/'
 studies+='|sim_cli_test\.SimCli\.(TheSeedsThatWereGroundedFlyTheirWholeDuration|APackShortOfChargeIsChargedBeforeTheFirstTakeoff)$'
 studies+='|sim_outputs_test\.SimOutputs\.(AKilledRunResumesFromItsCheckpointToItsEnd|SigkillAtAnyMomentLeavesValidFilesAndAReadableStorage|AFinishedRunIsExtendedByALongerDuration)$'
@@ -45,8 +49,9 @@ release() {
   ctest --test-dir build -LE long -j "$jobs" --output-on-failure --timeout 600 "$@"
 }
 
-# sanitized: builds build-sanitize/ (GCC, -O3 as in Release, so that its
-# tests compute the same numbers) and runs the whole default suite there.
+# sanitized [CTEST ARGS...]: builds build-sanitize/ (GCC, -O3 as in Release,
+# so that its tests compute the same numbers) and runs the default suite
+# there, narrowed by the arguments.
 sanitized() {
   bash scripts/ensure-packages.sh
   [[ -d tests/node_modules/playwright-core ]] || browser_test_tools
@@ -57,12 +62,12 @@ sanitized() {
   # detect_leaks: a leak fails the test too.
   export ASAN_OPTIONS="halt_on_error=1:detect_leaks=1:abort_on_error=0:exitcode=86"
   export UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1:exitcode=87"
-  ctest --test-dir build-sanitize -LE long -j "$jobs" --output-on-failure --timeout 1800
+  ctest --test-dir build-sanitize -LE long -j "$jobs" --output-on-failure --timeout 1800 "$@"
 }
 
 case "${1:-}" in
-  "") release -E "$studies"
-      sanitized ;;
+  "") release
+      sanitized -E "${studies}|^console_browser_test\$" ;;
   --release) release ;;
   --sanitize) sanitized ;;
   *) echo "test.sh: unknown option '$1' (expected nothing, --release or --sanitize)" >&2; exit 2 ;;
