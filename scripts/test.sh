@@ -9,7 +9,7 @@
 #                                  with AddressSanitizer and
 #                                  UndefinedBehaviorSanitizer, and the default
 #                                  suite there less the closed-loop studies
-#                                  (`studies` below)
+#                                  (`studies` below) and the browser test
 #   scripts/test.sh --release   step 1 only
 #   scripts/test.sh --sanitize  the whole default suite sanitized, the studies
 #                               included (about 50 minutes on two cores)
