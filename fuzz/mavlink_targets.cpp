@@ -18,15 +18,6 @@ void require(bool ok) {
   if (!ok) std::abort();
 }
 
-std::vector<uint8_t> payload_of(const ml::Message& m) {
-  return std::visit(
-      [](const auto& v) {
-        const auto b = ml::encode_payload(v);
-        return std::vector<uint8_t>(b.begin(), b.end());
-      },
-      m);
-}
-
 // A frame the parser took is a message that encodes, parses and decodes
 // back to the same bytes.
 void check_round_trip(const ml::Frame& f) {
@@ -39,7 +30,7 @@ void check_round_trip(const ml::Frame& f) {
   again.push_datagram(*bytes, back);
   require(back.size() == 1);
   const auto m2 = ml::decode(back[0]);
-  require(m2.has_value() && payload_of(*m2) == payload_of(*m));
+  require(m2.has_value() && ml::payload_bytes(*m2) == ml::payload_bytes(*m));
 }
 
 }  // namespace

@@ -41,12 +41,10 @@ browser_test_tools() {
   npm ci --prefix tests --no-audit --no-fund --loglevel=error
 }
 
-# release [CTEST ARGS...]: builds build/ and runs the default suite there,
-# narrowed by the arguments.
 release() {
   bash scripts/build.sh
   browser_test_tools
-  ctest --test-dir build -LE long -j "$jobs" --output-on-failure --timeout 600 "$@"
+  ctest --test-dir build -LE long -j "$jobs" --output-on-failure --timeout 600
 }
 
 # sanitized [CTEST ARGS...]: builds build-sanitize/ (GCC, -O3 as in Release,

@@ -67,6 +67,15 @@ uint32_t message_id(const Message& m) {
   return std::visit([](const auto& v) { return std::remove_cvref_t<decltype(v)>::kId; }, m);
 }
 
+std::vector<uint8_t> payload_bytes(const Message& m) {
+  return std::visit(
+      [](const auto& v) {
+        const auto bytes = encode_payload(v);
+        return std::vector<uint8_t>(bytes.begin(), bytes.end());
+      },
+      m);
+}
+
 std::optional<Message> decode(const Frame& f) {
   return decode_as(f.message_id, f.payload);
 }
@@ -76,12 +85,7 @@ std::optional<std::vector<uint8_t>> encode(const Message& m, Endpoint from, uint
                                            uint64_t timestamp) {
   const uint32_t id = message_id(m);
   const MessageInfo& info = *find_message(id);
-  std::vector<uint8_t> payload = std::visit(
-      [](const auto& v) {
-        const auto bytes = encode_payload(v);
-        return std::vector<uint8_t>(bytes.begin(), bytes.end());
-      },
-      m);
+  std::vector<uint8_t> payload = payload_bytes(m);
   std::vector<uint8_t> out;
   if (version == Version::kV1) {
     if (id > 255 || signing) return std::nullopt;  // v1 has one byte of id and no signature

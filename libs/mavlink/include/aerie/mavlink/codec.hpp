@@ -71,6 +71,9 @@ struct Frame {
   uint64_t timestamp = 0;  // signing timestamp, when signed
 };
 
+/// The full payload of `m` (extensions included, nothing truncated).
+std::vector<uint8_t> payload_bytes(const Message& m);
+
 /// The message in a frame; nullopt for an id the codec does not know.
 std::optional<Message> decode(const Frame& f);
 
