@@ -37,6 +37,36 @@ runtime::CheckedMission plan(const MissionOptions& o) {
   return std::move(m).value();
 }
 
+// The waypoints where the planner lowered the speed, as JSON.
+nlohmann::json slowed_json(const runtime::CheckedMission& m) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const guidance::SlowedWaypoint& w : m.slowed) {
+    list.push_back({{"waypoint", w.waypoint},
+                    {"line", m.spec.waypoints[static_cast<size_t>(w.waypoint)].line},
+                    {"reason", guidance::to_string(w.reason)},
+                    {"from_mps", w.from_mps},
+                    {"to_mps", w.to_mps}});
+  }
+  return list;
+}
+
+// The same as text: one line per waypoint.
+void print_slowed(const runtime::CheckedMission& m) {
+  if (m.slowed.empty()) {
+    std::printf("  every corner, start and stop fits at the commanded speeds\n");
+    return;
+  }
+  std::printf("  speed lowered at %zu waypoint%s:\n", m.slowed.size(),
+              m.slowed.size() == 1 ? "" : "s");
+  for (const guidance::SlowedWaypoint& w : m.slowed) {
+    const int line = m.spec.waypoints[static_cast<size_t>(w.waypoint)].line;
+    const std::string where = "waypoints[" + std::to_string(w.waypoint) + "]" +
+                              (line > 0 ? " (line " + std::to_string(line) + ")" : "");
+    std::printf("    %-22s %-13s %5.2f -> %5.2f m/s\n", where.c_str(),
+                guidance::to_string(w.reason), w.from_mps, w.to_mps);
+  }
+}
+
 void run_check(const MissionOptions& o) {
   const runtime::CheckedMission m = plan(o);
   const guidance::TrajectoryStats& s = m.stats;
@@ -44,7 +74,8 @@ void run_check(const MissionOptions& o) {
   if (o.json) {
     nlohmann::json j = {{"duration_s", s.duration_s},       {"length_m", s.length_m},
                         {"max_speed_mps", s.max_speed_mps}, {"max_accel_mps2", s.max_accel_mps2},
-                        {"max_tilt_deg", tilt_deg},         {"waypoints", m.spec.waypoints.size()}};
+                        {"max_tilt_deg", tilt_deg},         {"waypoints", m.spec.waypoints.size()},
+                        {"slowed", slowed_json(m)}};
     std::cout << j.dump() << "\n";
     return;
   }
@@ -56,6 +87,7 @@ void run_check(const MissionOptions& o) {
   std::printf("  max speed     %8.3f m/s\n", s.max_speed_mps);
   std::printf("  max accel     %8.3f m/s^2\n", s.max_accel_mps2);
   std::printf("  max tilt      %8.3f deg\n", tilt_deg);
+  print_slowed(m);
 }
 
 void run_plan(const MissionOptions& o) {

@@ -6,6 +6,7 @@ aerie_add_library(guidance
     src/transfer.cpp
     src/velocity_blend.cpp
     src/mission.cpp
+    src/mission_nodes.cpp
     src/mission_file.cpp
     src/sequencer.cpp
     src/spiral_search.cpp
@@ -18,6 +19,7 @@ if(AERIE_BUILD_TESTS)
       test/polynomial_test.cpp
       test/transfer_test.cpp
       test/mission_test.cpp
+      test/mission_corners_test.cpp
       test/mission_file_test.cpp
       test/sequencer_test.cpp
       test/spiral_search_test.cpp

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "run_aerie.hpp"
@@ -31,6 +32,18 @@ TEST(FlyCli, FliesTheMissionAndReportsJson) {
   }
   EXPECT_EQ(k["state"], "ekf");
   EXPECT_FALSE(k["crashed"].get<bool>());
+}
+
+TEST(FlyCli, EveryConfigMissionFlies) {
+  // The tight zigzag among them, its corners taken slower than its 2.5 m/s.
+  for (const auto& entry : std::filesystem::directory_iterator(source_path("config/missions"))) {
+    const auto r = run_aerie("fly " + entry.path().string() + " --json");
+    ASSERT_EQ(r.exit_code, 0) << entry.path() << ": " << r.err;
+    const auto j = nlohmann::json::parse(r.out);
+    EXPECT_FALSE(j["crashed"].get<bool>()) << entry.path();
+    EXPECT_TRUE(j["mission_flown"].get<bool>()) << entry.path();
+    EXPECT_LT(j["tracking_max_m"].get<double>(), 0.5) << entry.path();
+  }
 }
 
 TEST(FlyCli, HumanReadableReport) {
@@ -125,7 +138,8 @@ TEST(FlyCli, AFailedFlightExitsTwoWithTheReason) {
 TEST(FlyCli, AnEmergencyLandingAnInjectedFaultAsksForIsNotAFailure) {
   const std::string m = source_path("config/missions/survey-2min.yaml");
   const auto injected = run_aerie(
-      "fly " + m + " --json --set 'faults=[{type: sensor_dropout, sensor: imu, at_s: 20, duration_s: 1}]'");
+      "fly " + m +
+      " --json --set 'faults=[{type: sensor_dropout, sensor: imu, at_s: 20, duration_s: 1}]'");
   const auto ji = nlohmann::json::parse(injected.out);
   EXPECT_FALSE(ji["mission_flown"].get<bool>());
   EXPECT_NE(ji["failure"].get<std::string>().find("the state estimate became invalid"),

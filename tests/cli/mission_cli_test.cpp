@@ -40,6 +40,39 @@ TEST(MissionCli, CheckPrintsFiguresAndJson) {
   EXPECT_LE(j["max_tilt_deg"].get<double>(), 20.0);
 }
 
+TEST(MissionCli, CheckNamesTheCornersWhereTheSpeedWasLowered) {
+  // Every mission of config/missions plans; only the tight zigzag is slowed.
+  for (const auto& entry : std::filesystem::directory_iterator(source_path("config/missions"))) {
+    const std::string name = entry.path().filename().string();
+    const auto r = run_aerie("mission check --json " + entry.path().string());
+    ASSERT_EQ(r.exit_code, 0) << name << ": " << r.err;
+    const auto slowed = nlohmann::json::parse(r.out)["slowed"];
+    ASSERT_TRUE(slowed.is_array()) << name;
+    if (name != "zigzag-tight.yaml") {
+      EXPECT_TRUE(slowed.empty()) << name;
+      continue;
+    }
+    // Its six corners, named with their lines in the file, at one lower speed.
+    ASSERT_EQ(slowed.size(), 6u);
+    for (size_t k = 0; k < slowed.size(); ++k) {
+      EXPECT_EQ(slowed[k]["waypoint"], k + 1);
+      EXPECT_EQ(slowed[k]["line"], k + 11);
+      EXPECT_EQ(slowed[k]["reason"], "corner");
+      EXPECT_EQ(slowed[k]["from_mps"], 2.5);
+      EXPECT_GT(slowed[k]["to_mps"].get<double>(), 1.0);
+      EXPECT_LT(slowed[k]["to_mps"].get<double>(), 2.5);
+    }
+  }
+  const auto human = run_aerie("mission check " + source_path("config/missions/zigzag-tight.yaml"));
+  ASSERT_EQ(human.exit_code, 0) << human.err;
+  EXPECT_NE(human.out.find("speed lowered at 6 waypoints:"), std::string::npos) << human.out;
+  EXPECT_NE(human.out.find("waypoints[1] (line 11) corner"), std::string::npos) << human.out;
+  const auto plain = run_aerie("mission check " + source_path("config/missions/field-survey.yaml"));
+  EXPECT_NE(plain.out.find("every corner, start and stop fits at the commanded speeds"),
+            std::string::npos)
+      << plain.out;
+}
+
 TEST(MissionCli, PlanWritesTheSampledCsv) {
   const auto out = std::filesystem::temp_directory_path() /
                    ("aerie_plan_" + std::to_string(::getpid()) + ".csv");
@@ -75,9 +108,6 @@ TEST(MissionCli, InvalidMissionsExitNonZeroWithOneClearSentence) {
       {head + "  - {p: [0, 0, 10], speed_mps: 0}\n  - {p: [5, 0, 10]}\n",
        "waypoints[0].speed_mps: expected a number in [0.1, 100]"},
       {head + "  - {p: [0, 0, 10]}\n  - {p: [5, 0, 0.2]}\n", "below the minimum of 0.5 m"},
-      {"name: t\ncruise_speed_mps: 4.0\nrepeat: once\ncorner_tolerance_m: 0.01\nwaypoints:\n"
-       "  - {p: [0, 0, 10]}\n  - {p: [20, 0, 10]}\n  - {p: [20, 20, 10]}\n",
-       ":7: waypoints[1]: the turn within corner_tolerance_m = 0.01 m"},
       {head + "  - {p: [0, 0, 10], speed_mps: 9}\n  - {p: [50, 0, 10]}\n",
        ":5: waypoints[0]: segment speed 9 m/s exceeds the vehicle limit of 5 m/s"},
   };
@@ -139,8 +169,9 @@ TEST(MissionCli, PlanRefusesARateThatIsNotFiniteOrTooHigh) {
     const std::string out = "/tmp/aerie_rate_" + std::to_string(::getpid()) + ".csv";
     const auto r = run_aerie("mission plan " + m + " --rate " + rate + " --out " + out);
     EXPECT_EQ(r.exit_code, 1);
-    EXPECT_NE(r.err.find("--rate: expected a number in [0.1, 1000], got '" + std::string(rate) + "'"),
-              std::string::npos)
+    EXPECT_NE(
+        r.err.find("--rate: expected a number in [0.1, 1000], got '" + std::string(rate) + "'"),
+        std::string::npos)
         << r.err;
     EXPECT_FALSE(std::filesystem::exists(out));
   }

@@ -4,37 +4,19 @@
 #include <cmath>
 #include <sstream>
 
-#include "aerie/guidance/velocity_blend.hpp"
+#include "mission_nodes.hpp"
 
 namespace aerie::guidance {
-namespace {
 
-using Eigen::Vector3d;
+namespace detail {
 
-constexpr double kSameWaypointM = 1e-3;
-
-std::string fmt(double v) {
+std::string format_number(double v) {
   std::ostringstream os;
   os.precision(3);
   os << v;
   return os.str();
 }
 
-struct Leg {
-  Vector3d from, to, u;  // u: unit direction
-  double length = 0.0, speed = 0.0;
-  double d_start = 0.0, d_end = 0.0;  // lengths used by the fillets at each end
-  [[nodiscard]] Vector3d velocity() const { return speed * u; }
-};
-
-// One fillet duration: the nominal one, stretched to the limits' minimum and
-// shrunk to what the geometry allows; none when the two bounds cross.
-std::optional<double> pick_duration(double nominal, double t_min, double t_max) {
-  if (t_max < t_min) return std::nullopt;
-  return std::clamp(nominal, t_min, t_max);
-}
-
-// "waypoints[k]", after "FILE:LINE: " when the mission was read from a file.
 std::string waypoint_key(const MissionSpec& spec, int k) {
   const int line = spec.waypoints[static_cast<size_t>(k)].line;
   const std::string at =
@@ -42,13 +24,29 @@ std::string waypoint_key(const MissionSpec& spec, int k) {
   return at + "waypoints[" + std::to_string(k) + "]";
 }
 
-Error infeasible(const MissionSpec& spec, int waypoint, const std::string& what, double t_min,
-                 double t_max) {
-  return Error{waypoint_key(spec, waypoint) + ": " + what + " would need " + fmt(t_min) +
-               " s under the vehicle's acceleration, jerk and tilt limits but only " + fmt(t_max) +
-               " s fit; lower the speed, add a hover there or move the waypoints "
-               "apart"};
+}  // namespace detail
+
+const char* to_string(SlowReason reason) {
+  switch (reason) {
+    case SlowReason::kCorner:
+      return "corner";
+    case SlowReason::kStop:
+      return "stop";
+    case SlowReason::kShortSegment:
+      return "short segment";
+  }
+  return "?";
 }
+
+namespace {
+
+using detail::format_number;
+using detail::Leg;
+using detail::NodeKind;
+using detail::NodePlan;
+using Eigen::Vector3d;
+
+constexpr double kSameWaypointM = 1e-3;
 
 std::array<Polynomial9, 4> piece(const Vector3d& p0, const Vector3d& v0, const Vector3d& p1,
                                  const Vector3d& v1, double T, double yaw) {
@@ -85,7 +83,8 @@ std::optional<MissionProblem> find_problem(const MissionSpec& spec) {
   for (int i = 0; i < n; ++i) {
     if (w[i].p_W.z() < kMinWaypointAltitude) {
       return MissionProblem{
-          i, "p", "waypoint altitude " + fmt(w[i].p_W.z()) + " m is below the minimum of 0.5 m"};
+          i, "p",
+          "waypoint altitude " + format_number(w[i].p_W.z()) + " m is below the minimum of 0.5 m"};
     }
     if (w[i].speed_mps && !(*w[i].speed_mps > 0.0)) {
       return MissionProblem{i, "speed_mps", "speed must be > 0"};
@@ -109,113 +108,72 @@ std::optional<MissionProblem> find_problem(const MissionSpec& spec) {
 
 namespace {
 
+// The blends that pass node `node` after the cruise of `in` (which ends at
+// `from`, at the segment's speed) up to the cruise of `out`: slowing down,
+// the corner, speeding up (see mission_nodes.hpp).
+void append_corner(Trajectory& traj, const Leg& in, const Leg& out, const NodePlan& node,
+                   const Vector3d& from, double yaw, int wp) {
+  const double s = node.scale;
+  const Vector3d v1 = in.velocity(), v2 = out.velocity();
+  Vector3d p = from;
+  if (node.t_slow > 0.0) {
+    const Vector3d q = p + in.u * (0.5 * (1.0 + s) * in.speed * node.t_slow);
+    traj.append(piece(p, v1, q, s * v1, node.t_slow, yaw), PieceKind::kTransfer, wp);
+    p = q;
+  }
+  const Vector3d r = out.from + out.u * (0.5 * s * out.speed * node.t_corner);
+  traj.append(piece(p, s * v1, r, s * v2, node.t_corner, yaw), PieceKind::kTransfer, wp);
+  if (node.t_speed_up > 0.0) {
+    const Vector3d q = r + out.u * (0.5 * (1.0 + s) * out.speed * node.t_speed_up);
+    traj.append(piece(r, s * v2, q, v2, node.t_speed_up, yaw), PieceKind::kTransfer, wp);
+  }
+}
+
 // Plans a path through validated waypoints (see the header for the geometry).
 Result<Trajectory> plan_path(const MissionSpec& spec, const VehicleLimits& limits,
-                             const PlannerParams& planner) {
+                             const PlannerParams& planner, std::vector<SlowedWaypoint>* slowed) {
   const auto& w = spec.waypoints;
   const int n = static_cast<int>(w.size());
   const bool cyclic = spec.repeat == Repeat::kCyclic;
-  const int m = cyclic ? n : n - 1;  // number of legs
   const double yaw = spec.yaw_rad;
+  auto planned = detail::plan_nodes(spec, limits, planner);
+  if (!planned) return planned.error();
+  const std::vector<Leg>& legs = planned->legs;
+  const std::vector<NodePlan>& nodes = planned->nodes;
+  const int m = static_cast<int>(legs.size());
+  if (slowed) *slowed = planned->slowed;
 
-  std::vector<Leg> legs(m);
-  for (int k = 0; k < m; ++k) {
-    Leg& leg = legs[k];
-    leg.from = w[k].p_W;
-    leg.to = w[(k + 1) % n].p_W;
-    leg.length = (leg.to - leg.from).norm();
-    leg.u = (leg.to - leg.from) / leg.length;
-    leg.speed = w[k].speed_mps.value_or(spec.cruise_speed_mps);
-    if (leg.speed > limits.max_speed_mps) {
-      return Error{waypoint_key(spec, k) + ": segment speed " + fmt(leg.speed) +
-                   " m/s exceeds the vehicle limit of " + fmt(limits.max_speed_mps) + " m/s"};
-    }
-  }
-  // Node k joins leg k-1 and leg k; node 0 is the start and node m the end.
-  auto is_stop = [&](int node) { return node == 0 || node == m || w[node % n].hover_s > 0.0; };
-  std::vector<double> t_in(m + 1, 0.0), t_out(m + 1, 0.0);
   const Vector3d zero = Vector3d::Zero();
-  for (int node = 0; node <= m; ++node) {
-    const int wp = node % n;
-    // A fillet may use at most half of each segment it touches.
-    if (is_stop(node)) {
-      if (node > 0) {
-        const Leg& in = legs[node - 1];
-        const double t_min = blend_min_duration(in.velocity(), zero, limits);
-        const double t_max = in.length / in.speed;
-        const auto t =
-            pick_duration(blend_nominal_duration(in.velocity(), zero, planner), t_min, t_max);
-        if (!t)
-          return infeasible(spec, wp, "stopping from " + fmt(in.speed) + " m/s", t_min, t_max);
-        t_in[node] = *t;
-      }
-      if (node < m) {
-        const Leg& out = legs[node];
-        const double t_min = blend_min_duration(zero, out.velocity(), limits);
-        const double t_max = out.length / out.speed;
-        const auto t =
-            pick_duration(blend_nominal_duration(zero, out.velocity(), planner), t_min, t_max);
-        if (!t) {
-          return infeasible(spec, wp, "accelerating to " + fmt(out.speed) + " m/s", t_min, t_max);
-        }
-        t_out[node] = *t;
-      }
-      continue;
-    }
-    const Leg& in = legs[node - 1];
-    const Leg& out = legs[node];
-    const Vector3d v1 = in.velocity(), v2 = out.velocity();
-    if ((v2 - v1).norm() < 1e-9) continue;  // straight on at the same speed: no fillet
-    const double fit = std::min(in.length / in.speed, out.length / out.speed);
-    const double t_tol = spec.corner_tolerance_m / blend_corner_offset_rate(v1, v2);
-    const double t_min = blend_min_duration(v1, v2, limits);
-    const double t_max = std::min(fit, t_tol);
-    const auto t = pick_duration(blend_nominal_duration(v1, v2, planner), t_min, t_max);
-    if (!t) {
-      return infeasible(
-          spec, wp,
-          t_tol < fit
-              ? "the turn within corner_tolerance_m = " + fmt(spec.corner_tolerance_m) + " m"
-              : "the turn between its segments",
-          t_min, t_max);
-    }
-    t_in[node] = t_out[node] = *t;
-  }
-  for (int k = 0; k < m; ++k) {
-    legs[k].d_start = 0.5 * legs[k].speed * t_out[k];
-    legs[k].d_end = 0.5 * legs[k].speed * t_in[k + 1];
-  }
-
   Trajectory traj;
-  // At most: a hover at the start, and per leg a start, a cruise, a stop or
-  // fillet and a hover.
-  traj.reserve(1 + 4 * static_cast<size_t>(m));
+  // At most: a hover at the start, and per leg a start, a cruise, three
+  // corner blends or a stop, and a hover.
+  traj.reserve(1 + 6 * static_cast<size_t>(m));
   if (w[0].hover_s > 0.0)
     traj.append(line(w[0].p_W, zero, w[0].hover_s, yaw), PieceKind::kHover, 0);
   for (int k = 0; k < m; ++k) {
     const Leg& leg = legs[k];
+    const NodePlan& start = nodes[k];
+    const NodePlan& end = nodes[k + 1];
     const Vector3d v = leg.velocity();
-    const Vector3d a = leg.from + leg.u * leg.d_start;
-    const Vector3d b = leg.to - leg.u * leg.d_end;
-    if (is_stop(k)) {
-      traj.append(piece(leg.from, zero, a, v, t_out[k], yaw), PieceKind::kTransfer, k % n);
+    const Vector3d a = leg.from + leg.u * start.d_out;
+    const Vector3d b = leg.to - leg.u * end.d_in;
+    if (start.kind == NodeKind::kStop) {
+      traj.append(piece(leg.from, zero, a, v, start.t_out, yaw), PieceKind::kTransfer, k % n);
     }
-    const double cruise_len = leg.length - leg.d_start - leg.d_end;
+    const double cruise_len = leg.length - start.d_out - end.d_in;
     if (cruise_len > 1e-9) {
       traj.append(line(a, v, cruise_len / leg.speed, yaw), PieceKind::kCruise, k % n);
     }
     const int node = k + 1;
     const int wp = node % n;
-    if (is_stop(node)) {
-      traj.append(piece(b, v, leg.to, zero, t_in[node], yaw), PieceKind::kTransfer, wp);
+    if (end.kind == NodeKind::kStop) {
+      traj.append(piece(b, v, leg.to, zero, end.t_in, yaw), PieceKind::kTransfer, wp);
       const bool lap_end = cyclic && node == m;  // waypoint 0 hovers at the lap start
       if (w[wp].hover_s > 0.0 && !lap_end) {
         traj.append(line(leg.to, zero, w[wp].hover_s, yaw), PieceKind::kHover, wp);
       }
-    } else if (t_in[node] > 0.0) {
-      const Leg& next = legs[node];
-      const Vector3d a_next = next.from + next.u * next.d_start;
-      traj.append(piece(b, v, a_next, next.velocity(), t_in[node], yaw), PieceKind::kTransfer, wp);
+    } else if (end.kind == NodeKind::kCorner) {
+      append_corner(traj, leg, legs[node], end, b, yaw, wp);
     }
   }
   return traj;
@@ -224,7 +182,8 @@ Result<Trajectory> plan_path(const MissionSpec& spec, const VehicleLimits& limit
 }  // namespace
 
 Result<Trajectory> build_mission_trajectory(const MissionSpec& spec, const VehicleLimits& limits,
-                                            const PlannerParams& planner) {
+                                            const PlannerParams& planner,
+                                            std::vector<SlowedWaypoint>* slowed) {
   if (auto problem = find_problem(spec)) {
     const std::string key =
         problem->waypoint >= 0
@@ -232,7 +191,7 @@ Result<Trajectory> build_mission_trajectory(const MissionSpec& spec, const Vehic
             : problem->key;
     return Error{key + ": " + problem->message};
   }
-  return plan_path(spec, limits, planner);
+  return plan_path(spec, limits, planner, slowed);
 }
 
 Result<Trajectory> build_straight_line(const Eigen::Vector3d& from, const Eigen::Vector3d& to,
@@ -246,7 +205,7 @@ Result<Trajectory> build_straight_line(const Eigen::Vector3d& from, const Eigen:
   spec.cruise_speed_mps = speed_mps;
   spec.yaw_rad = yaw;
   spec.waypoints = {{from, 0.0, {}}, {to, 0.0, {}}};
-  return plan_path(spec, limits, planner);
+  return plan_path(spec, limits, planner, nullptr);
 }
 
 }  // namespace aerie::guidance

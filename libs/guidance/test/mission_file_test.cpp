@@ -94,7 +94,9 @@ TEST(MissionFile, SpeedOnLastWaypointOfOnceMission) {
 TEST(MissionFile, MissingFile) {
   auto m = g::load_mission_file("/nonexistent/mission.yaml");
   ASSERT_FALSE(m.ok());
-  EXPECT_EQ(m.error().message, "/nonexistent/mission.yaml: cannot open the file for reading (No such file or directory)");
+  EXPECT_EQ(
+      m.error().message,
+      "/nonexistent/mission.yaml: cannot open the file for reading (No such file or directory)");
 }
 
 }  // namespace

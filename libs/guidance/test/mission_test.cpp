@@ -28,7 +28,8 @@ g::Trajectory build(const g::MissionSpec& m) {
 // A set of missions exercising corners of every angle, speed changes, climbs,
 // hovers and the cyclic closing segment.
 std::vector<g::MissionSpec> mission_zoo() {
-  std::vector<g::MissionSpec> zoo{field_survey()};
+  std::vector<g::MissionSpec> zoo{field_survey(), g::testing::tight_zigzag(),
+                                  g::testing::short_u_turn()};
   g::MissionSpec zigzag;
   zigzag.name = "zigzag";
   zigzag.cruise_speed_mps = 2.5;
@@ -41,11 +42,11 @@ std::vector<g::MissionSpec> mission_zoo() {
   loop.repeat = g::Repeat::kCyclic;
   loop.corner_tolerance_m = 2.0;
   zoo.push_back(loop);
-  // Random missions; physically impossible ones (a sharp turn at speed within a
-  // tight tolerance) are rejected by the planner and replaced.
+  // Random missions: every one plans, sharp turns at speed within a tight
+  // tolerance taken slower.
   aerie::Rng rng(21);
   int built = 0;
-  for (int attempt = 0; attempt < 500 && built < 12; ++attempt) {
+  for (int attempt = 0; attempt < 12; ++attempt) {
     g::MissionSpec r;
     r.name = "random-" + std::to_string(attempt);
     r.cruise_speed_mps = rng.uniform(0.5, 3.0);
@@ -70,6 +71,12 @@ std::vector<g::MissionSpec> mission_zoo() {
   }
   EXPECT_EQ(built, 12);
   return zoo;
+}
+
+std::vector<g::SlowedWaypoint> slowed_of(const g::MissionSpec& m) {
+  std::vector<g::SlowedWaypoint> slowed;
+  EXPECT_TRUE(g::build_mission_trajectory(m, pelican_limits(), planner(), &slowed).ok());
+  return slowed;
 }
 
 TEST(Mission, ContinuousUpToSnapAtEveryJoint) {
@@ -117,7 +124,12 @@ TEST(Mission, ConstantVelocityPartsAreStraightAndOnTheirSegment) {
       ++cruises;
       const Vector3d a = m.waypoints[piece.waypoint].p_W;
       const Vector3d b = m.waypoints[(piece.waypoint + 1) % n].p_W;
-      const double speed = m.waypoints[piece.waypoint].speed_mps.value_or(m.cruise_speed_mps);
+      // The commanded speed, or the lower one a short segment is flown at.
+      double speed = m.waypoints[piece.waypoint].speed_mps.value_or(m.cruise_speed_mps);
+      for (const g::SlowedWaypoint& s : slowed_of(m)) {
+        if (s.waypoint == piece.waypoint && s.reason == g::SlowReason::kShortSegment)
+          speed = s.to_mps;
+      }
       for (int k = 0; k <= 50; ++k) {
         const TrajectoryPoint p = g::Trajectory::evaluate(piece, piece.duration() * k / 50);
         EXPECT_LT(distance_to_segment(p.p_WB, a, b), 1e-3) << m.name;
@@ -161,7 +173,11 @@ TEST(Mission, StopsOnFirstLastAndHoverWaypointsAndCutsOthersWithinTolerance) {
     EXPECT_LT((t.back().p_WB - end).norm(), 1e-9);
     for (size_t k = 0; k < n; ++k) {
       const auto& w = m.waypoints[k];
-      const bool stop = k == 0 || (k == n - 1 && !cyclic) || w.hover_s > 0.0;
+      const auto slowed = slowed_of(m);
+      const bool stopped = std::any_of(slowed.begin(), slowed.end(), [&](const auto& s) {
+        return s.waypoint == static_cast<int>(k) && s.reason == g::SlowReason::kStop;
+      });
+      const bool stop = k == 0 || (k == n - 1 && !cyclic) || w.hover_s > 0.0 || stopped;
       if (stop) {
         EXPECT_LT(closest_approach(t, w.p_W), 0.01) << m.name << " waypoint " << k;
         // Held within 1 cm for the requested time (plus the slow final approach).
@@ -251,15 +267,30 @@ TEST(Mission, RejectsInvalidMissions) {
   m = field_survey();
   m.cruise_speed_mps = 6.0;
   EXPECT_EQ(error_of(m), "waypoints[0]: segment speed 6 m/s exceeds the vehicle limit of 5 m/s");
-  m = field_survey();
+}
+
+TEST(Mission, IsRejectedOnlyWhenNoSpeedFliesIt) {
+  // A 1 mm corner tolerance and a 0.3 m first segment at 2 m/s had been
+  // refused; both fly slower now.
+  g::MissionSpec m = field_survey();
   m.corner_tolerance_m = 0.001;
-  EXPECT_NE(error_of(m).find("waypoints[1]: the turn within corner_tolerance_m = 0.001 m"),
-            std::string::npos)
-      << error_of(m);
+  std::vector<g::SlowedWaypoint> slowed;
+  auto t = g::build_mission_trajectory(m, pelican_limits(), planner(), &slowed);
+  ASSERT_TRUE(t.ok()) << t.error().message;
+  EXPECT_LE(closest_approach(*t, m.waypoints[1].p_W), 0.001 + 1e-4);
+  ASSERT_FALSE(slowed.empty());
+  EXPECT_EQ(slowed.front().waypoint, 1);
+
   m = field_survey();
-  m.waypoints[1].p_W = Vector3d(0.3, 0, 10);  // 0.3 m segment at 2 m/s
-  EXPECT_NE(error_of(m).find("waypoints[0]: accelerating to 2 m/s"), std::string::npos)
-      << error_of(m);
+  m.waypoints[1].p_W = Vector3d(0.3, 0, 10);
+  t = g::build_mission_trajectory(m, pelican_limits(), planner(), &slowed);
+  ASSERT_TRUE(t.ok()) << t.error().message;
+  ASSERT_FALSE(slowed.empty());
+  EXPECT_EQ(slowed.front().waypoint, 0);
+  EXPECT_EQ(slowed.front().reason, g::SlowReason::kShortSegment);
+  EXPECT_EQ(slowed.front().from_mps, 2.0);
+  EXPECT_LT(slowed.front().to_mps, 2.0);
+  EXPECT_GT(slowed.front().to_mps, 0.0);
 }
 
 }  // namespace

@@ -6,9 +6,10 @@ namespace aerie::runtime {
 
 Result<CheckedMission> check_mission(const guidance::MissionSpec& spec,
                                      const VehicleConfig& vehicle) {
-  auto traj = guidance::build_mission_trajectory(spec, vehicle.limits, vehicle.planner);
+  std::vector<guidance::SlowedWaypoint> slowed;
+  auto traj = guidance::build_mission_trajectory(spec, vehicle.limits, vehicle.planner, &slowed);
   if (!traj) return traj.error();  // names the file and line
-  CheckedMission m{spec, std::move(traj).value(), {}};
+  CheckedMission m{spec, std::move(traj).value(), {}, std::move(slowed)};
   m.stats = guidance::measure(m.trajectory, 0.005);
   if (Status st = guidance::check_limits(m.stats, vehicle.limits); !st) {
     return Error{spec.source +

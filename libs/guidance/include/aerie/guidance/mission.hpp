@@ -11,7 +11,12 @@
 ///    stops: the vehicle decelerates along the incoming line, stops exactly on
 ///    the waypoint, hovers, and accelerates along the outgoing line.
 ///  - At any other waypoint a blend cuts the corner; its closest approach to
-///    the waypoint stays within `corner_tolerance_m`.
+///    the waypoint stays within `corner_tolerance_m`. Where that blend does
+///    not fit at the segments' speeds, the vehicle slows down along the
+///    incoming line to the highest speed at which it fits, cuts the corner
+///    there and speeds up again along the outgoing line; if no speed fits, it
+///    stops on the waypoint. A segment too short to start or stop on at its
+///    speed is flown at the highest speed that fits.
 ///  - A cyclic mission flies waypoint 0 -> ... -> last -> 0, starting and ending
 ///    each lap at rest on waypoint 0 (hovering there first if asked), so that a
 ///    lap can be rewound seamlessly by the sequencer.
@@ -63,11 +68,32 @@ struct MissionProblem {
 /// the previous one, a non-positive speed, a waypoint below 0.5 m, ...), if any.
 [[nodiscard]] std::optional<MissionProblem> find_problem(const MissionSpec& spec);
 
-/// Plans the mission (once: one pass; cyclic: one lap). Fails with a message
-/// naming the waypoint when the spec is invalid or a limit cannot be respected.
-[[nodiscard]] Result<Trajectory> build_mission_trajectory(const MissionSpec& spec,
-                                                          const VehicleLimits& limits,
-                                                          const PlannerParams& planner);
+/// Why the planner flies a waypoint slower than the mission asks
+/// (docs/mission-file.md, "Corner speeds").
+enum class SlowReason {
+  kCorner,        ///< the corner is cut at a lower speed
+  kStop,          ///< no lower speed cuts the corner: the vehicle stops on the waypoint
+  kShortSegment,  ///< the segment leaving it is too short to start or stop on at its speed
+};
+
+struct SlowedWaypoint {
+  int waypoint = 0;
+  double from_mps = 0.0;  ///< the speed the mission asks for there
+  double to_mps = 0.0;    ///< the speed flown there (0: a stop)
+  SlowReason reason = SlowReason::kCorner;
+};
+
+/// "corner", "stop" or "short segment".
+[[nodiscard]] const char* to_string(SlowReason reason);
+
+/// Plans the mission (once: one pass; cyclic: one lap). Where a corner, a
+/// start or a stop does not fit at the commanded speed, the speed is lowered
+/// there (the header comment of this file says how) and, if `slowed` is given,
+/// each such waypoint is listed in it. Fails with a message naming the
+/// waypoint when the spec is invalid or a segment is faster than the vehicle.
+[[nodiscard]] Result<Trajectory> build_mission_trajectory(
+    const MissionSpec& spec, const VehicleLimits& limits, const PlannerParams& planner,
+    std::vector<SlowedWaypoint>* slowed = nullptr);
 
 /// Rest-to-rest flight along the straight line from `from` to `to` at
 /// `speed_mps` (starts and stops on the line, as a mission leg). No altitude

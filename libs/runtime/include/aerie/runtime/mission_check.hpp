@@ -5,6 +5,7 @@
 /// the vehicle's limits and the planned trajectory measured against them.
 
 #include <string>
+#include <vector>
 
 #include "aerie/core/result.hpp"
 #include "aerie/guidance/mission.hpp"
@@ -17,6 +18,8 @@ struct CheckedMission {
   guidance::MissionSpec spec;
   guidance::Trajectory trajectory;
   guidance::TrajectoryStats stats;
+  /// The waypoints flown slower than the mission asks, in waypoint order.
+  std::vector<guidance::SlowedWaypoint> slowed;
 };
 
 /// Plans `spec` for `vehicle`; the error is one sentence naming the file
