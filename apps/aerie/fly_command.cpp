@@ -68,7 +68,8 @@ void run_fly(const FlyOptions& o) {
   if (!scenario) throw CommandError(scenario.error().message);
   auto vehicle = runtime::load_vehicle_config(scenario->vehicle_path);
   if (!vehicle) throw CommandError(vehicle.error().message);
-  auto mission = guidance::load_mission_file(o.mission);
+  auto mission =
+      guidance::load_mission_file(o.mission, runtime::mission_context(*scenario, *vehicle));
   if (!mission) throw CommandError(mission.error().message);
   runtime::FlyOptions fo;
   fo.state = o.state == "truth" ? runtime::StateSourceKind::kTruth : runtime::StateSourceKind::kEkf;
@@ -115,7 +116,8 @@ void add_fly_command(CLI::App& app) {
   fly->add_option("--set", opts->overrides, "Override a scenario key: KEY=VALUE (repeatable)")
       ->allow_extra_args(false)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
-  fly->add_option("--state", opts->state, "State source of the controllers: truth or ekf (default: ekf)")
+  fly->add_option("--state", opts->state,
+                  "State source of the controllers: truth or ekf (default: ekf)")
       ->check(CLI::IsMember({"truth", "ekf"}));
   fly->add_flag("--json", opts->json, "Print one JSON object");
   fly->callback([opts] { run_fly(*opts); });

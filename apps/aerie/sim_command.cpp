@@ -193,7 +193,8 @@ void run_sim(const SimOptions& o) {
   const double start_s = resume ? resume->checkpoint.t.seconds() : 0.0;
   auto vehicle = runtime::load_vehicle_config(scenario->vehicle_path);
   if (!vehicle) throw CommandError(vehicle.error().message);
-  auto mission = guidance::load_mission_file(scenario->mission_path);
+  auto mission = guidance::load_mission_file(scenario->mission_path,
+                                             runtime::mission_context(*scenario, *vehicle));
   if (!mission) throw CommandError(mission.error().message);
   runtime::AutonomyRunOptions ro;
   if (!o.duration.empty()) {

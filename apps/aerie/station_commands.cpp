@@ -26,8 +26,12 @@ fs::path console_dir() {
 
 station::MissionValidator validator_for(const runtime::VehicleConfig& vehicle) {
   return [vehicle](const std::string& text, const std::string& format) -> Result<std::string> {
-    if (format != "yaml") return Error{"mission upload: only aerie's YAML mission files are read"};
-    auto m = runtime::check_mission_text(text, "uploaded mission", vehicle);
+    const auto kind = runtime::mission_format(format);
+    if (!kind) return Error{"mission upload: format '" + format + "' is neither yaml nor plan"};
+    // Without a station origin here, a plan is converted around its planned
+    // home and geodetic YAML waypoints are refused; the vehicle checks the
+    // mission again against its own home when it fetches it.
+    auto m = runtime::check_mission_text(text, "uploaded mission", vehicle, *kind);
     if (!m) return m.error();
     return m->spec.name;
   };

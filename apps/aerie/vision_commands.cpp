@@ -96,8 +96,9 @@ void run_camera_render(const VisionOptions& o) {
   for (size_t i = 0; i < 6; ++i) {
     const double limit = i < 3 ? 1000.0 : 360.0;
     if (!std::isfinite(o.pose[i]) || std::abs(o.pose[i]) > limit) {
-      throw CommandError("--pose: number " + std::to_string(i + 1) + " must be finite and within ±" +
-                         std::to_string(static_cast<int>(limit)) + (i < 3 ? " m" : " deg"));
+      throw CommandError("--pose: number " + std::to_string(i + 1) +
+                         " must be finite and within ±" + std::to_string(static_cast<int>(limit)) +
+                         (i < 3 ? " m" : " deg"));
     }
   }
   // Camera pose in the pad frame (m, deg; Z-Y-X angles of R_PC).

@@ -8,10 +8,16 @@ aerie_add_library(guidance
     src/mission.cpp
     src/mission_nodes.cpp
     src/mission_file.cpp
+    src/geodetic.cpp
+    src/qgc_plan.cpp
+    src/qgc_plan_commands.cpp
+    src/qgc_plan_export.cpp
     src/sequencer.cpp
     src/spiral_search.cpp
     src/flatness.cpp
-  DEPS aerie::msgs aerie::geometry aerie::core)
+  DEPS aerie::msgs aerie::geometry aerie::core ${GeographicLib_LIBRARIES}
+       nlohmann_json::nlohmann_json)
+target_include_directories(aerie_guidance SYSTEM PUBLIC ${GeographicLib_INCLUDE_DIRS})
 
 if(AERIE_BUILD_TESTS)
   aerie_add_test(guidance_test LABELS guidance
@@ -20,6 +26,7 @@ if(AERIE_BUILD_TESTS)
       test/transfer_test.cpp
       test/mission_test.cpp
       test/mission_corners_test.cpp
+      test/qgc_plan_test.cpp
       test/mission_file_test.cpp
       test/sequencer_test.cpp
       test/spiral_search_test.cpp

@@ -73,6 +73,45 @@ TEST(MissionCli, CheckNamesTheCornersWhereTheSpeedWasLowered) {
       << plain.out;
 }
 
+TEST(MissionCli, ImportAndExportQGroundControlPlans) {
+  const std::string survey = source_path("config/missions/survey-qgc.plan");
+  // A plan is a mission file wherever one is read.
+  const auto check = run_aerie("mission check --json " + survey);
+  ASSERT_EQ(check.exit_code, 0) << check.err;
+  EXPECT_EQ(nlohmann::json::parse(check.out)["waypoints"], 9);
+  const std::string yaml = temp_file("imported.yaml", "");
+  const auto imported = run_aerie("mission import " + survey + " --out " + yaml);
+  ASSERT_EQ(imported.exit_code, 0) << imported.err;
+  EXPECT_NE(imported.out.find("9 waypoints written"), std::string::npos) << imported.out;
+  const auto again = run_aerie("mission check --json " + yaml);
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NEAR(nlohmann::json::parse(again.out)["duration_s"].get<double>(),
+              nlohmann::json::parse(check.out)["duration_s"].get<double>(), 1e-3);
+  // Exported with the default scenario's origin as home, and read back.
+  const std::string plan = temp_file("exported.plan", "");
+  const auto exported = run_aerie("mission export " + yaml + " --scenario " +
+                                  source_path("config/scenarios/default.yaml") + " --out " + plan);
+  ASSERT_EQ(exported.exit_code, 0) << exported.err;
+  const auto round = run_aerie("mission check --json " + plan);
+  ASSERT_EQ(round.exit_code, 0) << round.err;
+  EXPECT_NEAR(nlohmann::json::parse(round.out)["duration_s"].get<double>(),
+              nlohmann::json::parse(check.out)["duration_s"].get<double>(), 1e-3);
+  // Export needs the station position.
+  const auto no_home = run_aerie("mission export " + yaml + " --out " + plan);
+  EXPECT_NE(no_home.exit_code, 0);
+  EXPECT_NE(no_home.err.find("give the station position"), std::string::npos) << no_home.err;
+  // A broken plan: one sentence naming the file, nothing written.
+  const std::string bad = temp_file("bad.plan", "{\"fileType\": \"Plan\", \"version\": 1}");
+  const std::string out = temp_file("never.yaml", "kept");
+  const auto refused = run_aerie("mission import " + bad + " --out " + out);
+  EXPECT_NE(refused.exit_code, 0);
+  EXPECT_NE(refused.err.find(bad + ": expected the key 'mission'"), std::string::npos)
+      << refused.err;
+  EXPECT_EQ(std::count(refused.err.begin(), refused.err.end(), '\n'), 1) << refused.err;
+  EXPECT_EQ(aerie::testing::slurp(out), "kept");
+  for (const auto& f : {yaml, plan, bad, out}) std::filesystem::remove(f);
+}
+
 TEST(MissionCli, PlanWritesTheSampledCsv) {
   const auto out = std::filesystem::temp_directory_path() /
                    ("aerie_plan_" + std::to_string(::getpid()) + ".csv");

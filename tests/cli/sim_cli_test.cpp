@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -177,6 +178,36 @@ TEST(SimCli, TheSeedsThatWereGroundedFlyTheirWholeDuration) {
     EXPECT_EQ(j["crashes"], 0);
     EXPECT_GE(j["flights"].get<int>(), duration == "1h" ? 6 : 2);
     EXPECT_EQ(j["landed_on_pad"], j["flights"]);
+  }
+}
+
+// A survey drawn in QGroundControl (a survey complex item in a .plan file)
+// is the scenario's mission: an hour of flights, every one on the pad, each
+// flying the survey's 8 transect ends.
+TEST(SimCli, AQGroundControlSurveyFliesForAnHourWithEveryLandingOnThePad) {
+  TempDir out;
+  const auto r = run_aerie("sim " + source_path("config/scenarios/survey-qgc.yaml") +
+                           " --json --out " + out.path.string());
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_NEAR(j["sim_s"].get<double>(), 3600.0, 1.0);
+  EXPECT_EQ(j["crashes"], 0);
+  EXPECT_EQ(j["emergency_landings"], 0);
+  EXPECT_GE(j["flights"].get<int>(), 3);
+  EXPECT_EQ(j["landed_on_pad"], j["flights"]);
+  const auto flights = csv(slurp(out.path / "flights.csv"));
+  ASSERT_EQ(flights.size(), j["flights"].get<size_t>() + 1);
+  auto column = [&](const std::string& name) {
+    const auto& h = flights[0];
+    return static_cast<size_t>(std::find(h.begin(), h.end(), name) - h.begin());
+  };
+  for (size_t i = 1; i < flights.size(); ++i) {
+    SCOPED_TRACE("flight " + flights[i][0]);
+    EXPECT_EQ(flights[i][column("mission")], "survey-qgc");
+    EXPECT_EQ(flights[i][column("outcome")], "pad");
+    // The whole survey: its plan lasts 104 s, its far corner (44, 40) m is 59.5 m out.
+    EXPECT_GT(std::stod(flights[i][column("mission_s")]), 100.0);
+    EXPECT_GT(std::stod(flights[i][column("max_distance_m")]), 55.0);
   }
 }
 

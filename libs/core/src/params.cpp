@@ -133,10 +133,11 @@ Reader Reader::from_string(std::string_view text, std::string source_name) {
   return Reader(src, std::make_unique<YAML::Node>(root), "", 1);
 }
 
-std::string Reader::read_text_file(const std::string& path) {
+std::string Reader::read_text_file(const std::string& path, std::string_view kind,
+                                   size_t max_bytes) {
   std::error_code ec;
   if (std::filesystem::is_directory(path, ec)) {
-    throw ConfigError(path + ": is a directory, expected a YAML file");
+    throw ConfigError(path + ": is a directory, expected " + std::string(kind));
   }
   errno = 0;
   std::ifstream in(path, std::ios::binary);
@@ -145,18 +146,18 @@ std::string Reader::read_text_file(const std::string& path) {
     throw ConfigError(path + ": cannot open the file for reading" +
                       (err != 0 ? " (" + std::string(std::strerror(err)) + ")" : ""));
   }
-  // At most kMaxFileBytes and one more byte are read, whatever the path
-  // names (/dev/zero, a video): a longer file is refused, not read whole.
-  std::string text(kMaxFileBytes + 1, '\0');
+  // At most max_bytes and one more byte are read, whatever the path names
+  // (/dev/zero, a video): a longer file is refused, not read whole.
+  std::string text(max_bytes + 1, '\0');
   in.read(text.data(), static_cast<std::streamsize>(text.size()));
   if (in.bad()) throw ConfigError(path + ": read error");
   text.resize(static_cast<size_t>(in.gcount()));
-  if (text.size() > kMaxFileBytes) {
-    throw ConfigError(path + ": larger than " + std::to_string(kMaxFileBytes >> 20) +
-                      " MiB, expected a YAML configuration file");
+  if (text.size() > max_bytes) {
+    throw ConfigError(path + ": larger than " + std::to_string(max_bytes >> 20) +
+                      " MiB, expected " + std::string(kind));
   }
   if (text.find('\0') != std::string::npos) {
-    throw ConfigError(path + ": holds NUL bytes, expected a YAML text file");
+    throw ConfigError(path + ": holds NUL bytes, expected " + std::string(kind));
   }
   return text;
 }

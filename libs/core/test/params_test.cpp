@@ -1,7 +1,6 @@
 #include "aerie/core/params.hpp"
 
 #include <gtest/gtest.h>
-
 #include <unistd.h>
 
 #include <filesystem>
@@ -118,7 +117,7 @@ TEST(Params, SyntaxErrorsAndMissingFiles) {
 TEST(Params, FilesThatAreNotConfigurationAreRefusedWithoutReadingThemWhole) {
   namespace fs = std::filesystem;
   EXPECT_EQ(error_of([] { (void)Reader::from_file("/dev/zero"); }),
-            "/dev/zero: larger than 1 MiB, expected a YAML configuration file");
+            "/dev/zero: larger than 1 MiB, expected a YAML file");
   const fs::path dir = fs::temp_directory_path() / ("aerie_params_" + std::to_string(::getpid()));
   fs::create_directories(dir);
   EXPECT_EQ(error_of([&] { (void)Reader::from_file(dir.string()); }),
@@ -130,10 +129,10 @@ TEST(Params, FilesThatAreNotConfigurationAreRefusedWithoutReadingThemWhole) {
     for (int i = 0; i < 1100; ++i) out << line;
   }
   EXPECT_EQ(error_of([&] { (void)Reader::from_file(big.string()); }),
-            big.string() + ": larger than 1 MiB, expected a YAML configuration file");
+            big.string() + ": larger than 1 MiB, expected a YAML file");
   std::ofstream(dir / "nul.yaml") << std::string("a: 1\n\0\0", 7);
   EXPECT_EQ(error_of([&] { (void)Reader::from_file((dir / "nul.yaml").string()); }),
-            (dir / "nul.yaml").string() + ": holds NUL bytes, expected a YAML text file");
+            (dir / "nul.yaml").string() + ": holds NUL bytes, expected a YAML file");
   fs::remove_all(dir);
 }
 
@@ -163,7 +162,8 @@ TEST(Params, LoadTurnsErrorsIntoResults) {
   auto res =
       aerie::params::load<double>("/nonexistent.yaml", [](Reader& r) { return r.number("x"); });
   ASSERT_FALSE(res.ok());
-  EXPECT_EQ(res.error().message, "/nonexistent.yaml: cannot open the file for reading (No such file or directory)");
+  EXPECT_EQ(res.error().message,
+            "/nonexistent.yaml: cannot open the file for reading (No such file or directory)");
 }
 
 }  // namespace

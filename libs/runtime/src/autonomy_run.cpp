@@ -279,7 +279,7 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
     station = std::make_unique<StationSession>(
         std::make_unique<StationLink>(std::move(client).value(), scenario.link_mbps,
                                       1.0 / kGuidanceRateHz),
-        vehicle, kCheckInPeriod_s, 0);
+        vehicle, kCheckInPeriod_s, 0, mission_context(scenario, vehicle));
   }
   if (!scenario.operator_actions.empty()) {
     if (!station || options.station_operator_token.empty())

@@ -140,7 +140,8 @@ Result<CellVerdict> fly_cell(const FaultMatrix& m, const FaultMatrixRow& row, si
   if (!scenario) return scenario.error();
   auto vehicle = load_vehicle_config(scenario->vehicle_path);
   if (!vehicle) return vehicle.error();
-  auto mission = guidance::load_mission_file(scenario->mission_path);
+  auto mission =
+      guidance::load_mission_file(scenario->mission_path, mission_context(*scenario, *vehicle));
   if (!mission) return mission.error();
   auto planned = guidance::build_mission_trajectory(*mission, vehicle->limits, vehicle->planner);
   if (!planned) return planned.error();

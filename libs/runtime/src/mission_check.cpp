@@ -1,6 +1,7 @@
 #include "aerie/runtime/mission_check.hpp"
 
 #include "aerie/guidance/mission_file.hpp"
+#include "aerie/guidance/qgc_plan.hpp"
 
 namespace aerie::runtime {
 
@@ -18,9 +19,19 @@ Result<CheckedMission> check_mission(const guidance::MissionSpec& spec,
   return m;
 }
 
+std::optional<MissionFormat> mission_format(const std::string& name) {
+  if (name == "yaml") return MissionFormat::kYaml;
+  if (name == "plan") return MissionFormat::kPlan;
+  return std::nullopt;
+}
+
 Result<CheckedMission> check_mission_text(const std::string& text, const std::string& source_name,
-                                          const VehicleConfig& vehicle) {
-  auto spec = guidance::load_mission_text(text, source_name);
+                                          const VehicleConfig& vehicle, MissionFormat format,
+                                          guidance::MissionContext context) {
+  context.max_speed_mps = vehicle.limits.max_speed_mps;
+  auto spec = format == MissionFormat::kPlan
+                  ? guidance::import_plan_text(text, source_name, context)
+                  : guidance::load_mission_text(text, source_name, context);
   if (!spec) return spec.error();
   return check_mission(*spec, vehicle);
 }

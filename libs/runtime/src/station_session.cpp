@@ -7,9 +7,11 @@
 namespace aerie::runtime {
 
 StationSession::StationSession(std::unique_ptr<StationLink> link, const VehicleConfig& vehicle,
-                               double checkin_period_s, int mission_version)
+                               double checkin_period_s, int mission_version,
+                               guidance::MissionContext context)
     : link_(std::move(link)),
       vehicle_(vehicle),
+      context_(std::move(context)),
       checkin_period_s_(checkin_period_s),
       mission_version_(mission_version) {}
 
@@ -33,10 +35,11 @@ void StationSession::fetch_mission(Timestamp t, int version) {
   // never an older one than the vehicle has (a station rebuilt from scratch).
   if (m->version <= mission_version_ || m->version == refused_version_) return;
   const std::string source = "station mission version " + std::to_string(m->version);
+  const auto format = mission_format(m->format);
   Result<CheckedMission> checked =
-      m->format == "yaml" ? check_mission_text(m->text, source, vehicle_)
-                          : Result<CheckedMission>(Error{source + ": format '" + m->format +
-                                                         "' is not one this vehicle reads"});
+      format ? check_mission_text(m->text, source, vehicle_, *format, context_)
+             : Result<CheckedMission>(
+                   Error{source + ": format '" + m->format + "' is not one this vehicle reads"});
   if (!checked) {
     refused_version_ = std::max(version, m->version);
     const std::string why = checked.error().message;

@@ -43,4 +43,13 @@ Result<VehicleConfig> load_vehicle_config(const std::string& path) {
   });
 }
 
+guidance::MissionContext mission_context(const sim::Scenario& scenario,
+                                         const VehicleConfig& vehicle) {
+  guidance::MissionContext c;
+  c.origin =
+      guidance::GeoPoint{scenario.origin.lat_deg, scenario.origin.lon_deg, scenario.origin.alt_m};
+  c.max_speed_mps = vehicle.limits.max_speed_mps;
+  return c;
+}
+
 }  // namespace aerie::runtime

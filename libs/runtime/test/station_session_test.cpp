@@ -7,6 +7,9 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <fstream>
+#include <sstream>
+
 #include "aerie/station/server.hpp"
 
 namespace aerie::runtime {
@@ -51,8 +54,8 @@ class StationSessionTest : public ::testing::Test {
         20.0, 0.05);
     return StationSession(std::move(link), vehicle_, 30.0, 0);
   }
-  void upload(const std::string& text) {
-    ASSERT_TRUE(operator_->post("/api/v1/mission?format=yaml", text, "text/plain").ok());
+  void upload(const std::string& text, const std::string& format = "yaml") {
+    ASSERT_TRUE(operator_->post("/api/v1/mission?format=" + format, text, "text/plain").ok());
   }
   void command(const std::string& c) {
     ASSERT_TRUE(operator_->post("/api/v1/commands", "{\"command\":\"" + c + "\"}").ok());
@@ -121,6 +124,20 @@ TEST_F(StationSessionTest, AMissionBeyondTheVehiclesLimitsIsRefusedOnBoardAndRep
   EXPECT_GT(m->mission->duration(), 10.0);
   tick(s, 90.0);
   EXPECT_FALSE(s.take_mission());  // once
+}
+
+TEST_F(StationSessionTest, AQGroundControlPlanUploadIsFlownFromTheNextTakeoff) {
+  StationSession s = session();
+  std::ifstream in(std::string(AERIE_SOURCE_DIR) + "/config/missions/survey-qgc.plan");
+  std::stringstream plan;
+  plan << in.rdbuf();
+  upload(plan.str(), "plan");
+  tick(s, 0.0);
+  const auto m = s.take_mission();
+  ASSERT_TRUE(m);
+  EXPECT_EQ(m->name, "station mission version 1");  // a plan has no name of its own
+  ASSERT_TRUE(m->mission);
+  EXPECT_GT(m->mission->duration(), 100.0);  // the whole survey
 }
 
 TEST_F(StationSessionTest, FlightReportsWaitForAnAnswer) {

@@ -101,13 +101,14 @@ TEST(VehicleConfig, RatesAndFilesAreBoundedByWhatTheHardwareCanBe) {
 }
 
 TEST(VehicleConfig, ASearchThatCanNeverBePlannedIsRefusedWhenLoaded) {
-  // Passes 0.8 m apart at 5 m/s: the corners cannot be flown within the
-  // limits. Found at load time, not weeks later when the pad is missed.
+  // A search faster than the vehicle can fly (its tight corners alone would
+  // be taken slower, docs/mission-file.md "Corner speeds"). Found at load
+  // time, not weeks later when the pad is missed.
   const std::string p = write_temp(
       "aerie_v7.yaml", pelican_with("search: {altitude_m: 6.0, overlap: 0.3, max_radius_m: 12.0, "
                                     "speed_mps: 1.0}",
                                     "search: {altitude_m: 6.0, overlap: 0.9, max_radius_m: 12.0, "
-                                    "speed_mps: 5.0}"));
+                                    "speed_mps: 6.0}"));
   auto v = aerie::runtime::load_vehicle_config(p);
   ASSERT_FALSE(v.ok());
   // The message names the line of `search:` in the file.

@@ -73,7 +73,9 @@ class Reader {
   /// kMaxFileBytes, text, not a directory.
   [[nodiscard]] static Reader from_file(const std::string& path);
   /// The text of such a file, unparsed (throws ConfigError naming the path).
-  [[nodiscard]] static std::string read_text_file(const std::string& path);
+  [[nodiscard]] static std::string read_text_file(const std::string& path,
+                                                  std::string_view kind = "a YAML file",
+                                                  size_t max_bytes = kMaxFileBytes);
   /// Parses YAML text; `source_name` stands in for the file name in messages.
   [[nodiscard]] static Reader from_string(std::string_view text, std::string source_name);
 

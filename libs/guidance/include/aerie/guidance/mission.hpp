@@ -52,6 +52,10 @@ struct MissionSpec {
   /// The file it was read from, named with the waypoint's line in planning
   /// errors; empty for a mission built in code.
   std::string source;
+  /// What converting it from another format decided that its user should
+  /// know (a QGroundControl plan's capped speed, a takeoff position not
+  /// used, ...); `aerie mission check` and `mission import` print them.
+  std::vector<std::string> notes;
 };
 
 /// Lowest altitude a waypoint may have [m].

@@ -73,7 +73,7 @@ struct FlightReport {
   bool crashed = false;
   std::string crash_reason;
   bool landed = false;
-  bool position_held = true;  ///< false: it could not, and landed where it was
+  bool position_held = true;   ///< false: it could not, and landed where it was
   bool mission_flown = false;  ///< the mission's last waypoint was reached
   bool landed_home = false;    ///< landed within FlyOptions::max_touchdown_error_m of home
   std::string failure;

@@ -4,11 +4,13 @@
 /// the vehicle adopting an uploaded mission. The mission is planned within
 /// the vehicle's limits and the planned trajectory measured against them.
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "aerie/core/result.hpp"
 #include "aerie/guidance/mission.hpp"
+#include "aerie/guidance/mission_file.hpp"
 #include "aerie/guidance/transfer.hpp"
 #include "aerie/runtime/vehicle_config.hpp"
 
@@ -26,9 +28,18 @@ struct CheckedMission {
 /// (`spec.source`) and line, or the limit broken.
 [[nodiscard]] Result<CheckedMission> check_mission(const guidance::MissionSpec& spec,
                                                    const VehicleConfig& vehicle);
-/// The same for the text of a mission file named `source_name`.
+/// The formats a mission's text may come in: aerie's YAML, or a
+/// QGroundControl plan (guidance/qgc_plan.hpp).
+enum class MissionFormat { kYaml, kPlan };
+/// "yaml" or "plan" (the landing station's names for them); none otherwise.
+[[nodiscard]] std::optional<MissionFormat> mission_format(const std::string& name);
+
+/// The same for the text of a mission file named `source_name`, read against
+/// `context` (the station origin; the vehicle's speed limit is filled in).
 [[nodiscard]] Result<CheckedMission> check_mission_text(const std::string& text,
                                                         const std::string& source_name,
-                                                        const VehicleConfig& vehicle);
+                                                        const VehicleConfig& vehicle,
+                                                        MissionFormat format = MissionFormat::kYaml,
+                                                        guidance::MissionContext context = {});
 
 }  // namespace aerie::runtime

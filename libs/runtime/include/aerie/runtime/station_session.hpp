@@ -28,8 +28,11 @@ struct StationNote {
 
 class StationSession {
  public:
+  /// `context`: what an uploaded mission is read against (the vehicle's
+  /// home as the station origin of geodetic waypoints and plans).
   StationSession(std::unique_ptr<StationLink> link, const VehicleConfig& vehicle,
-                 double checkin_period_s, int mission_version);
+                 double checkin_period_s, int mission_version,
+                 guidance::MissionContext context = {});
 
   /// One tick: the downlink (`store` may be null: no payload), then the
   /// check-in when one is due and the link is up. `checkin` fills the
@@ -64,6 +67,7 @@ class StationSession {
 
   std::unique_ptr<StationLink> link_;
   const VehicleConfig& vehicle_;
+  guidance::MissionContext context_;
   double checkin_period_s_;
   double next_checkin_s_ = 0.0;
   int mission_version_;      ///< adopted (flown or to be flown)

@@ -11,7 +11,9 @@
 #include "aerie/core/result.hpp"
 #include "aerie/estimation/estimator.hpp"
 #include "aerie/guidance/limits.hpp"
+#include "aerie/guidance/mission_file.hpp"
 #include "aerie/runtime/payload_recorder.hpp"
+#include "aerie/sim/scenario.hpp"
 #include "aerie/sim/simulator.hpp"
 #include "aerie/vision/camera_file.hpp"
 #include "aerie/vision/landing_vision.hpp"
@@ -44,5 +46,10 @@ struct VehicleConfig {
 };
 
 [[nodiscard]] Result<VehicleConfig> load_vehicle_config(const std::string& path);
+
+/// What a mission file flown in `scenario` by `vehicle` is read against: the
+/// scenario's origin (geodetic waypoints, plans) and the vehicle's speed limit.
+[[nodiscard]] guidance::MissionContext mission_context(const sim::Scenario& scenario,
+                                                       const VehicleConfig& vehicle);
 
 }  // namespace aerie::runtime
