@@ -1,5 +1,6 @@
 #include "aerie/runtime/station_session.hpp"
 
+#include <filesystem>
 #include <nlohmann/json.hpp>
 
 #include "aerie/runtime/mission_check.hpp"
@@ -106,8 +107,11 @@ void OperatorScript::step(Timestamp t) {
   for (; next_ < actions_.size() && actions_[next_].at_s <= t.seconds(); ++next_) {
     const sim::OperatorAction& a = actions_[next_];
     if (a.kind == sim::OperatorActionKind::kUploadMission) {
+      // A QGroundControl plan goes up as one (docs/mission-file.md).
+      const bool plan = std::filesystem::path(a.mission_path).extension() == ".plan";
       const station::Reply r =
-          client_->post("/api/v1/mission?format=yaml", a.mission_text, "text/plain");
+          client_->post(std::string("/api/v1/mission?format=") + (plan ? "plan" : "yaml"),
+                        a.mission_text, "text/plain");
       if (r.ok()) {
         const json j = json::parse(r.body, nullptr, false);
         const int version = j.is_object() ? j.value("version", 0) : 0;
