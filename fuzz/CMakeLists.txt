@@ -25,7 +25,7 @@ target_compile_definitions(aerie_fuzz_targets PRIVATE AERIE_SOURCE_DIR="${PROJEC
 aerie_compile_options(aerie_fuzz_targets)
 
 if(AERIE_FUZZ)
-  foreach(target mission vehicle scenario camera bundle fault_matrix overrides inertialnav image
+  foreach(target mission plan vehicle scenario camera bundle fault_matrix overrides inertialnav image
                  station_request capture_png mavlink)
     add_executable(fuzz_${target} fuzz_main.cpp)
     target_compile_definitions(fuzz_${target} PRIVATE AERIE_FUZZ_TARGET=${target})

@@ -6,6 +6,7 @@
 
 #include "aerie/core/duration_text.hpp"
 #include "aerie/guidance/mission_file.hpp"
+#include "aerie/guidance/qgc_plan.hpp"
 #include "aerie/runtime/fault_matrix.hpp"
 #include "aerie/runtime/vehicle_config.hpp"
 #include "aerie/sim/scenario.hpp"
@@ -36,6 +37,31 @@ void mission(const uint8_t* data, size_t size) {
   for (int i = 0; i <= 64; ++i) {
     const auto p = traj->sample(T * i / 64.0);
     if (!p.p_WB.allFinite() || !p.v_WB.allFinite()) __builtin_trap();
+  }
+}
+
+void plan(const uint8_t* data, size_t size) {
+  // Read both ways: around the plan's own home, and around a station origin.
+  const std::string text(reinterpret_cast<const char*>(data), size);
+  guidance::MissionContext around_home;
+  around_home.max_speed_mps = pelican().limits.max_speed_mps;
+  guidance::MissionContext around_station = around_home;
+  around_station.origin = guidance::GeoPoint{34.2013, -118.1714, 350.0};
+  for (const auto& context : {around_home, around_station}) {
+    const auto spec = guidance::import_plan_text(text, "fuzz-input.plan", context);
+    if (!spec) continue;
+    const auto traj =
+        guidance::build_mission_trajectory(*spec, pelican().limits, pelican().planner);
+    if (!traj) continue;
+    const double T = traj->duration();
+    for (int i = 0; i <= 64; ++i) {
+      if (!traj->sample(T * i / 64.0).p_WB.allFinite()) __builtin_trap();
+    }
+    // What the import accepted, exported and read back, plans again.
+    const auto back = guidance::import_plan_text(
+        guidance::export_plan(*spec, context.origin.value_or(guidance::GeoPoint{34.2, -118.2, 0})),
+        "fuzz-export.plan", context);
+    if (!back) __builtin_trap();
   }
 }
 

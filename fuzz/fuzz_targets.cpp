@@ -5,6 +5,7 @@ namespace aerie::fuzz {
 const std::vector<NamedTarget>& targets() {
   static const std::vector<NamedTarget> all = {
       {"mission", mission},
+      {"plan", plan},
       {"vehicle", vehicle},
       {"scenario", scenario},
       {"camera", camera},

@@ -26,6 +26,7 @@ struct NamedTarget {
 [[nodiscard]] const std::vector<NamedTarget>& targets();
 
 void mission(const uint8_t* data, size_t size);          ///< mission YAML, then the planner
+void plan(const uint8_t* data, size_t size);             ///< QGroundControl .plan, then the planner
 void vehicle(const uint8_t* data, size_t size);          ///< vehicle YAML (with its camera)
 void scenario(const uint8_t* data, size_t size);         ///< scenario YAML
 void camera(const uint8_t* data, size_t size);           ///< Kalibr camchain, cam0 and cam1

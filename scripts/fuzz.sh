@@ -15,7 +15,7 @@
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
-all=(mission vehicle scenario camera bundle fault_matrix overrides inertialnav image station_request
+all=(mission plan vehicle scenario camera bundle fault_matrix overrides inertialnav image station_request
      capture_png mavlink)
 seconds="${1:-600}"
 [[ $# -gt 0 ]] && shift
@@ -38,7 +38,7 @@ cmake --build build-fuzz -j "$jobs" --target "${targets[@]/#/fuzz_}"
 # The shipped files a target starts from, besides its own corpus.
 seeds_of() {
   case "$1" in
-    mission) echo config/missions ;;
+    mission | plan) echo config/missions ;;
     vehicle) echo config/vehicles ;;
     scenario) echo config/scenarios ;;
     camera) echo config/cameras ;;
@@ -49,7 +49,7 @@ seeds_of() {
 }
 max_len_of() {
   case "$1" in
-    image | capture_png) echo 262144 ;;
+    image | capture_png | plan) echo 262144 ;;
     inertialnav) echo 65536 ;;
     mavlink) echo 4096 ;;
     *) echo 32768 ;;

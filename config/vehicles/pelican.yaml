@@ -270,6 +270,10 @@ estimator:
 # supervision. See docs/autonomy.md.
 autonomy:
   state_lost_s: 0.25            # invalid estimate this long in the air: lost
+  # A mission's geofence (docs/mission-file.md): the estimate leaving it is a
+  # breach (from the mission: return and land; from a return or a landing:
+  # land in place); back inside this long, a new breach is a new event.
+  geofence_rearm_s: 2.0
   # The vehicle cannot hold its position (a wind beyond its limit, about
   # 35 km/h: docs/reliability.md) when the horizontal tracking error stays
   # above max_error_m without closing in at closing_mps (low-passed over

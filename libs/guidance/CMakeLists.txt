@@ -9,6 +9,7 @@ aerie_add_library(guidance
     src/mission_nodes.cpp
     src/mission_file.cpp
     src/geodetic.cpp
+    src/geofence.cpp
     src/qgc_plan.cpp
     src/qgc_plan_commands.cpp
     src/qgc_plan_export.cpp
@@ -27,6 +28,7 @@ if(AERIE_BUILD_TESTS)
       test/mission_test.cpp
       test/mission_corners_test.cpp
       test/qgc_plan_test.cpp
+      test/geofence_test.cpp
       test/mission_file_test.cpp
       test/sequencer_test.cpp
       test/spiral_search_test.cpp

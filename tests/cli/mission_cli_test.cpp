@@ -112,6 +112,34 @@ TEST(MissionCli, ImportAndExportQGroundControlPlans) {
   for (const auto& f : {yaml, plan, bad, out}) std::filesystem::remove(f);
 }
 
+TEST(MissionCli, CheckRefusesAMissionThatLeavesItsGeofence) {
+  const std::string head =
+      "name: t\ncruise_speed_mps: 2.0\nrepeat: once\nwaypoints:\n"
+      "  - {p: [0, 0, 10]}\n  - {p: [20, 0, 10]}\n  - {p: [20, 20, 10]}\n";
+  struct Case {
+    std::string fence, expected, where;
+  } cases[] = {
+      {"    - {inclusion: true, vertices: [[-5, -5], [15, -5], [15, 25], [-5, 25]]}\n",
+       "the planned trajectory leaves the geofence ", "at (15.0, 0.0) m from home"},
+      {"    - {inclusion: true, vertices: [[5, -5], [25, -5], [25, 25], [5, 25]]}\n",
+       "home (the landing station) is outside the mission's geofence", ""},
+      // An L around the path: the straight return from (20, 20) cuts its corner.
+      {"    - {inclusion: true, vertices: [[-5, -5], [25, -5], [25, 25], [15, 25], [15, 5], "
+       "[-5, 5]]}\n",
+       "the return from the mission's end to home leaves the geofence at ", "m from home"},
+  };
+  for (const auto& c : cases) {
+    const std::string path = temp_file("fenced.yaml", head + "geofence:\n  polygons:\n" + c.fence);
+    const auto r = run_aerie("mission check " + path);
+    EXPECT_NE(r.exit_code, 0) << c.fence;
+    EXPECT_NE(r.err.find(path + ": " + c.expected), std::string::npos) << r.err;
+    EXPECT_NE(r.err.find(c.where), std::string::npos) << r.err;
+    std::filesystem::remove(path);
+  }
+  const auto ok = run_aerie("mission check " + source_path("config/missions/fenced-square.yaml"));
+  EXPECT_EQ(ok.exit_code, 0) << ok.err;
+}
+
 TEST(MissionCli, PlanWritesTheSampledCsv) {
   const auto out = std::filesystem::temp_directory_path() /
                    ("aerie_plan_" + std::to_string(::getpid()) + ".csv");

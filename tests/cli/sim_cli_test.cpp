@@ -211,6 +211,29 @@ TEST(SimCli, AQGroundControlSurveyFliesForAnHourWithEveryLandingOnThePad) {
   }
 }
 
+// A wind-driven geofence breach (config/scenarios/geofence-breach.yaml):
+// out of the fence on the mission, the vehicle returns and lands on the pad;
+// out of it on the way home, it lands in place.
+TEST(SimCli, AGeofenceBreachEndsTheMissionOrLandsInPlace) {
+  TempDir out;
+  const auto r = run_aerie("sim " + source_path("config/scenarios/geofence-breach.yaml") +
+                           " --json --out " + out.path.string());
+  // The emergency landing is the safe answer to the injected fault, not a failure.
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto flights = flights_from_events(csv(slurp(out.path / "events.csv")));
+  ASSERT_EQ(flights.size(), 2u);
+  using V = std::vector<std::string>;
+  EXPECT_EQ(flights[0].states, (V{"takeoff", "mission", "landing", "charging"}));
+  EXPECT_EQ(flights[0].causes[2], "geofence_breach");
+  EXPECT_EQ(flights[1].states,
+            (V{"takeoff", "mission", "landing", "emergency_landing", "landed_away"}));
+  EXPECT_EQ(flights[1].causes[3], "geofence_breach");
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["landed_on_pad"], 1);
+  EXPECT_EQ(j["emergency_landings"], 1);
+  EXPECT_EQ(j["crashes"], 0);
+}
+
 // The charge is checked before every takeoff, at boot too: a half-empty or
 // flat pack is charged first, and every flight ends on the pad.
 TEST(SimCli, APackShortOfChargeIsChargedBeforeTheFirstTakeoff) {

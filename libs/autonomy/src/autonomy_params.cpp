@@ -104,6 +104,7 @@ AutonomyParams AutonomyParams::read(const params::Reader& root) {
     c.finish();
   }
   p.state_lost_s = a.number("state_lost_s", Bounds::positive());
+  p.geofence_rearm_s = a.number("geofence_rearm_s", Bounds::closed(0.0, 600.0));
   {
     const params::Reader h = a.section("position_hold");
     p.hold.max_error_m = h.number("max_error_m", Bounds::positive());

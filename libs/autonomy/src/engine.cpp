@@ -93,6 +93,8 @@ void Engine::begin_flight(int number, double takeoff_s) {
   flights_.back().takeoff_s = takeoff_s;
   battery_.reset_min_soc();
   position_lost_ = false;
+  fence_breached_ = false;
+  fence_inside_since_.reset();
 }
 
 void Engine::end_flight(const VehicleInputs& in, const char* outcome) {
@@ -257,10 +259,36 @@ void Engine::adopt_pending_mission(const VehicleInputs& in) {
   pending_mission_.reset();
   c_.mission = std::move(m.mission);
   c_.cyclic = m.cyclic;
+  c_.geofence = std::move(m.geofence);
   c_.mission_name = std::move(m.name);
   c_.mission_version = m.version;
   log(in, "mission_adopted", state(), state(),
       c_.mission_name + " version " + std::to_string(c_.mission_version));
+}
+
+void Engine::check_geofence(const VehicleInputs& in, VehicleCommands& cmd) {
+  const S s = state();
+  const bool fenced =
+      s == S::kTakeoff || s == S::kMission || s == S::kLanding || s == S::kRelanding;
+  if (!c_.geofence || c_.geofence->empty() || !fenced || !in.health.valid || in.motors_idle ||
+      !in.armed) {
+    return;
+  }
+  const Eigen::Vector2d p = (in.state.p_WB - home_).head<2>();
+  if (c_.geofence->contains(p)) {
+    if (!fence_inside_since_) fence_inside_since_ = in.t;
+    if ((in.t - *fence_inside_since_).seconds() >= c_.params.geofence_rearm_s) {
+      fence_breached_ = false;
+    }
+    return;
+  }
+  fence_inside_since_.reset();
+  if (fence_breached_) return;
+  fence_breached_ = true;
+  char why[128];
+  std::snprintf(why, sizeof why, "the estimate, (%.1f, %.1f) m from home, is outside the geofence",
+                p.x(), p.y());
+  raise(E::kGeofenceBreach, in, cmd, why);
 }
 
 void Engine::log_pause(const VehicleInputs& in) {
@@ -444,6 +472,7 @@ void Engine::step_state(const VehicleInputs& in, VehicleCommands& cmd) {
           in, cmd);
   }
   for (const std::string& w : health_.warnings_changed()) log(in, "health:" + w, state(), state());
+  check_geofence(in, cmd);
   log_pause(in);
 
   auto battery_check = [&](bool may_end_mission) {

@@ -27,12 +27,14 @@ constexpr std::array kTable{
     Transition{S::kTakeoff, E::kStateEstimateLost, S::kEmergencyControl},
     Transition{S::kTakeoff, E::kPositionNotHeld, S::kEmergencyLanding},
     Transition{S::kTakeoff, E::kPositionNotHeldHomeUpwind, S::kEmergencyLanding},
+    Transition{S::kTakeoff, E::kGeofenceBreach, S::kEmergencyLanding},
     Transition{S::kMission, E::kMissionDone, S::kLanding},
     Transition{S::kMission, E::kBatteryLow, S::kLanding},
     Transition{S::kMission, E::kBatteryCritical, S::kEmergencyLanding},
     Transition{S::kMission, E::kStateEstimateLost, S::kEmergencyControl},
     Transition{S::kMission, E::kPositionNotHeld, S::kLanding},
     Transition{S::kMission, E::kPositionNotHeldHomeUpwind, S::kEmergencyLanding},
+    Transition{S::kMission, E::kGeofenceBreach, S::kLanding},
     Transition{S::kLanding, E::kTouchdown, S::kCharging},
     Transition{S::kLanding, E::kPadNotFound, S::kEmergencyLanding},
     Transition{S::kLanding, E::kLandingFailed, S::kEmergencyLanding},
@@ -40,12 +42,14 @@ constexpr std::array kTable{
     Transition{S::kLanding, E::kStateEstimateLost, S::kEmergencyControl},
     Transition{S::kLanding, E::kPositionNotHeld, S::kEmergencyLanding},
     Transition{S::kLanding, E::kPositionNotHeldHomeUpwind, S::kEmergencyLanding},
+    Transition{S::kLanding, E::kGeofenceBreach, S::kEmergencyLanding},
     Transition{S::kRelanding, E::kTouchdown, S::kCharging},
     Transition{S::kRelanding, E::kBatteryCritical, S::kEmergencyLanding},
     Transition{S::kRelanding, E::kStateEstimateLost, S::kEmergencyControl},
     Transition{S::kRelanding, E::kLandingFailed, S::kEmergencyLanding},
     Transition{S::kRelanding, E::kPositionNotHeld, S::kEmergencyLanding},
     Transition{S::kRelanding, E::kPositionNotHeldHomeUpwind, S::kEmergencyLanding},
+    Transition{S::kRelanding, E::kGeofenceBreach, S::kEmergencyLanding},
     Transition{S::kEmergencyLanding, E::kTouchdown, S::kLandedAway},
     Transition{S::kEmergencyLanding, E::kStateEstimateLost, S::kEmergencyControl},
     Transition{S::kEmergencyControl, E::kTouchdown, S::kLandedAway},
@@ -170,6 +174,8 @@ std::string_view to_string(Event e) {
       return "position_not_held_home_upwind";
     case E::kStateEstimateLost:
       return "state_estimate_lost";
+    case E::kGeofenceBreach:
+      return "geofence_breach";
     case E::kChargingComplete:
       return "charging_complete";
     case E::kChargingFailed:

@@ -348,6 +348,37 @@ TEST(Engine, APositionNotHeldInTheMissionReturnsOnlyWhenHomeIsDownwind) {
   }
 }
 
+// The geofence: leaving it on the mission ends the mission (return and
+// land); one excursion is one event; leaving it again on the way home, once
+// back inside for geofence_rearm_s, lands in place.
+TEST(Engine, AGeofenceBreachReturnsFromTheMissionAndLandsInPlaceFromTheReturn) {
+  EngineConfig c = config();
+  auto fence = std::make_shared<aerie::guidance::Geofence>();
+  fence->polygons.push_back({true, {{-10, -10}, {40, -10}, {40, 10}, {-10, 10}}});
+  c.geofence = fence;
+  Script s = in_mission(c);
+  const Vector3d home(0, 0, 0.12);
+  auto at = [&](double x, double y, double seconds) {
+    s.in.state.p_WB = s.in.reference.p_WB = home + Vector3d(x, y, 3);  // tracked: held
+    s.run(s.t + seconds);
+  };
+  at(20, 0, 1.0);
+  EXPECT_EQ(s.engine->state(), MasterState::kMission);  // inside: nothing
+  at(20, 12, 0.05);
+  EXPECT_EQ(s.engine->state(), MasterState::kLanding);
+  EXPECT_EQ(s.events().back(), "geofence_breach");
+  EXPECT_NE(s.engine->events().back().detail.find("(20.0, 12.0) m from home"), std::string::npos);
+  at(20, 13, 3.0);  // still out: the same excursion, no second event
+  EXPECT_EQ(s.engine->state(), MasterState::kLanding);
+  at(15, 5, c.params.geofence_rearm_s - 0.5);  // back inside, not yet long enough
+  at(15, 12, 0.05);
+  EXPECT_EQ(s.engine->state(), MasterState::kLanding);
+  at(10, 5, c.params.geofence_rearm_s + 0.1);  // back inside long enough: re-armed
+  at(10, 11, 0.05);
+  EXPECT_EQ(s.engine->state(), MasterState::kEmergencyLanding);
+  EXPECT_EQ(s.events().back(), "geofence_breach");
+}
+
 TEST(Engine, AnInvalidEstimateInTheAirHandsOverToTheEmergencyController) {
   Script s = in_mission();
   s.in.state.valid = false;

@@ -324,19 +324,34 @@ std::vector<double> Reader::numbers(std::string_view key, size_t count, Bounds b
 }
 
 std::vector<double> Reader::matrix(std::string_view key, size_t rows, size_t cols) const {
+  return read_rows(key, rows, rows, cols, Bounds::any(),
+                   "a " + std::to_string(rows) + "x" + std::to_string(cols) +
+                       " matrix (a list of " + std::to_string(rows) + " rows of " +
+                       std::to_string(cols) + " numbers)");
+}
+
+std::vector<double> Reader::rows(std::string_view key, size_t cols, size_t min_rows,
+                                 size_t max_rows, Bounds b) const {
+  return read_rows(key, min_rows, max_rows, cols, b,
+                   "a list of " + std::to_string(min_rows) + " to " + std::to_string(max_rows) +
+                       " rows of " + std::to_string(cols) + " numbers");
+}
+
+std::vector<double> Reader::read_rows(std::string_view key, size_t min_rows, size_t max_rows,
+                                      size_t cols, Bounds b, const std::string& what) const {
   const YAML::Node n = required_child(key);
-  const std::string what = "a " + std::to_string(rows) + "x" + std::to_string(cols) +
-                           " matrix (a list of " + std::to_string(rows) + " rows of " +
-                           std::to_string(cols) + " numbers)";
-  if (!n.IsSequence() || n.size() != rows) type_error(key, what);
+  if (!n.IsSequence() || n.size() < min_rows || n.size() > max_rows) type_error(key, what);
   std::vector<double> out;
-  out.reserve(rows * cols);
+  out.reserve(n.size() * cols);
   for (const auto& row : n) {
     if (!row.IsSequence() || row.size() != cols) type_error(key, what);
     for (const auto& item : row) {
       double v = 0.0;
       if (!item.IsScalar() || !YAML::convert<double>::decode(item, v) || !std::isfinite(v)) {
         type_error(key, what);
+      }
+      if (!b.contains(v)) {
+        fail(key, "expected numbers " + b.describe() + ", got '" + printable(item.Scalar()) + "'");
       }
       out.push_back(v);
     }

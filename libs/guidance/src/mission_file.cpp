@@ -73,6 +73,38 @@ Eigen::Vector3d read_position(const params::Reader& item, const std::optional<Ho
   return p;
 }
 
+// The `geofence` section: inclusion and exclusion polygons and circles in
+// ENU metres from home.
+Geofence read_geofence(const params::Reader& f) {
+  constexpr double kReachM = 2.0 * kMaxExtentM;
+  constexpr size_t kMaxZones = 100, kMaxVertices = 1000;
+  Geofence g;
+  const auto polygons = f.optional_list("polygons");
+  const auto circles = f.optional_list("circles");
+  if (polygons.size() + circles.size() > kMaxZones) {
+    f.fail("expected at most " + std::to_string(kMaxZones) + " zones");
+  }
+  for (const auto& p : polygons) {
+    FencePolygon poly;
+    poly.inclusion = p.boolean("inclusion");
+    const auto v = p.rows("vertices", 2, 3, kMaxVertices, Bounds::closed(-kReachM, kReachM));
+    for (size_t i = 0; i + 1 < v.size(); i += 2) poly.vertices_W.emplace_back(v[i], v[i + 1]);
+    p.finish();
+    g.polygons.push_back(std::move(poly));
+  }
+  for (const auto& c : circles) {
+    FenceCircle circle;
+    circle.inclusion = c.boolean("inclusion");
+    const auto center = c.numbers("center", 2, Bounds::closed(-kReachM, kReachM));
+    circle.center_W = {center[0], center[1]};
+    circle.radius_m = c.number("radius_m", Bounds::open_closed(0.0, kReachM));
+    c.finish();
+    g.circles.push_back(circle);
+  }
+  f.finish();
+  return g;
+}
+
 }  // namespace
 
 MissionSpec read_mission(const params::Reader& r, const MissionContext& context) {
@@ -99,6 +131,7 @@ MissionSpec read_mission(const params::Reader& r, const MissionContext& context)
     item.finish();
     spec.waypoints.push_back(wp);
   }
+  if (auto f = r.optional_section("geofence")) spec.geofence = read_geofence(*f);
   r.finish();
   if (auto problem = find_problem(spec)) {
     if (problem->waypoint >= 0) items[problem->waypoint].fail(problem->key, problem->message);
@@ -146,6 +179,25 @@ std::string to_yaml(const MissionSpec& m, const std::string& header) {
       out += buf;
     }
     out += "}\n";
+  }
+  if (m.geofence.empty()) return out;
+  out += "geofence:            # ENU metres from home\n";
+  if (!m.geofence.polygons.empty()) out += "  polygons:\n";
+  for (const FencePolygon& p : m.geofence.polygons) {
+    out += std::string("    - inclusion: ") + (p.inclusion ? "true" : "false") + "\n";
+    out += "      vertices: [";
+    for (size_t i = 0; i < p.vertices_W.size(); ++i) {
+      std::snprintf(buf, sizeof buf, "%s[%.4f, %.4f]", i ? ", " : "", p.vertices_W[i].x(),
+                    p.vertices_W[i].y());
+      out += buf;
+    }
+    out += "]\n";
+  }
+  if (!m.geofence.circles.empty()) out += "  circles:\n";
+  for (const FenceCircle& c : m.geofence.circles) {
+    std::snprintf(buf, sizeof buf, "    - {inclusion: %s, center: [%.4f, %.4f], radius_m: %.4f}\n",
+                  c.inclusion ? "true" : "false", c.center_W.x(), c.center_W.y(), c.radius_m);
+    out += buf;
   }
   return out;
 }

@@ -34,6 +34,9 @@ constexpr double kNotedOffsetM = 1.0;
 // corner_tolerance_m when no waypoint gives an acceptance radius, and its
 // largest value (as in a YAML mission) [m].
 constexpr double kDefaultToleranceM = 1.0, kMaxToleranceM = 100.0;
+// Bounds of a geofence: its zones, the points of a polygon, its reach [m].
+constexpr size_t kMaxFenceZones = 100, kMaxFencePoints = 1000;
+constexpr double kMaxFenceExtentM = 20000.0;
 // Two items closer than this are one place: their holds add up [m].
 constexpr double kSamePlaceM = 1e-3;
 
@@ -425,21 +428,80 @@ class PlanReader {
     heading_deg_ = yaw_deg;
   }
 
-  void read_extras(const json& root) {
-    if (root.contains("geoFence") && root["geoFence"].is_object()) {
-      const json& fence = root["geoFence"];
-      auto count = [&](const char* key) {
-        return fence.contains(key) && fence[key].is_array() ? fence[key].size() : size_t{0};
-      };
-      // Version 1 fences hold one polygon as a list of points.
-      const size_t polygons = count("polygons") + (count("polygon") > 0 ? 1 : 0);
-      const size_t circles = count("circles");
-      if (polygons + circles > 0) {
-        notes_.push_back("geoFence: its " + std::to_string(polygons) + " polygon(s) and " +
-                         std::to_string(circles) +
-                         " circle(s) are not enforced: aerie does not fly geofences yet");
-      }
+  // A fence point [lat, lon] to ENU metres from home.
+  Eigen::Vector2d fence_point(const json& v, const std::string& where) {
+    if (!v.is_array() || v.size() < 2) refuse(where + ": expected [latitude, longitude]");
+    const double lat = number(v[0], where + "[0]", "a latitude");
+    const double lon = number(v[1], where + "[1]", "a longitude");
+    check_lat_lon(lat, lon, where);
+    const Eigen::Vector3d p = frame_->to_enu({lat, lon, 0.0});
+    if (!(p.head<2>().cwiseAbs().maxCoeff() <= kMaxFenceExtentM)) {
+      refuse(where + ": the fence point is farther than 20 km from the station origin");
     }
+    return p.head<2>();
+  }
+
+  FencePolygon fence_polygon(const json& points, bool inclusion, const std::string& where) {
+    if (!points.is_array() || points.size() < 3 || points.size() > kMaxFencePoints) {
+      refuse(where + ": expected a list of 3 to " + std::to_string(kMaxFencePoints) +
+             " [latitude, longitude] points");
+    }
+    FencePolygon poly;
+    poly.inclusion = inclusion;
+    for (size_t i = 0; i < points.size(); ++i) {
+      poly.vertices_W.push_back(fence_point(points[i], where + "[" + std::to_string(i) + "]"));
+    }
+    return poly;
+  }
+
+  // geoFence: version 2 (polygons and circles, each inclusion or exclusion)
+  // or version 1 (one inclusion polygon).
+  void read_fence(const json& fence) {
+    const int version =
+        integer(member(fence, "version", "geoFence"), "geoFence.version", "a version number");
+    Geofence& g = spec_.geofence;
+    if (version == 1) {
+      if (fence.contains("polygon") && !fence["polygon"].empty()) {
+        g.polygons.push_back(fence_polygon(fence["polygon"], true, "geoFence.polygon"));
+      }
+      return;
+    }
+    if (version != 2) refuse("geoFence.version: expected 1 or 2, got " + std::to_string(version));
+    const json empty = json::array();
+    const json& polygons = fence.contains("polygons") ? fence["polygons"] : empty;
+    const json& circles = fence.contains("circles") ? fence["circles"] : empty;
+    if (!polygons.is_array()) refuse("geoFence.polygons: expected a list");
+    if (!circles.is_array()) refuse("geoFence.circles: expected a list");
+    if (polygons.size() + circles.size() > kMaxFenceZones) {
+      refuse("geoFence: expected at most " + std::to_string(kMaxFenceZones) + " zones");
+    }
+    for (size_t i = 0; i < polygons.size(); ++i) {
+      const std::string where = "geoFence.polygons[" + std::to_string(i) + "]";
+      const json& inclusion = member(polygons[i], "inclusion", where);
+      if (!inclusion.is_boolean()) refuse(where + ".inclusion: expected true or false");
+      g.polygons.push_back(fence_polygon(member(polygons[i], "polygon", where),
+                                         inclusion.get<bool>(), where + ".polygon"));
+    }
+    for (size_t i = 0; i < circles.size(); ++i) {
+      const std::string where = "geoFence.circles[" + std::to_string(i) + "]";
+      const json& inclusion = member(circles[i], "inclusion", where);
+      if (!inclusion.is_boolean()) refuse(where + ".inclusion: expected true or false");
+      const json& circle = member(circles[i], "circle", where);
+      FenceCircle c;
+      c.inclusion = inclusion.get<bool>();
+      c.center_W =
+          fence_point(member(circle, "center", where + ".circle"), where + ".circle.center");
+      c.radius_m = number(member(circle, "radius", where + ".circle"), where + ".circle.radius",
+                          "a radius in metres");
+      if (!(c.radius_m > 0.0 && c.radius_m <= kMaxFenceExtentM)) {
+        refuse(where + ".circle.radius: expected a radius in (0, 20000] m");
+      }
+      g.circles.push_back(c);
+    }
+  }
+
+  void read_extras(const json& root) {
+    if (root.contains("geoFence")) read_fence(root["geoFence"]);
     if (root.contains("rallyPoints")) {
       const json& rally = root["rallyPoints"];
       if (rally.is_object() && rally.contains("points") && rally["points"].is_array() &&

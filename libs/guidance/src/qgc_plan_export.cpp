@@ -92,25 +92,45 @@ class PlanWriter {
   int next_id_ = 1;
 };
 
+// The fence as a version 2 geoFence.
+json fence_json(const Geofence& fence, const GeoPoint& home) {
+  const HomeFrame frame(home);
+  auto point = [&](const Eigen::Vector2d& p) {
+    const GeoPoint g = frame.to_geo(Eigen::Vector3d(p.x(), p.y(), 0.0));
+    return json::array({g.lat_deg, g.lon_deg});
+  };
+  json polygons = json::array(), circles = json::array();
+  for (const FencePolygon& poly : fence.polygons) {
+    json points = json::array();
+    for (const auto& v : poly.vertices_W) points.push_back(point(v));
+    polygons.push_back({{"inclusion", poly.inclusion}, {"polygon", points}, {"version", 1}});
+  }
+  for (const FenceCircle& c : fence.circles) {
+    circles.push_back({{"inclusion", c.inclusion},
+                       {"circle", {{"center", point(c.center_W)}, {"radius", c.radius_m}}},
+                       {"version", 1}});
+  }
+  return {{"circles", circles}, {"polygons", polygons}, {"version", 2}};
+}
+
 }  // namespace
 
 std::string export_plan(const MissionSpec& mission, const GeoPoint& home) {
   PlanWriter writer(mission, home);
-  const json plan = {
-      {"fileType", "Plan"},
-      {"version", 1},
-      {"groundStation", "aerie"},
-      {"geoFence", {{"circles", json::array()}, {"polygons", json::array()}, {"version", 2}}},
-      {"rallyPoints", {{"points", json::array()}, {"version", 2}}},
-      {"mission",
-       {{"version", 2},
-        {"firmwareType", kAutopilotGeneric},
-        {"vehicleType", kMavTypeQuadrotor},
-        {"globalPlanAltitudeMode", kAltitudeModeRelative},
-        {"cruiseSpeed", mission.cruise_speed_mps},
-        {"hoverSpeed", mission.cruise_speed_mps},
-        {"plannedHomePosition", {home.lat_deg, home.lon_deg, home.alt_m}},
-        {"items", writer.items()}}}};
+  const json plan = {{"fileType", "Plan"},
+                     {"version", 1},
+                     {"groundStation", "aerie"},
+                     {"geoFence", fence_json(mission.geofence, home)},
+                     {"rallyPoints", {{"points", json::array()}, {"version", 2}}},
+                     {"mission",
+                      {{"version", 2},
+                       {"firmwareType", kAutopilotGeneric},
+                       {"vehicleType", kMavTypeQuadrotor},
+                       {"globalPlanAltitudeMode", kAltitudeModeRelative},
+                       {"cruiseSpeed", mission.cruise_speed_mps},
+                       {"hoverSpeed", mission.cruise_speed_mps},
+                       {"plannedHomePosition", {home.lat_deg, home.lon_deg, home.alt_m}},
+                       {"items", writer.items()}}}};
   return plan.dump(4) + "\n";
 }
 

@@ -182,6 +182,7 @@ void apply_station(StationSession& station, autonomy::Engine& engine,
   if (auto m = station.take_mission()) {
     config.mission = m->mission;
     config.cyclic = m->cyclic;
+    config.geofence = m->geofence;
     config.mission_name = m->name;
     config.mission_version = m->version;
     engine.set_mission(std::move(*m));
@@ -224,6 +225,9 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
   config.planner = {vehicle.limits, vehicle.planner};
   config.mission = std::make_shared<const guidance::Trajectory>(std::move(planned).value());
   config.cyclic = mission.repeat == guidance::Repeat::kCyclic;
+  if (!mission.geofence.empty()) {
+    config.geofence = std::make_shared<const guidance::Geofence>(mission.geofence);
+  }
   config.mission_name = mission.name;
   config.surveyed_home_p_WB = home;
   config.surveyed_pad = {Vector3d(scenario.pad.x_m, scenario.pad.y_m, 0.0), scenario.pad.yaw_rad};

@@ -54,6 +54,9 @@ void StationSession::fetch_mission(Timestamp t, int version) {
   autonomy::MissionUpdate u;
   u.mission = std::make_shared<const guidance::Trajectory>(std::move(checked->trajectory));
   u.cyclic = checked->spec.repeat == guidance::Repeat::kCyclic;
+  if (!checked->spec.geofence.empty()) {
+    u.geofence = std::make_shared<const guidance::Geofence>(checked->spec.geofence);
+  }
   u.name = checked->spec.name;
   u.version = m->version;
   notes_.push_back(

@@ -101,6 +101,9 @@ struct AutonomyParams {
   BatteryPolicyParams battery;
   ChargingParams charging;
   double state_lost_s = 0.25;      ///< invalid estimate this long in the air: lost
+  /// After a geofence breach, the estimate must be back inside the fence
+  /// this long before another breach is an event of its own [s].
+  double geofence_rearm_s = 2.0;
   int storage_max_events = 20000;  ///< the storage's event log keeps this many (bounded file)
 
   /// Reads the vehicle file's `autonomy` section (finished) and the battery

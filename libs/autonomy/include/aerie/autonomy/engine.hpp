@@ -19,6 +19,7 @@
 #include "aerie/autonomy/mission_autopilot.hpp"
 #include "aerie/autonomy/storage.hpp"
 #include "aerie/autonomy/takeoff_autopilot.hpp"
+#include "aerie/guidance/geofence.hpp"
 
 namespace aerie::autonomy {
 
@@ -28,6 +29,8 @@ struct EngineConfig {
   /// The mission, planned relative to home (placed at home when flown).
   std::shared_ptr<const guidance::Trajectory> mission;
   bool cyclic = false;
+  /// Where the mission may fly, relative to home (null or empty: anywhere).
+  std::shared_ptr<const guidance::Geofence> geofence;
   /// The mission's name and the landing station's version of it (0: the
   /// mission the vehicle was started with), recorded with every flight.
   std::string mission_name;
@@ -71,6 +74,7 @@ struct FlightRecord {
 struct MissionUpdate {
   std::shared_ptr<const guidance::Trajectory> mission;  ///< relative to home
   bool cyclic = false;
+  std::shared_ptr<const guidance::Geofence> geofence;  ///< relative to home; null: none
   std::string name;
   int version = 0;
 };
@@ -165,6 +169,9 @@ class Engine {
   void adopt_pending_mission(const VehicleInputs& in);
   /// Logs the pause's changes.
   void log_pause(const VehicleInputs& in);
+  /// Raises geofence_breach when the estimate leaves the mission's fence
+  /// (once per excursion: re-armed after geofence_rearm_s back inside).
+  void check_geofence(const VehicleInputs& in, VehicleCommands& cmd);
 
   EngineConfig c_;
   Storage* storage_;
@@ -193,7 +200,9 @@ class Engine {
   double contact_soc_ = 0.0, contact_t_s_ = 0.0;
   int charge_retries_ = 0;
   int takeoff_aborts_ = 0;
-  bool position_lost_ = false;  ///< this flight could not hold its position
+  bool position_lost_ = false;   ///< this flight could not hold its position
+  bool fence_breached_ = false;  ///< outside the geofence, or not back long enough
+  std::optional<Timestamp> fence_inside_since_;
   double retry_at_s_ = 0.0;
   std::optional<std::string> storage_error_;
   /// The latest write's failure (cleared by a write that succeeds), and

@@ -49,6 +49,9 @@ enum class Event {
   /// ... and the drift carries the vehicle away from home: a return would fly
   /// against the wind it cannot hold in, so it lands where it is
   kPositionNotHeldHomeUpwind,
+  /// The estimate left the mission's geofence: from the mission, return and
+  /// land; from a return or a landing (it cannot return inside), land in place
+  kGeofenceBreach,
   kChargingComplete,
   kChargingFailed,  ///< no charge current after touchdown
   kChargeRetriesExhausted,

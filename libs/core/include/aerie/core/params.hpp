@@ -115,6 +115,10 @@ class Reader {
 
   /// A rows x cols matrix written as a list of rows, returned row-major.
   [[nodiscard]] std::vector<double> matrix(std::string_view key, size_t rows, size_t cols) const;
+  /// A list of `min_rows` to `max_rows` rows of `cols` numbers each, row
+  /// after row (e.g. polygon vertices [[x, y], ...]).
+  [[nodiscard]] std::vector<double> rows(std::string_view key, size_t cols, size_t min_rows,
+                                         size_t max_rows, Bounds b = Bounds::any()) const;
 
   /// A nested map. Its keys must be read and `finish()`ed by the caller.
   [[nodiscard]] Reader section(std::string_view key) const;
@@ -158,6 +162,9 @@ class Reader {
   [[nodiscard]] std::string location(std::string_view key) const;
   [[nodiscard]] YAML::Node child(std::string_view key) const;
   [[nodiscard]] int key_line(std::string_view key) const;
+  [[nodiscard]] std::vector<double> read_rows(std::string_view key, size_t min_rows,
+                                              size_t max_rows, size_t cols, Bounds b,
+                                              const std::string& what) const;
   [[nodiscard]] std::vector<double> read_numbers(std::string_view key, size_t min_count,
                                                  size_t max_count, Bounds b,
                                                  const std::string& what) const;

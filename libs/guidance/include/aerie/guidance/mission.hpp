@@ -27,6 +27,7 @@
 #include <vector>
 
 #include "aerie/core/result.hpp"
+#include "aerie/guidance/geofence.hpp"
 #include "aerie/guidance/limits.hpp"
 #include "aerie/guidance/trajectory.hpp"
 
@@ -56,6 +57,9 @@ struct MissionSpec {
   /// know (a QGroundControl plan's capped speed, a takeoff position not
   /// used, ...); `aerie mission check` and `mission import` print them.
   std::vector<std::string> notes;
+  /// Where the vehicle may fly (empty: anywhere): `aerie mission check`
+  /// refuses a plan that leaves it, and in flight a breach ends the mission.
+  Geofence geofence;
 };
 
 /// Lowest altitude a waypoint may have [m].
