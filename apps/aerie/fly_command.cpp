@@ -110,7 +110,8 @@ void add_fly_command(CLI::App& app) {
   auto opts = std::make_shared<FlyOptions>();
   CLI::App* fly = app.add_subcommand(
       "fly", "Fly a mission in SITL: take off from the pad, fly it, return and land at home");
-  fly->add_option("MISSION", opts->mission, "Mission YAML file")->required();
+  fly->add_option("MISSION", opts->mission, "Mission YAML or QGroundControl .plan file")
+      ->required();
   fly->add_option("--scenario", opts->scenario,
                   "Scenario YAML (default: scenarios/default.yaml, still air)");
   fly->add_option("--set", opts->overrides, "Override a scenario key: KEY=VALUE (repeatable)")

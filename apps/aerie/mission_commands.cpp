@@ -206,14 +206,16 @@ void add_mission_commands(CLI::App& app) {
 
   CLI::App* check = mission->add_subcommand(
       "check", "Plan a mission and report its duration, length, peak speed, acceleration, tilt");
-  check->add_option("MISSION", opts->mission, "Mission YAML file")->required();
+  check->add_option("MISSION", opts->mission, "Mission YAML or QGroundControl .plan file")
+      ->required();
   check->add_option("--vehicle", opts->vehicle, "Vehicle YAML (default: vehicles/pelican.yaml)");
   check->add_flag("--json", opts->json, "Print one JSON object");
   add_origin_options(check, *opts);
   check->callback([opts] { run_check(*opts); });
 
   CLI::App* planc = mission->add_subcommand("plan", "Sample a mission trajectory into a CSV file");
-  planc->add_option("MISSION", opts->mission, "Mission YAML file")->required();
+  planc->add_option("MISSION", opts->mission, "Mission YAML or QGroundControl .plan file")
+      ->required();
   planc->add_option("--vehicle", opts->vehicle, "Vehicle YAML (default: vehicles/pelican.yaml)");
   // At most 1 kHz (the fastest loop any consumer runs at): 1e7 had passed 1 GB.
   planc->add_option("--rate", opts->rate_hz, "Sample rate [Hz], from 0.1 to 1000 (default: 20)")
