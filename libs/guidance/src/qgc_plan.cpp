@@ -354,14 +354,7 @@ class PlanReader {
     }
     heading(param(params, 3, where), label);
     const Eigen::Vector3d p = position(item, where, label, true);
-    if (p.head<2>().norm() > kNotedOffsetM) {
-      char note[200];
-      std::snprintf(note, sizeof note,
-                    ": the takeoff climbs straight up from home, not at the item's position "
-                    "%.1f m away",
-                    p.head<2>().norm());
-      notes_.push_back(label + note);
-    }
+    note_not_flown_to(label, p, "the takeoff climbs straight up from home");
     add(Eigen::Vector3d(0.0, 0.0, p.z()), 0.0, label);
   }
 
@@ -387,16 +380,20 @@ class PlanReader {
   }
 
   void land(const json& item, const std::string& where, const std::string& label) {
-    const Eigen::Vector3d p = position(item, where, label);
-    if (p.head<2>().norm() > kNotedOffsetM) {
-      char note[200];
-      std::snprintf(note, sizeof note,
-                    ": aerie returns and lands on its station's pad, %.1f m from the item's "
-                    "position",
-                    p.head<2>().norm());
-      notes_.push_back(label + note);
-    }
+    note_not_flown_to(label, position(item, where, label),
+                      "aerie returns and lands on its station's pad");
     ended_ = true;
+  }
+
+  // Notes what aerie does instead when an item's position `p_W` is not
+  // above home (takeoff, landing).
+  void note_not_flown_to(const std::string& label, const Eigen::Vector3d& p_W,
+                         const char* instead) {
+    const double away_m = p_W.head<2>().norm();
+    if (away_m <= kNotedOffsetM) return;
+    char away[64];
+    std::snprintf(away, sizeof away, ", not at the item's position (%.1f m away)", away_m);
+    notes_.push_back(label + ": " + instead + away);
   }
 
   // DO_JUMP: param 1 target doJumpId, 2 repeat count; only "back to the
