@@ -110,6 +110,12 @@ TEST(SimCli, FourFlightsFollowThePapersSequence) {
   EXPECT_TRUE(fs::exists(out.path / "scenario.yaml"));
   EXPECT_TRUE(fs::exists(out.path / "engine.sqlite"));
   EXPECT_NE(r.out.find("flights 4: 3 on the pad"), std::string::npos) << r.out;
+
+  // Pinned to the byte (tests/golden/README.md says how to renew them).
+  for (const char* file : {"events.csv", "flights.csv"}) {
+    EXPECT_EQ(slurp(out.path / file), slurp(source_path("tests/golden/four-flights/") + file))
+        << file << " differs from tests/golden/four-flights/" << file;
+  }
 }
 
 TEST(SimCli, JsonSummaryAndSeedOverride) {
