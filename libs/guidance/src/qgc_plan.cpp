@@ -556,7 +556,9 @@ Result<MissionSpec> import_plan_text(const std::string& text, const std::string&
   json root;
   try {
     root = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
+    // A syntax error (parse_error), or a number beyond a double
+    // (out_of_range.406, "number overflow parsing '1e999'").
     std::string why = e.what();  // "[json.exception.parse_error.101] parse error at ..."
     if (const auto close = why.find("] "); close != std::string::npos) why = why.substr(close + 2);
     return Error{source_name + ": not valid JSON: " + why};

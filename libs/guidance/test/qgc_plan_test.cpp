@@ -222,6 +222,15 @@ TEST(QgcPlan, BadPlanInvalidJson) {
       << m.error().message;
 }
 
+// Found by the `plan` fuzz target (fuzz/regressions/plan/): a number beyond
+// a double is not a parse error to the JSON library but out_of_range.
+TEST(QgcPlan, BadPlanNumberBeyondADouble) {
+  auto m = g::import_plan_text("{\"fileType\": \"Plan\", \"version\": 1e999}", "t.plan", pelican());
+  ASSERT_FALSE(m.ok());
+  EXPECT_EQ(m.error().message, "t.plan: not valid JSON: number overflow parsing '1e999'")
+      << m.error().message;
+}
+
 TEST(QgcPlan, BadPlanWrongFileType) {
   json p = small_plan();
   p["fileType"] = "GeoFence";
