@@ -75,7 +75,7 @@ Sequence& sequence() {
 }
 
 // libapriltag alone on every undistorted frame of the approach, whole frame,
-// at the settings the flight stack runs (VehicleConfig::flight_vision_params).
+// at the settings the flight stack runs (the vehicle file's `vision.detector`).
 void BM_BareDetector(benchmark::State& state) {
   Fixture& f = fixture();
   Sequence& seq = sequence();

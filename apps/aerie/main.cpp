@@ -1,4 +1,4 @@
-// aerie: the one command-line program and the only composition root (DESIGN §1).
+// aerie: the one command-line program and the only composition root (docs/architecture.md).
 
 #include <CLI/CLI.hpp>
 #include <exception>

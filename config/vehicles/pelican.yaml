@@ -184,6 +184,43 @@ camera:
     daylight_e_per_s: 2.0e7
 
 # ---------------------------------------------------------------------------
+# Landing vision (paper §4.1, docs/vision.md): the AprilTag detector, the
+# bundle pose, the RLS pad filter and the tag tracker.
+vision:
+  detector:
+    # Quads found on the image decimated by 2: 2.5x faster than at full
+    # resolution, the corners still refined on the full image; accuracy is
+    # unchanged up to 7 m and the bundle is still found from 10 m -- the
+    # landing flies at 2-6 m (docs/autonomy.md).
+    quad_decimate: 2.0
+    quad_sigma: 0.0               # Gaussian blur before quad detection [px]
+    refine_edges: true
+    decode_sharpening: 0.25
+    threads: 1
+    max_hamming: 1                # decodes with more corrected bits are rejected
+    min_decision_margin: 20.0     # weaker decodes are rejected
+    refine_corners: true          # corners fitted to the tag's bitmap (corner_refiner.hpp)
+    refine_max_side_px: 32.0      # ... on tags up to this size; larger keep libapriltag's
+  pose:
+    outlier_px: 3.0               # a tag reprojecting farther off is dropped
+    prior_cone_rad: 1.0           # max angle between the pad normal and the prior
+    min_sigma_px: 0.2
+    level_prior_sigma_rad: 0.02   # the pad is level: its normal pulled to the prior (0: off)
+    pixel_sigma_px: 0.1           # corner noise assumed when weighting that prior
+  filter:
+    forgetting: 0.98              # per update (1: none)
+    min_measurements: 10
+    converged_position_m: 0.03    # 1-sigma, horizontal
+    converged_yaw_rad: 0.035      # 1-sigma (2 degrees)
+  tracking:
+    enabled: true                 # false: every frame a whole-frame search
+    full_search_every: 32         # frames
+    margin_fraction: 0.3          # windows around each predicted tag: this of its side,
+    margin_px: 8.0                # ... at least this
+    min_expected_side_px: 12.0    # smaller predicted tags are not expected to be found
+    max_window_fraction: 0.5      # above this of the frame, one whole-frame search
+
+# ---------------------------------------------------------------------------
 # Payload (paper §3, hardware item 2): a FLIR Ax5-series thermal camera
 # looking straight down, here an A35 (320 x 256, 48 x 39 degrees with the
 # 9 mm lens, NETD < 0.05 K), capturing while the mission's data trajectory is
@@ -270,6 +307,13 @@ estimator:
 # supervision. See docs/autonomy.md.
 autonomy:
   state_lost_s: 0.25            # invalid estimate this long in the air: lost
+  # The health monitor (docs/autonomy.md): the camera on for camera_grace_s
+  # and slower than min_camera_rate_hz is camera_rate_low; a rotor slower
+  # than min_armed_rpm while armed, for motor_rpm_low_s, is motor_rpm_low.
+  min_camera_rate_hz: 3.0
+  camera_grace_s: 2.0
+  min_armed_rpm: 500
+  motor_rpm_low_s: 0.5
   # A mission's geofence (docs/mission-file.md): the estimate leaving it is a
   # breach (from the mission: return and land; from a return or a landing:
   # land in place); back inside this long, a new breach is a new event.

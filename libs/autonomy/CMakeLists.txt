@@ -10,6 +10,7 @@ aerie_add_library(autonomy
 if(AERIE_BUILD_TESTS)
   aerie_add_test(autonomy_test LABELS autonomy
     SOURCES test/master_test.cpp test/storage_test.cpp test/battery_policy_test.cpp
-      test/engine_test.cpp test/position_hold_test.cpp
+      test/engine_test.cpp test/position_hold_test.cpp test/landing_autopilot_test.cpp
+      test/takeoff_autopilot_test.cpp
     DEPS aerie::autonomy SQLite::SQLite3)
 endif()

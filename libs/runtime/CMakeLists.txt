@@ -6,8 +6,11 @@ aerie_add_library(runtime
     src/fly.cpp
     src/bundle_study.cpp
     src/ekf_state_source.cpp
+    src/sitl_site.cpp
     src/autonomy_run.cpp
     src/run_scoring.cpp
+    src/run_stop.cpp
+    src/onboard.cpp
     src/fault_matrix.cpp
     src/pad_relocalisation.cpp
     src/landing_frames.cpp
@@ -19,7 +22,7 @@ aerie_add_library(runtime
 
 if(AERIE_BUILD_TESTS)
   aerie_add_test(runtime_test LABELS runtime
-    SOURCES test/vehicle_config_test.cpp test/run_scoring_test.cpp test/station_link_test.cpp
+    SOURCES test/vehicle_config_test.cpp test/run_scoring_test.cpp test/run_stop_test.cpp test/station_link_test.cpp
       test/station_session_test.cpp
     DEPS aerie::runtime)
 endif()

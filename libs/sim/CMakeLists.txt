@@ -12,7 +12,7 @@ aerie_add_library(sim
     src/ground_shader.cpp
     src/thermal_field.cpp
     src/thermal_camera.cpp
-  DEPS aerie::msgs aerie::vision aerie::geometry aerie::core ${GeographicLib_LIBRARIES})
+  DEPS aerie::vehicle aerie::msgs aerie::vision aerie::geometry aerie::core ${GeographicLib_LIBRARIES})
 # The shader's AVX2 and scalar paths must give the same bits: no fused
 # multiply-adds, whatever -march a build adds (src/ground_shader.hpp).
 set_source_files_properties(src/ground_shader.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

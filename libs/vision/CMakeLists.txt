@@ -16,7 +16,7 @@ aerie_add_library(vision
     src/pad_drawing.cpp
     src/image_file.cpp
     src/image_codecs.cpp
-  DEPS aerie::geometry aerie::core opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d
+  DEPS aerie::msgs aerie::geometry aerie::core opencv_core opencv_imgproc opencv_imgcodecs opencv_calib3d
        apriltag::apriltag
        apriltag-utils PNG::PNG JPEG::JPEG)
 target_include_directories(aerie_vision SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
@@ -26,6 +26,6 @@ if(AERIE_BUILD_TESTS)
     SOURCES test/camera_model_test.cpp test/vision_files_test.cpp test/pad_filter_test.cpp
             test/calibration_math_test.cpp test/real_photos_test.cpp
             test/corner_refiner_test.cpp test/camchain_test.cpp test/image_file_test.cpp
-            test/pad_drawing_test.cpp test/tag_tracker_test.cpp
+            test/pad_drawing_test.cpp test/tag_tracker_test.cpp test/gray_image_test.cpp
     DEPS aerie::vision opencv_imgcodecs)
 endif()

@@ -11,6 +11,7 @@
 #include "aerie/geometry/rotation.hpp"
 #include "aerie/guidance/transfer.hpp"
 #include "aerie/runtime/fly.hpp"
+#include "aerie/runtime/truth_state_source.hpp"
 #include "aerie/sim/simulator.hpp"
 #include "sitl_support.hpp"
 
@@ -150,7 +151,8 @@ TEST(ControlSitl, TranslationLoopBandwidthFromItsStepResponse) {
 TEST(ControlSitl, TwoMinuteMissionInStillAir) {
   aerie::runtime::FlyOptions truth;
   truth.state = aerie::runtime::StateSourceKind::kTruth;  // control alone, as the paper's SITL
-  auto r = aerie::runtime::fly(t::vehicle(), t::scenario(), t::mission("survey-2min"), truth).value();
+  auto r =
+      aerie::runtime::fly(t::vehicle(), t::scenario(), t::mission("survey-2min"), truth).value();
   std::printf("still air: rms %.4f m, max %.4f m, tilt %.2f deg, %.0f s\n", r.tracking_rms_m,
               r.tracking_max_m, r.max_tilt_deg, r.sim_s);
   EXPECT_TRUE(r.landed) << r.failure;

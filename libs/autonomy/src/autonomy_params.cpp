@@ -104,6 +104,10 @@ AutonomyParams AutonomyParams::read(const params::Reader& root) {
     c.finish();
   }
   p.state_lost_s = a.number("state_lost_s", Bounds::positive());
+  p.min_camera_rate_hz = a.number("min_camera_rate_hz", Bounds::closed(0.1, 1000.0));
+  p.camera_grace_s = a.number("camera_grace_s", Bounds::closed(0.0, 60.0));
+  p.min_armed_rpm = a.number("min_armed_rpm", Bounds::closed(0.0, 100000.0));
+  p.motor_rpm_low_s = a.number("motor_rpm_low_s", Bounds::closed(0.0, 60.0));
   p.geofence_rearm_s = a.number("geofence_rearm_s", Bounds::closed(0.0, 600.0));
   {
     const params::Reader h = a.section("position_hold");

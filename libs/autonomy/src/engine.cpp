@@ -20,7 +20,12 @@ Engine::Engine(EngineConfig config, Storage* storage)
       battery_(c_.params.battery),
       policy_(c_.params.battery, c_.params.landing.return_speed_mps,
               c_.params.landing.approach_altitude_m),
-      health_(HealthParams{c_.params.state_lost_s, 3.0, 500.0, c_.params.hold}),
+      health_(HealthParams{.state_lost_s = c_.params.state_lost_s,
+                           .min_camera_rate_hz = c_.params.min_camera_rate_hz,
+                           .camera_grace_s = c_.params.camera_grace_s,
+                           .min_armed_rpm = c_.params.min_armed_rpm,
+                           .motor_rpm_low_s = c_.params.motor_rpm_low_s,
+                           .hold = c_.params.hold}),
       home_(c_.surveyed_home_p_WB),
       pad_(c_.surveyed_pad) {}
 

@@ -4,7 +4,7 @@
 
 namespace aerie::autonomy {
 
-std::string preflight_problems(const estimation::EstimatorHealth& h) {
+std::string preflight_problems(const msgs::EstimatorHealth& h) {
   const std::pair<bool, const char*> flags[] = {{!h.initialised, "not_initialised"},
                                                 {h.initialised && !h.valid, "invalid"},
                                                 {h.imu_timeout, "imu_timeout"},
@@ -38,11 +38,14 @@ void HealthMonitor::warn(const std::string& name, bool on) {
 }
 
 std::vector<Event> HealthMonitor::update(const VehicleInputs& in, bool airborne) {
-  constexpr double kDt = 1.0 / 20.0;
+  // The time since the last update, from the timestamps (none before the
+  // first: nothing has lasted yet).
+  const double dt = last_update_ ? std::max(0.0, (in.t - *last_update_).seconds()) : 0.0;
+  last_update_ = in.t;
   changed_.clear();
   std::vector<Event> events;
   // The estimate: lost when invalid for state_lost_s in the air.
-  invalid_s_ = airborne && !in.state.valid ? invalid_s_ + kDt : 0.0;
+  invalid_s_ = airborne && !in.state.valid ? invalid_s_ + dt : 0.0;
   if (!airborne) lost_reported_ = false;
   if (invalid_s_ >= p_.state_lost_s && !lost_reported_ && !in.emergency_controller) {
     events.push_back(Event::kStateEstimateLost);
@@ -52,7 +55,9 @@ std::vector<Event> HealthMonitor::update(const VehicleInputs& in, bool airborne)
   // controller flies without a reference).
   const bool tracking =
       airborne && in.armed && !in.motors_idle && in.state.valid && !in.emergency_controller;
-  if (hold_.update(kDt, in.reference.p_WB.head<2>(), in.state.p_WB.head<2>(), tracking) &&
+  // (A hold is judged over time: an update with none passed says nothing.)
+  if (dt > 0.0 &&
+      hold_.update(dt, in.reference.p_WB.head<2>(), in.state.p_WB.head<2>(), tracking) &&
       !hold_reported_) {
     events.push_back(Event::kPositionNotHeld);
     hold_reported_ = true;
@@ -68,17 +73,17 @@ std::vector<Event> HealthMonitor::update(const VehicleInputs& in, bool airborne)
   warn("baro_timeout", airborne && h.baro_timeout);
   warn("estimator_diverged", h.diverged);
   // The camera: frames must keep coming while it is on.
-  camera_on_s_ = in.camera_on ? camera_on_s_ + kDt : 0.0;
-  camera_failing_ = camera_on_s_ > 2.0 && in.camera_rate_hz < p_.min_camera_rate_hz;
+  camera_on_s_ = in.camera_on ? camera_on_s_ + dt : 0.0;
+  camera_failing_ = camera_on_s_ > p_.camera_grace_s && in.camera_rate_hz < p_.min_camera_rate_hz;
   warn("camera_rate_low", camera_failing_);
   // Motors: a rotor that does not turn while the others fly.
   bool slow = false;
   if (in.armed && in.rpm && airborne) {
     for (double r : in.rpm->rpm) slow = slow || r < p_.min_armed_rpm;
   }
-  // Held 0.5 s: the first RPM windows after a spin-up still count the idle.
-  slow_s_ = slow ? slow_s_ + kDt : 0.0;
-  warn("motor_rpm_low", slow_s_ >= 0.5);
+  // Held a while: the first RPM windows after a spin-up still count the idle.
+  slow_s_ = slow ? slow_s_ + dt : 0.0;
+  warn("motor_rpm_low", slow_s_ >= p_.motor_rpm_low_s);
   return events;
 }
 

@@ -1,9 +1,11 @@
 #include "aerie/autonomy/landing_autopilot.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "aerie/geometry/rotation.hpp"
 #include "aerie/guidance/spiral_search.hpp"
+#include "aerie/vision/pad_filter.hpp"
 
 namespace aerie::autonomy {
 
@@ -39,6 +41,7 @@ void LandingAutopilot::start(const LandingGoal& goal, Timestamp t) {
   search_s_ = 0.0;
   element_ = 0;
   land_detector_.reset();
+  last_step_ = t;
   begin("");
   to(Phase::kReturn, t);
 }
@@ -58,7 +61,7 @@ bool LandingAutopilot::pad_lost(const VehicleInputs& in) const {
 
 Vector3d LandingAutopilot::landing_point_B(const VehicleInputs& in) const {
   // B at rest over the landing point: the RLS estimate once it has one.
-  const Vector3d p_WP = in.pad && in.pad->initialised() ? in.pad->p_WP() : goal_.pad_p_WP;
+  const Vector3d p_WP = in.pad && in.pad->initialised ? in.pad->p_WP : goal_.pad_p_WP;
   return p_WP + Vector3d(0, 0, goal_.rest_height_m);
 }
 
@@ -84,6 +87,9 @@ void LandingAutopilot::restart_approach(const VehicleInputs& in, VehicleCommands
 void LandingAutopilot::step(const VehicleInputs& in, VehicleCommands& cmd) {
   if (!active()) return;
   const double dwell = (in.t - since_).seconds();
+  // The time since the last step, from the timestamps.
+  const double dt = std::max(0.0, (in.t - last_step_).seconds());
+  last_step_ = in.t;
   const double yaw = in.reference.yaw;
   switch (phase_) {
     case Phase::kReturn: {
@@ -106,7 +112,7 @@ void LandingAutopilot::step(const VehicleInputs& in, VehicleCommands& cmd) {
         // A search with a blind camera would fly the spiral past the pad
         // unseen: hold here, the look starting over, until frames return
         // (no frame yet, or too few: the health monitor's camera_rate_low).
-        blind_s_ += 1.0 / 20.0;
+        blind_s_ += dt;
         since_ = in.t;
         if (blind_s_ > p_.camera_wait_s) {
           cmd.set_camera(false);
@@ -136,7 +142,7 @@ void LandingAutopilot::step(const VehicleInputs& in, VehicleCommands& cmd) {
       }
       return;
     case Phase::kSearch:
-      search_s_ += 1.0 / 20.0;
+      search_s_ += dt;
       if (tag_seen_since(in, since_)) {
         emit(Event::kPadFound);
         cmd.stop_trajectories();
@@ -148,12 +154,12 @@ void LandingAutopilot::step(const VehicleInputs& in, VehicleCommands& cmd) {
       }
       return;
     case Phase::kConverge:
-      if (in.pad && in.pad->converged()) {
+      if (in.pad && in.pad->converged) {
         // §4.1.2: the camera straight above the landing frame, looking down.
         const vision::AlignedPose a =
-            vision::landing_alignment(in.pad->p_WP(), in.pad->yaw(), goal_.q_BC, p_.align_height_m);
+            vision::landing_alignment(in.pad->p_WP, in.pad->yaw, goal_.q_BC, p_.align_height_m);
         align_yaw_ = geometry::yaw_of(a.q_WB);
-        align_p_WB_ = Vector3d(a.p_WB.x(), a.p_WB.y(), in.pad->p_WP().z() + p_.align_height_m);
+        align_p_WB_ = Vector3d(a.p_WB.x(), a.p_WB.y(), in.pad->p_WP.z() + p_.align_height_m);
         msgs::TrajectoryPoint goal;
         goal.p_WB = align_p_WB_;
         goal.yaw = align_yaw_;
@@ -164,10 +170,10 @@ void LandingAutopilot::step(const VehicleInputs& in, VehicleCommands& cmd) {
       } else if (pad_lost(in) && dwell > p_.pad_lost_s) {
         emit(Event::kPadLost);
         to(Phase::kLook, in.t);
-      } else if (in.pad && in.pad->initialised() && finished(in, element_)) {
+      } else if (in.pad && in.pad->initialised && finished(in, element_)) {
         // Seen at the edge of the view (a search): move over the pad while the
         // estimate converges, so that it stays in view.
-        const Vector3d above(in.pad->p_WP().x(), in.pad->p_WP().y(), in.reference.p_WB.z());
+        const Vector3d above(in.pad->p_WP.x(), in.pad->p_WP.y(), in.reference.p_WB.z());
         if ((above - in.reference.p_WB).head<2>().norm() > p_.centre_distance_m) {
           msgs::TrajectoryPoint goal;
           goal.p_WB = above;
@@ -220,8 +226,7 @@ void LandingAutopilot::step(const VehicleInputs& in, VehicleCommands& cmd) {
       const Vector3d target = landing_point_B(in);
       const double height = in.state.p_WB.z() - target.z();
       const double lateral = (in.state.p_WB - target).head<2>().norm();
-      if (land_detector_.update(1.0 / 20.0, in.state, target.z(), in.thrust_mps2,
-                                in.hover_thrust_mps2)) {
+      if (land_detector_.update(dt, in.state, target.z(), in.thrust_mps2, in.hover_thrust_mps2)) {
         cmd.disarm();
         cmd.stop_trajectories();
         cmd.set_camera(false);
@@ -243,9 +248,10 @@ void LandingAutopilot::step(const VehicleInputs& in, VehicleCommands& cmd) {
         // end until the battery runs out.
         if (!descent_ended_) descent_ended_ = in.t;
         if ((in.t - *descent_ended_).seconds() > p_.touchdown_timeout_s) {
-          restart_approach(in, cmd, "no touchdown " + std::to_string(p_.touchdown_timeout_s) +
-                                        " s after the descent ended " +
-                                        std::to_string(height) + " m above the landing point");
+          restart_approach(in, cmd,
+                           "no touchdown " + std::to_string(p_.touchdown_timeout_s) +
+                               " s after the descent ended " + std::to_string(height) +
+                               " m above the landing point");
         }
       }
       return;

@@ -1,11 +1,11 @@
 // The engine's battery monitor and policy, fed by a Thevenin pack model
 // written here (OCV(soc) - R0 I - V1, V1' = (R1 I - V1) / tau).
 
+#include "aerie/autonomy/battery_policy.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include "aerie/autonomy/battery_policy.hpp"
 
 namespace {
 
@@ -18,7 +18,7 @@ BatteryPolicyParams params() {
   BatteryPolicyParams p;
   p.capacity_ah = 6.2;
   p.cells = 3;
-  p.ocv_per_cell = {0.0, 3.27, 0.05, 3.61, 0.10, 3.69, 0.20, 3.73, 0.30, 3.77, 0.40, 3.79,
+  p.ocv_per_cell = {0.0,  3.27, 0.05, 3.61, 0.10, 3.69, 0.20, 3.73, 0.30, 3.77, 0.40, 3.79,
                     0.50, 3.82, 0.60, 3.87, 0.70, 3.92, 0.80, 3.97, 0.90, 4.06, 1.0,  4.20};
   p.series_resistance_ohm = 0.03;
   p.polarization_resistance_ohm = 0.015;
@@ -80,7 +80,8 @@ TEST(BatteryMonitor, CompensatedVoltageFollowsTheOcvThroughLoadSteps) {
     t += 0.1;
     const double current = (i / 300) % 2 == 0 ? 45.0 : 20.0;  // 30 s steps
     m.update(Timestamp::from_seconds(t), pack.draw(t, current, 0.1), std::nullopt, true);
-    if (i > 0) worst = std::max(worst, std::abs(m.compensated_voltage_per_cell() - pack.ocv_cell(pack.soc)));
+    if (i > 0)
+      worst = std::max(worst, std::abs(m.compensated_voltage_per_cell() - pack.ocv_cell(pack.soc)));
   }
   // The loaded voltage sags 0.3-0.7 V per cell; the compensation leaves mV.
   EXPECT_LT(worst, 0.01);

@@ -10,55 +10,16 @@
 #include <deque>
 #include <filesystem>
 
+#include "aerie/vision/pad_filter.hpp"
+#include "fake_vehicle.hpp"
+
 namespace {
 
 namespace fs = std::filesystem;
 using namespace aerie::autonomy;
 using aerie::Timestamp;
+using aerie::autonomy::test_support::FakeVehicle;
 using Eigen::Vector3d;
-
-// Plays each trajectory for its duration; records what the engine asked.
-class FakeVehicle final : public VehicleCommands {
- public:
-  uint64_t fly(std::shared_ptr<const aerie::guidance::Trajectory> t, aerie::guidance::ElementType,
-               std::string label) override {
-    queue.push_back({++last_id, t ? t->duration() : 0.0, -1.0, std::move(label)});
-    return last_id;
-  }
-  void stop_trajectories() override { queue.clear(); }
-  void arm_idle() override { armed = idle = true; }
-  void arm(Timestamp) override { armed = true, idle = false; }
-  void disarm() override { armed = idle = false; }
-  void engage_emergency_controller(Timestamp) override { emergency = true; }
-  void reinitialise_estimator(const Vector3d&) override { ++reinits; }
-  void set_navigation_sensors(bool on) override { nav = on; }
-  void set_camera(bool on) override { camera = on; }
-  void reset_pad_filter() override {}
-  void set_payload(bool on) override { payload = on; }
-
-  // Advances the playing element; fills what the engine reads of it.
-  void tick(double t_s, VehicleInputs& in) {
-    if (!queue.empty() && queue.front().start_s < 0.0) queue.front().start_s = t_s;
-    while (!queue.empty() && t_s - queue.front().start_s >= queue.front().duration_s) {
-      queue.pop_front();
-      if (!queue.empty()) queue.front().start_s = t_s;
-    }
-    in.playing = queue.empty() ? std::nullopt : std::optional<uint64_t>(queue.front().id);
-    in.armed = armed;
-    in.motors_idle = idle;
-    in.emergency_controller = emergency;
-  }
-
-  struct Element {
-    uint64_t id;
-    double duration_s, start_s;
-    std::string label;
-  };
-  std::deque<Element> queue;
-  uint64_t last_id = 0;
-  bool armed = false, idle = false, emergency = false, nav = true, camera = false, payload = false;
-  int reinits = 0;
-};
 
 EngineConfig config() {
   EngineConfig c;
@@ -409,7 +370,7 @@ TEST(Engine, ADescentThatEndsWithoutATouchdownIsAbortedAndRetried) {
     pad.update(m);
   }
   ASSERT_TRUE(pad.converged());
-  s.in.pad = &pad;
+  s.in.pad = pad.estimate();
   s.in.last_tag_seen = Timestamp::from_seconds(1e6);  // seen at every step
   s.in.state.p_WB = Vector3d(0, 0, 2.12);             // never comes down: no touchdown
   s.in.thrust_mps2 = s.in.hover_thrust_mps2 = 9.8;    // ... and is not held by the ground

@@ -1,21 +1,12 @@
 #include "aerie/runtime/autonomy_run.hpp"
 
-#include <algorithm>
 #include <chrono>
-#include <cmath>
-#include <deque>
 #include <filesystem>
 
-#include "aerie/geometry/rotation.hpp"
-#include "aerie/runtime/ekf_state_source.hpp"
-#include "aerie/runtime/flight_stack.hpp"
 #include "aerie/runtime/fly.hpp"
-#include "aerie/runtime/pad_relocalisation.hpp"
-#include "aerie/runtime/payload_recorder.hpp"
-#include "aerie/runtime/station_session.hpp"
-#include "aerie/vision/landing_vision.hpp"
-#include "aerie/vision/pose_buffer.hpp"
-#include "aerie/vision/tag_bundle.hpp"
+#include "aerie/runtime/onboard.hpp"
+#include "aerie/runtime/run_stop.hpp"
+#include "aerie/runtime/sitl_site.hpp"
 
 namespace aerie::runtime {
 
@@ -24,53 +15,6 @@ using Eigen::Vector2d;
 using Eigen::Vector3d;
 
 namespace {
-
-// The engine's commands, carried out on the simulated vehicle.
-class SimVehicleIo final : public autonomy::VehicleCommands {
- public:
-  SimVehicleIo(FlightStack& stack, sim::Simulator& sim, EkfStateSource& ekf,
-               vision::LandingVision& vision, double ground_z_m)
-      : stack_(stack), sim_(sim), ekf_(ekf), vision_(vision), ground_z_m_(ground_z_m) {}
-
-  uint64_t fly(std::shared_ptr<const guidance::Trajectory> t, guidance::ElementType type,
-               std::string label) override {
-    if (!t || t->empty()) return 0;
-    return stack_.sequencer().append(std::move(t), type, std::move(label));
-  }
-  void stop_trajectories() override { stack_.sequencer().clear(); }
-  void arm_idle() override { stack_.arm_idle(); }
-  void arm(Timestamp t) override { stack_.arm(t); }
-  void disarm() override { stack_.disarm(); }
-  void engage_emergency_controller(Timestamp t) override {
-    stack_.sequencer().clear();
-    stack_.controller().engage_emergency_landing(t, stack_.state(), ground_z_m_);
-  }
-  void reinitialise_estimator(const Vector3d& known_p_WB) override {
-    ekf_.estimator().request_reinit(known_p_WB);
-  }
-  void set_navigation_sensors(bool on) override {
-    if (on != nav_on_) sim_.set_navigation_sensors(on);
-    nav_on_ = on;
-  }
-  void set_camera(bool on) override {
-    if (on != camera_on_) sim_.set_camera(on);
-    camera_on_ = on;
-  }
-  void reset_pad_filter() override { vision_.filter().reset(); }
-  void set_payload(bool on) override {
-    if (on != payload_on_) sim_.set_payload(on);
-    payload_on_ = on;
-  }
-  [[nodiscard]] bool camera_on() const { return camera_on_; }
-
- private:
-  FlightStack& stack_;
-  sim::Simulator& sim_;
-  EkfStateSource& ekf_;
-  vision::LandingVision& vision_;
-  double ground_z_m_;
-  bool nav_on_ = true, camera_on_ = false, payload_on_ = false;
-};
 
 // Tells the simulator when each flight enters the phases faults can be aimed
 // at (sim::FaultPhase): the master's states; the landing approach from the
@@ -100,22 +44,6 @@ class FaultPhases {
   int descended_ = 0;
 };
 
-// The run's counts: the scorer's, and those the events tell.
-void tally(const RunScorer& scorer, AutonomyRunReport& report) {
-  const RunTally t = scorer.tally();
-  report.landed_on_pad = t.landed_on_pad;
-  report.landed_off_pad = t.landed_off_pad;
-  report.emergency_landings = t.emergency_landings;
-  report.crashes = t.crashes;
-  report.searches = t.searches;
-  report.landing_error_2sigma_major_m = t.landing_error_2sigma_major_m;
-  report.landing_error_2sigma_minor_m = t.landing_error_2sigma_minor_m;
-  const auto mission_time = report.time_in_state_s.find("mission");
-  if (mission_time != report.time_in_state_s.end() && report.sim_s > 0.0) {
-    report.data_flight_fraction = mission_time->second / report.sim_s;
-  }
-}
-
 // The simulator's starting point for a resumed run: at rest where the
 // checkpoint left the vehicle, the clock and the wind's direction as they were.
 std::optional<sim::SimRestart> restart_of(const std::optional<RunCheckpoint>& cp) {
@@ -128,64 +56,430 @@ std::optional<sim::SimRestart> restart_of(const std::optional<RunCheckpoint>& cp
   return r;
 }
 
-// How often the vehicle checks in with the station while on the pad.
-constexpr double kCheckInPeriod_s = 30.0;
-
 bool on_the_ground(MasterState s) {
   return s == MasterState::kIdle || s == MasterState::kCharging || s == MasterState::kStandby ||
          s == MasterState::kGrounded || s == MasterState::kLandedAway || s == MasterState::kDone;
 }
 
-// The vehicle's report at a check-in. `health` says what keeps it from
-// flying, if anything, in at most the 256 characters the station takes.
-void fill_check_in(station::CheckIn& c, Timestamp t, const autonomy::Engine& engine,
-                   const Vector3d& p_WB, const std::optional<msgs::BatteryStatus>& battery,
-                   const GeographicLib::LocalCartesian& geodetic,
-                   const std::optional<std::string>& grounded_reason) {
-  const MasterState s = engine.state();
-  c.t_s = t.seconds();
-  c.state = std::string(autonomy::to_string(s));
-  c.soc = std::clamp(engine.battery().soc(), 0.0, 1.0);
-  c.voltage_v = battery ? std::clamp(battery->voltage_v, 0.0, 100.0) : 0.0;
-  c.flights = engine.flight_count();
-  geodetic.Reverse(p_WB.x(), p_WB.y(), p_WB.z(), c.lat_deg, c.lon_deg, c.alt_m);
-  if (const auto e = engine.storage_error()) {
-    c.health = "storage: " + *e;
-  } else if (s == MasterState::kGrounded) {
-    c.health = "grounded: " + grounded_reason.value_or("no reason recorded");
-  } else {
-    c.health = "ok";
-  }
-  if (c.health.size() > 256) {
-    // Cut at a character's start: JSON must stay valid UTF-8.
-    c.health.resize(256);
-    while (!c.health.empty() && (static_cast<unsigned char>(c.health.back()) & 0xC0) == 0x80)
-      c.health.pop_back();
-    if (!c.health.empty() && static_cast<unsigned char>(c.health.back()) >= 0xC0)
-      c.health.pop_back();
-  }
-  c.mission_name = engine.mission_name();
-  c.mission_version = engine.mission_version();
-  c.next_flight_s = engine.next_flight_s(t);
+// The engine's configuration for this vehicle, site and mission.
+autonomy::EngineConfig engine_config(const VehicleConfig& vehicle, const sim::Scenario& scenario,
+                                     const guidance::MissionSpec& mission,
+                                     guidance::Trajectory planned, const estimation::Site& site,
+                                     int max_flights) {
+  autonomy::EngineConfig c;
+  c.params = vehicle.autonomy;
+  c.planner = {vehicle.limits, vehicle.planner};
+  c.mission = std::make_shared<const guidance::Trajectory>(std::move(planned));
+  c.cyclic = mission.repeat == guidance::Repeat::kCyclic;
+  if (!mission.geofence.empty())
+    c.geofence = std::make_shared<const guidance::Geofence>(mission.geofence);
+  c.mission_name = mission.name;
+  // The station as surveyed: B at rest on the pad centre, the landing point.
+  c.surveyed_home_p_WB = *site.home_p_WB;
+  c.surveyed_pad = {Vector3d(scenario.pad.x_m, scenario.pad.y_m, 0.0), scenario.pad.yaw_rad};
+  c.rest_height_m = site.home_p_WB->z();  // the pad surface is W's z = 0
+  c.q_BC = vehicle.camera.T_BC.q;
+  c.max_flights = max_flights;
+  return c;
 }
 
-// What the station said, applied: the campaign gates takeoffs (no takeoff
-// before the start, none while paused; the end ends the mission), and a
-// mission that passed the vehicle's checks is flown from the next takeoff,
-// also by an engine restarted after a reset (`config`).
-void apply_station(StationSession& station, autonomy::Engine& engine,
-                   autonomy::EngineConfig& config) {
-  const auto& campaign = station.campaign();
-  engine.set_paused(!campaign || *campaign == station::Campaign::kWaiting ||
-                    *campaign == station::Campaign::kPaused);
-  if (campaign && *campaign == station::Campaign::kEnded) engine.command_mission_end();
-  if (auto m = station.take_mission()) {
-    config.mission = m->mission;
-    config.cyclic = m->cyclic;
-    config.geofence = m->geofence;
-    config.mission_name = m->name;
-    config.mission_version = m->version;
-    engine.set_mission(std::move(*m));
+// One `aerie sim` run: the world (the simulator, its faults, the operator),
+// the vehicle's onboard software behind the vehicle boundary, and the
+// scoring and stopping rule that read the truth. Built in the order the
+// scheduler must run the tasks (the simulator's, the flight stack's, the
+// onboard ones, the station's), then run.
+class SitlRun {
+ public:
+  SitlRun(const VehicleConfig& vehicle, const sim::Scenario& scenario,
+          const AutonomyRunOptions& options)
+      : vehicle_(vehicle),
+        scenario_(scenario),
+        options_(options),
+        scheduler_(options.resume ? options.resume->t : Timestamp{}),
+        stop_({options.duration_s, options.finish_flight_s}),
+        scorer_(options.resume
+                    ? RunScorer(scenario.pad, options.resume->tally, options.resume->touchdowns_P)
+                    : RunScorer(scenario.pad)) {}
+  ~SitlRun() { remove_temporary_files(); }
+  SitlRun(const SitlRun&) = delete;
+  SitlRun& operator=(const SitlRun&) = delete;
+
+  [[nodiscard]] Status build(const guidance::MissionSpec& mission, guidance::Trajectory planned,
+                             const vision::TagBundle& bundle);
+  [[nodiscard]] AutonomyRunReport run();
+
+ private:
+  [[nodiscard]] Status add_onboard(const guidance::MissionSpec& mission,
+                                   guidance::Trajectory planned, const vision::TagBundle& bundle);
+  [[nodiscard]] Status add_station();
+  void add_world_tasks();
+  void tick(Timestamp t);
+  void computer_faults(Timestamp t);
+  void score(MasterState s);
+  void pass_events();
+  void note(const StationNote& n);
+  void station_tick(Timestamp t);
+  void end_flight(const autonomy::FlightRecord& rec, bool crashed);
+  [[nodiscard]] bool checkpoint_due(MasterState s, Timestamp t) const;
+  void checkpoint(Timestamp t);
+  void finish();
+  void remove_temporary_files();
+
+  const std::chrono::steady_clock::time_point wall_start_ = std::chrono::steady_clock::now();
+  const VehicleConfig& vehicle_;
+  const sim::Scenario& scenario_;
+  const AutonomyRunOptions& options_;
+  Scheduler scheduler_;
+  std::unique_ptr<sim::Simulator> sim_;
+  estimation::Site site_;
+  std::string storage_path_, payload_dir_;
+  std::unique_ptr<Onboard> onboard_;
+  std::unique_ptr<OperatorScript> operator_;
+  RunStopRule stop_;
+  RunScorer scorer_;
+  FaultPhases phases_;
+  AutonomyRunReport report_;
+
+  MasterState last_state_ = MasterState::kIdle;
+  Vector2d touchdown_est_P_ = Vector2d::Zero();  // the vehicle's own view
+  // Flights end at their touchdown and are scored then; a flight whose
+  // engine was restarted in the air continues under the new one.
+  std::optional<autonomy::FlightRecord> continued_;  // cut by a restart in the air
+  int last_scored_ = 0;
+  // The scenario's on-board computer resets (by index in the simulator's
+  // timeline, which knows the liftoffs they may count from).
+  std::vector<bool> reset_done_;
+  int checkpointed_flight_ = 0;
+  double checkpoint_due_s_ = 0.0;
+  double last_progress_s_ = 0.0;
+};
+
+Status SitlRun::build(const guidance::MissionSpec& mission, guidance::Trajectory planned,
+                      const vision::TagBundle& bundle) {
+  const std::optional<RunCheckpoint>& resume = options_.resume;
+  sim::Scenario world = scenario_;
+  if (resume) world.initial_soc = resume->soc;
+  sim_ = std::make_unique<sim::Simulator>(vehicle_.sim, world, scheduler_, sim::SimTiming{},
+                                          restart_of(resume));
+  sim_->attach_camera(vehicle_.camera, bundle);
+  site_ = site_of(scenario_, vehicle_.sim.model);
+  if (Status st = add_onboard(mission, std::move(planned), bundle); !st) return st;
+  if (vehicle_.payload) sim_->attach_payload(vehicle_.payload->camera);
+  onboard_->start(scheduler_);
+  if (Status st = add_station(); !st) return st;
+  add_world_tasks();
+
+  if (resume) {
+    report_.flights_before = resume->last_flight;
+    report_.time_in_state_s = resume->time_in_state_s;
+    report_.charge_failures = resume->charge_failures;
+    report_.aborted_approaches = resume->aborted_approaches;
+    last_scored_ = resume->last_flight;
+    checkpoint_due_s_ = resume->t.seconds() + options_.checkpoint_interval_s;
+  }
+  checkpointed_flight_ = last_scored_;
+  last_state_ = onboard_->engine().state();
+  reset_done_.assign(sim_->faults().faults().size(), false);
+  for (size_t i = 0; resume && i < reset_done_.size(); ++i)
+    reset_done_[i] = sim_->faults().faults()[i].start_s() < resume->t.seconds();
+  return {};
+}
+
+// The onboard software, on the simulated vehicle: its storage (a fresh
+// temporary file when none is kept) and its capture store.
+Status SitlRun::add_onboard(const guidance::MissionSpec& mission, guidance::Trajectory planned,
+                            const vision::TagBundle& bundle) {
+  storage_path_ = options_.storage_path;
+  if (storage_path_.empty()) {
+    storage_path_ = (std::filesystem::temp_directory_path() /
+                     ("aerie_engine_" + std::to_string(::getpid()) + ".sqlite"))
+                        .string();
+    for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(storage_path_ + suffix);
+  }
+  payload_dir_ = options_.payload_dir.empty() ? storage_path_ + ".captures" : options_.payload_dir;
+  if (options_.payload_dir.empty()) std::filesystem::remove_all(payload_dir_);
+  if (scenario_.payload_store_quota_bytes && !vehicle_.payload)
+    return Error{"scenario " + scenario_.name + ": payload.store_quota_mb is given, but vehicle " +
+                 vehicle_.name + " has no payload"};
+  OnboardStorage where{storage_path_, payload_dir_, 0};
+  if (vehicle_.payload)
+    where.payload_quota_bytes =
+        scenario_.payload_store_quota_bytes.value_or(vehicle_.payload->store_quota_bytes);
+  auto onboard = Onboard::create(
+      vehicle_, *sim_, scheduler_, estimator_params_for(scenario_, vehicle_.estimator), site_,
+      bundle,
+      engine_config(vehicle_, scenario_, mission, std::move(planned), site_, options_.max_flights),
+      where);
+  if (!onboard) return onboard.error();
+  onboard_ = std::move(onboard).value();
+  onboard_->stack().set_pilot([this](Timestamp t) { tick(t); });
+  return {};
+}
+
+// The landing station: the vehicle's link, and the operator's scripted actions.
+Status SitlRun::add_station() {
+  if (!options_.station_url.empty()) {
+    auto client = station::StationClient::create(options_.station_url, options_.station_token, 2.0);
+    if (!client) return client.error();
+    onboard_->attach_station(std::make_unique<StationSession>(
+        std::make_unique<StationLink>(std::move(client).value(), scenario_.link_mbps,
+                                      1.0 / kGuidanceRateHz),
+        vehicle_, kStationCheckInPeriod_s, 0, mission_context(scenario_, vehicle_)));
+  }
+  if (!scenario_.operator_actions.empty()) {
+    if (!onboard_->station() || options_.station_operator_token.empty())
+      return Error{"scenario " + scenario_.name +
+                   ": its operator: timeline needs a landing station and its operator's token"};
+    auto client =
+        station::StationClient::create(options_.station_url, options_.station_operator_token, 2.0);
+    if (!client) return client.error();
+    operator_ =
+        std::make_unique<OperatorScript>(scenario_.operator_actions, std::move(client).value(),
+                                         options_.resume ? options_.resume->t : Timestamp{});
+  }
+  return {};
+}
+
+// The station: downlink and check-ins while on the pad (after the pilot).
+void SitlRun::add_world_tasks() {
+  if (onboard_->station())
+    scheduler_.add("station", Duration::period_of(kGuidanceRateHz),
+                   [this](Timestamp t) { station_tick(t); });
+}
+
+// The link is up while B rests on the pad with its contacts, unless a
+// fault takes it or the station down.
+void SitlRun::station_tick(Timestamp t) {
+  if (operator_) {
+    operator_->step(t);
+    for (const StationNote& n : operator_->take_notes()) note(n);
+  }
+  const MasterState s = onboard_->engine().state();
+  const Vector3d d = onboard_->inputs().state.p_WB - site_.home_p_WB.value();
+  const bool on_pad =
+      sim_->resting() && on_the_ground(s) && d.head<2>().norm() < 0.5 * scenario_.pad.size_m + 0.5;
+  const bool up = on_pad && !sim_->faults().active(sim::FaultType::kLinkDown, t) &&
+                  !sim_->faults().active(sim::FaultType::kStationDown, t);
+  onboard_->station_step(t, up, [this](const StationNote& n) { note(n); });
+}
+
+// A station's note, logged as an event in the engine's state.
+void SitlRun::note(const StationNote& n) {
+  const std::string st(autonomy::to_string(onboard_->engine().state()));
+  autonomy::EventRecord e{n.t_s, n.event, st, st, n.detail};
+  if (options_.on_event) options_.on_event(e);
+  if (options_.keep_events) report_.events.push_back(std::move(e));
+}
+
+// What the engines of the run logged, as they log it, counted here (a long
+// run need not keep them all in memory).
+void SitlRun::pass_events() {
+  for (autonomy::EventRecord& e : onboard_->take_events()) {
+    if (e.event == "pad_found") phases_.pad_found(onboard_->engine().flight_count(), *sim_);
+    if (e.event == "charging_failed" || e.event == "charge_retries_exhausted")
+      ++report_.charge_failures;
+    if (e.event == "approach_aborted") ++report_.aborted_approaches;
+    if (options_.on_event) options_.on_event(e);
+    if (options_.keep_events) report_.events.push_back(std::move(e));
+  }
+}
+
+// The engine's tick (the flight stack's guidance group): the onboard
+// software's inputs, the world's faults on its computer, the engine, then
+// the scoring and the stopping rule.
+void SitlRun::tick(Timestamp t) {
+  onboard_->read_inputs(t);
+  computer_faults(t);
+  if (!onboard_->running()) return;  // its storage would not restart it
+  onboard_->step_engine();
+  pass_events();
+  const MasterState s = onboard_->engine().state();
+  score(s);
+  last_state_ = s;
+  if (checkpoint_due(s, t)) checkpoint(t);
+  if (options_.stop_requested && options_.stop_requested()) {
+    report_.interrupted = true;
+    scheduler_.request_stop();
+  }
+  if (options_.progress && t.seconds() - last_progress_s_ >= 60.0) {
+    last_progress_s_ = t.seconds();
+    options_.progress(t.seconds(), onboard_->engine().flight_count());
+  }
+  if (stop_.update(t, s, sim_->resting(), sim_->crash().has_value()) != RunStop::kGoOn)
+    scheduler_.request_stop();
+}
+
+// The scenario's resets of the onboard computer, and its full disk.
+void SitlRun::computer_faults(Timestamp t) {
+  bool reset = false;
+  for (size_t i = 0; i < reset_done_.size(); ++i) {
+    const sim::Fault& f = sim_->faults().faults()[i];
+    if (f.type == sim::FaultType::kComputerReset && !reset_done_[i] && t.seconds() >= f.start_s()) {
+      reset_done_[i] = true;
+      reset = true;
+    }
+  }
+  // A full disk: the storage takes no writes while the fault lasts.
+  onboard_->storage().simulate_full_disk(sim_->faults().active(sim::FaultType::kStorageFull, t) !=
+                                         nullptr);
+  if (!reset) return;
+  pass_events();
+  const auto& flights = onboard_->engine().flights();
+  if (!flights.empty() && flights.back().number > last_scored_) continued_ = flights.back();
+  if (Status st = onboard_->restart_computer(); !st) {
+    report_.storage_error = st.error().message;
+    scheduler_.request_stop();
+  }
+}
+
+// Where the vehicle really is, for the scoring (truth), and the faults'
+// phases; at a touchdown the flight is scored.
+void SitlRun::score(MasterState s) {
+  const autonomy::Engine& engine = onboard_->engine();
+  const sim::BodyState& truth = sim_->state();
+  phases_.update(s, engine.flight_count(), truth.p_WB.z() - site_.home_p_WB->z(), *sim_);
+  if (autonomy::MasterStateMachine::airborne(s))
+    scorer_.track(engine.flight_count() + (s == MasterState::kTakeoff ? 1 : 0), truth.p_WB);
+  report_.time_in_state_s[std::string(autonomy::to_string(s))] += 1.0 / kGuidanceRateHz;
+  const bool down = s == MasterState::kCharging || s == MasterState::kLandedAway;
+  if (s == last_state_ || !down || engine.flights().empty()) return;
+  // A touchdown: score where the vehicle really is, in the pad frame.
+  const autonomy::FlightRecord& f = engine.flights().back();
+  scorer_.touchdown(f.number, truth.p_WB, sim_->gps().drift().head<2>().norm());
+  const auto& pad = onboard_->engine_config().surveyed_pad;
+  touchdown_est_P_ =
+      Eigen::Rotation2Dd(-pad.yaw) * (onboard_->inputs().state.p_WB.head<2>() - pad.p_WP.head<2>());
+  if (f.number > last_scored_ && f.touchdown_s >= 0.0) end_flight(f, false);
+}
+
+// A flight has ended: scored, reported to the station, passed on.
+void SitlRun::end_flight(const autonomy::FlightRecord& rec, bool crashed) {
+  const autonomy::FlightRecord f =
+      continued_ && continued_->number == rec.number ? merge(*continued_, rec) : rec;
+  continued_.reset();
+  const ScoredFlight sf = scorer_.score(f, crashed);
+  scorer_.count(sf);
+  if (StationSession* station = onboard_->station()) {
+    station::FlightReport r;
+    r.number = f.number;
+    r.takeoff_s = f.takeoff_s;
+    r.touchdown_s = f.touchdown_s;
+    r.outcome = sf.outcome;
+    r.x_m = touchdown_est_P_.x();
+    r.y_m = touchdown_est_P_.y();
+    r.mission_name = f.mission_name;
+    r.mission_version = f.mission_version;
+    station->report_flight(r);
+  }
+  report_.flights.push_back(sf);
+  last_scored_ = f.number;
+  if (options_.on_flight) options_.on_flight(sf);
+}
+
+// Checkpoints: at every flight's end once at rest, and every interval on the ground.
+bool SitlRun::checkpoint_due(MasterState s, Timestamp t) const {
+  if (options_.checkpoint_path.empty() || !on_the_ground(s) || !sim_->resting() || sim_->crash())
+    return false;
+  return last_scored_ > checkpointed_flight_ || t.seconds() >= checkpoint_due_s_;
+}
+
+void SitlRun::checkpoint(Timestamp t) {
+  RunCheckpoint cp;
+  cp.t = t;
+  cp.soc = sim_->battery().state_of_charge();
+  cp.p_WB = sim_->state().p_WB;
+  cp.q_WB = sim_->state().q_WB;
+  cp.wind_direction_rad = sim_->wind_direction_rad();
+  cp.last_flight = last_scored_;
+  cp.tally = scorer_.tally();
+  cp.touchdowns_P = scorer_.touchdowns_P();
+  cp.time_in_state_s = report_.time_in_state_s;
+  cp.charge_failures = report_.charge_failures;
+  cp.aborted_approaches = report_.aborted_approaches;
+  const std::string note = options_.checkpoint_note ? options_.checkpoint_note(cp) : "";
+  if (Status st = onboard_->storage().snapshot(options_.checkpoint_path, note); !st)
+    report_.checkpoint_error = st.error().message;
+  checkpointed_flight_ = last_scored_;
+  checkpoint_due_s_ = t.seconds() + options_.checkpoint_interval_s;
+}
+
+AutonomyRunReport SitlRun::run() {
+  scheduler_.run_until(stop_.hard_end());
+  // The station hears of the state the run ended in.
+  if (onboard_->station() && !sim_->crash() && onboard_->running()) {
+    onboard_->check_in_next_step();
+    station_tick(scheduler_.now());
+  }
+  report_.sim_s = scheduler_.now().seconds();
+  report_.wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
+  if (onboard_->running()) finish();
+  return std::move(report_);
+}
+
+// The run's last flight, checkpoint and figures.
+void SitlRun::finish() {
+  pass_events();
+  const autonomy::Engine& engine = onboard_->engine();
+  const bool crashed = sim_->crash().has_value();
+  // The flight in the air when the run ended (a crash, or the end of time).
+  if (!engine.flights().empty() && engine.flights().back().number > last_scored_) {
+    end_flight(engine.last_flight(), crashed);
+  } else if (continued_) {
+    end_flight(*continued_, crashed);
+  }
+  // The end of a run on the ground is a checkpoint too: a longer --duration
+  // resumes from exactly there.
+  if (!options_.checkpoint_path.empty() && on_the_ground(engine.state()) && sim_->resting() &&
+      !crashed)
+    checkpoint(scheduler_.now());
+  const RunTally tally = scorer_.tally();
+  report_.landed_on_pad = tally.landed_on_pad;
+  report_.landed_off_pad = tally.landed_off_pad;
+  report_.emergency_landings = tally.emergency_landings;
+  report_.crashes = tally.crashes;
+  report_.searches = tally.searches;
+  report_.landing_error_2sigma_major_m = tally.landing_error_2sigma_major_m;
+  report_.landing_error_2sigma_minor_m = tally.landing_error_2sigma_minor_m;
+  const auto mission_time = report_.time_in_state_s.find("mission");
+  if (mission_time != report_.time_in_state_s.end() && report_.sim_s > 0.0)
+    report_.data_flight_fraction = mission_time->second / report_.sim_s;
+  if (crashed) {
+    report_.crash_reason = sim_->crash()->reason;
+    report_.crashes = 1;  // also when it came after a touchdown (a tip-over)
+  }
+  report_.final_state = std::string(autonomy::to_string(engine.state()));
+  report_.engine_flight_count = engine.flight_count();
+  if (engine.state() == MasterState::kGrounded)
+    report_.grounded_reason = onboard_->grounded_reason();
+  if (!report_.storage_error) report_.storage_error = engine.storage_error();
+  if (const StationSession* station = onboard_->station()) {
+    const StationLink& link = station->link();
+    report_.downlinked = link.tally().downlinked;
+    report_.downlinked_bytes = link.tally().downlinked_bytes;
+    report_.downlink_s = link.tally().downlink_s;
+    report_.link_interruptions = link.tally().interruptions;
+    report_.link_error = link.last_error();
+  }
+  report_.final_soc = sim_->battery().state_of_charge();
+  report_.on_pad = sim_->resting() && !crashed && scenario_.pad.contains(sim_->state().p_WB);
+  report_.payload_error = onboard_->payload_error();
+  if (payload::CaptureStore* captures = onboard_->captures()) {
+    if (auto lost = captures->lost(); lost) report_.data_lost = *lost;
+    report_.captures = captures->count();
+    report_.capture_bytes = captures->total_bytes();
+    report_.captures_refused = captures->refused();
+  }
+}
+
+// A run that keeps no storage or captures leaves none behind.
+void SitlRun::remove_temporary_files() {
+  if (onboard_) onboard_->close_captures();
+  if (options_.payload_dir.empty() && !payload_dir_.empty())
+    std::filesystem::remove_all(payload_dir_);
+  if (options_.storage_path.empty() && !storage_path_.empty()) {
+    onboard_.reset();
+    for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(storage_path_ + suffix);
   }
 }
 
@@ -203,403 +497,9 @@ Result<AutonomyRunReport> run_autonomy(const VehicleConfig& vehicle, const sim::
   }
   auto bundle = vision::load_bundle_file(scenario.bundle_path);
   if (!bundle) return bundle.error();
-
-  const auto wall_start = std::chrono::steady_clock::now();
-  const std::optional<RunCheckpoint>& resume = options.resume;
-  Scheduler scheduler(resume ? resume->t : Timestamp{});
-  sim::Scenario world = scenario;
-  if (resume) world.initial_soc = resume->soc;
-  sim::Simulator sim(vehicle.sim, world, scheduler, {}, restart_of(resume));
-  sim.attach_camera(vehicle.camera, *bundle);
-  const estimation::Site site = site_of(scenario, vehicle.sim.model);
-  EkfStateSource ekf(sim, vehicle.estimator, site);
-  FlightStack stack(vehicle, sim, scheduler, ekf);
-  vision::LandingVision vision(vehicle.camera, *bundle, vehicle.vision);
-  vision::PoseBuffer poses;
-
-  // The station as surveyed: B at rest on the pad centre, the landing point.
-  const Vector3d home = *site.home_p_WB;
-  const double rest_height = home.z();  // the pad surface is W's z = 0
-  autonomy::EngineConfig config;
-  config.params = vehicle.autonomy;
-  config.planner = {vehicle.limits, vehicle.planner};
-  config.mission = std::make_shared<const guidance::Trajectory>(std::move(planned).value());
-  config.cyclic = mission.repeat == guidance::Repeat::kCyclic;
-  if (!mission.geofence.empty()) {
-    config.geofence = std::make_shared<const guidance::Geofence>(mission.geofence);
-  }
-  config.mission_name = mission.name;
-  config.surveyed_home_p_WB = home;
-  config.surveyed_pad = {Vector3d(scenario.pad.x_m, scenario.pad.y_m, 0.0), scenario.pad.yaw_rad};
-  config.rest_height_m = rest_height;
-  config.q_BC = vehicle.camera.T_BC.q;
-  config.max_flights = options.max_flights;
-
-  std::unique_ptr<autonomy::Storage> storage;
-  std::string storage_path = options.storage_path;
-  if (storage_path.empty()) {
-    storage_path = (std::filesystem::temp_directory_path() /
-                    ("aerie_engine_" + std::to_string(::getpid()) + ".sqlite"))
-                       .string();
-    for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(storage_path + suffix);
-  }
-  auto opened = autonomy::Storage::open(storage_path, vehicle.autonomy.storage_max_events);
-  if (!opened) return opened.error();
-  storage = std::move(opened).value();
-  auto created = autonomy::Engine::create(config, storage.get());
-  if (!created) return created.error();
-  std::unique_ptr<autonomy::Engine> engine = std::move(created).value();
-
-  // The payload: captures while the engine has it on, into the onboard store.
-  const bool keep_payload = !options.payload_dir.empty();
-  const std::string payload_dir = keep_payload ? options.payload_dir : storage_path + ".captures";
-  if (!keep_payload) std::filesystem::remove_all(payload_dir);
-  std::unique_ptr<payload::CaptureStore> captures;
-  auto open_captures = [&]() -> Status {
-    captures.reset();
-    auto s = payload::CaptureStore::open(
-        payload_dir, storage_path,
-        scenario.payload_store_quota_bytes.value_or(vehicle.payload->store_quota_bytes));
-    if (!s) return s.error();
-    captures = std::move(s).value();
-    return {};
-  };
-  if (scenario.payload_store_quota_bytes && !vehicle.payload)
-    return Error{"scenario " + scenario.name + ": payload.store_quota_mb is given, but vehicle " +
-                 vehicle.name + " has no payload"};
-  if (vehicle.payload) {
-    if (Status st = open_captures(); !st) return st.error();
-    sim.attach_payload(vehicle.payload->camera);
-  }
-  PayloadRecorder recorder(site);
-
-  // The landing station: the link, up while the vehicle rests on the pad,
-  // and the operator's scripted actions.
-  std::unique_ptr<StationSession> station;
-  std::unique_ptr<OperatorScript> operator_script;
-  if (!options.station_url.empty()) {
-    auto client = station::StationClient::create(options.station_url, options.station_token, 2.0);
-    if (!client) return client.error();
-    station = std::make_unique<StationSession>(
-        std::make_unique<StationLink>(std::move(client).value(), scenario.link_mbps,
-                                      1.0 / kGuidanceRateHz),
-        vehicle, kCheckInPeriod_s, 0, mission_context(scenario, vehicle));
-  }
-  if (!scenario.operator_actions.empty()) {
-    if (!station || options.station_operator_token.empty())
-      return Error{"scenario " + scenario.name +
-                   ": its operator: timeline needs a landing station and its operator's token"};
-    auto client =
-        station::StationClient::create(options.station_url, options.station_operator_token, 2.0);
-    if (!client) return client.error();
-    operator_script = std::make_unique<OperatorScript>(
-        scenario.operator_actions, std::move(client).value(), resume ? resume->t : Timestamp{});
-  }
-  const GeographicLib::LocalCartesian geodetic(site.lat_deg, site.lon_deg, site.alt_m);
-  Vector2d touchdown_est_P = Vector2d::Zero();  // the vehicle's own view
-
-  SimVehicleIo io(stack, sim, ekf, vision, home.z());
-  AutonomyRunReport report;
-  autonomy::VehicleInputs in;
-  std::deque<Timestamp> frame_times;
-  std::optional<msgs::BatteryStatus> battery;
-  std::optional<msgs::ChargerStatus> charger;
-  std::optional<msgs::RpmSample> rpm;
-  MasterState last_state = engine->state();
-  RunScorer scorer = resume ? RunScorer(scenario.pad, resume->tally, resume->touchdowns_P)
-                            : RunScorer(scenario.pad);
-  if (resume) {
-    report.flights_before = resume->last_flight;
-    report.time_in_state_s = resume->time_in_state_s;
-    report.charge_failures = resume->charge_failures;
-    report.aborted_approaches = resume->aborted_approaches;
-  }
-  FaultPhases phases;
-  // What the engines of the run logged, as they log it, counted here (a
-  // long run need not keep them all in memory).
-  auto pass_events = [&] {
-    for (autonomy::EventRecord& e : engine->take_events()) {
-      if (e.event == "pad_found") phases.pad_found(engine->flight_count(), sim);
-      if (e.event == "charging_failed" || e.event == "charge_retries_exhausted")
-        ++report.charge_failures;
-      if (e.event == "approach_aborted") ++report.aborted_approaches;
-      if (e.to == "grounded" && e.from != "grounded")
-        report.grounded_reason = e.detail.empty() ? e.event : e.detail;
-      if (options.on_event) options.on_event(e);
-      if (options.keep_events) report.events.push_back(std::move(e));
-    }
-  };
-  // Flights end at their touchdown and are scored then; a flight whose
-  // engine was restarted in the air continues under the new one.
-  std::optional<autonomy::FlightRecord> continued;  // cut by a restart in the air
-  int last_scored = resume ? resume->last_flight : 0;
-  auto end_flight = [&](const autonomy::FlightRecord& rec, bool crashed) {
-    const autonomy::FlightRecord f =
-        continued && continued->number == rec.number ? merge(*continued, rec) : rec;
-    continued.reset();
-    const ScoredFlight sf = scorer.score(f, crashed);
-    scorer.count(sf);
-    if (station) {
-      station::FlightReport r;
-      r.number = f.number;
-      r.takeoff_s = f.takeoff_s;
-      r.touchdown_s = f.touchdown_s;
-      r.outcome = sf.outcome;
-      r.x_m = touchdown_est_P.x();
-      r.y_m = touchdown_est_P.y();
-      r.mission_name = f.mission_name;
-      r.mission_version = f.mission_version;
-      station->report_flight(r);
-    }
-    report.flights.push_back(sf);
-    last_scored = f.number;
-    if (options.on_flight) options.on_flight(sf);
-  };
-  // The scenario's on-board computer resets (by index in the simulator's
-  // timeline, which knows the liftoffs they may count from).
-  std::vector<bool> reset_done(sim.faults().faults().size(), false);
-  for (size_t i = 0; resume && i < reset_done.size(); ++i)
-    reset_done[i] = sim.faults().faults()[i].start_s() < resume->t.seconds();
-  // Checkpoints: at every flight's end once at rest, and every interval on the ground.
-  int checkpointed_flight = last_scored;
-  double checkpoint_due_s = resume ? resume->t.seconds() + options.checkpoint_interval_s : 0.0;
-  auto checkpoint = [&](Timestamp t) {
-    RunCheckpoint cp;
-    cp.t = t;
-    cp.soc = sim.battery().state_of_charge();
-    cp.p_WB = sim.state().p_WB;
-    cp.q_WB = sim.state().q_WB;
-    cp.wind_direction_rad = sim.wind_direction_rad();
-    cp.last_flight = last_scored;
-    cp.tally = scorer.tally();
-    cp.touchdowns_P = scorer.touchdowns_P();
-    cp.time_in_state_s = report.time_in_state_s;
-    cp.charge_failures = report.charge_failures;
-    cp.aborted_approaches = report.aborted_approaches;
-    const std::string note = options.checkpoint_note ? options.checkpoint_note(cp) : "";
-    if (Status st = storage->snapshot(options.checkpoint_path, note); !st)
-      report.checkpoint_error = st.error().message;
-    checkpointed_flight = last_scored;
-    checkpoint_due_s = t.seconds() + options.checkpoint_interval_s;
-  };
-  auto checkpoint_now = [&](MasterState s, Timestamp t) {
-    if (options.checkpoint_path.empty() || !on_the_ground(s) || !sim.resting() || sim.crash())
-      return false;
-    return last_scored > checkpointed_flight || t.seconds() >= checkpoint_due_s;
-  };
-  double last_progress = 0.0;
-  std::optional<double> terminal_since;
-  const double end_s = options.duration_s;
-
-  // Vehicle poses for the camera's latency compensation.
-  scheduler.add("poses", Duration::period_of(50.0), [&](Timestamp t) {
-    if (!io.camera_on()) return;
-    const msgs::StateEstimate e = stack.state();
-    poses.add(t, geometry::Pose{e.q_WB, e.p_WB});
-  });
-  // The landing vision: every frame delivered, while the camera is on.
-  scheduler.add("vision", Duration::period_of(kGuidanceRateHz), [&](Timestamp t) {
-    for (const auto& frame : sim.take_camera(t)) {
-      const std::optional<geometry::Pose> T_WB = poses.at(frame.t);
-      const vision::FrameResult r = vision.process(frame.image, frame.t, T_WB);
-      // §4.2: the pad in view re-localises the vehicle against its survey.
-      if (r.measurement && T_WB)
-        relocalise_on_pad(ekf.estimator(), vision.filter(), config.surveyed_pad.p_WP, *T_WB,
-                          *r.measurement);
-      frame_times.push_back(frame.t);
-      if (!r.detections.empty()) in.last_tag_seen = frame.t;
-    }
-    while (!frame_times.empty() && (t - frame_times.front()).seconds() > 2.0)
-      frame_times.pop_front();
-  });
-
-  // Captures are tagged as they arrive (the camera's task runs just before).
-  if (vehicle.payload) {
-    scheduler.add("payload", Duration::period_of(kGuidanceRateHz), [&](Timestamp t) {
-      for (const msgs::ThermalImage& img : sim.take_thermal(t)) {
-        if (report.payload_error || !captures) continue;
-        if (Status st = recorder.record(*captures, img, ekf.estimate(t), engine->flight_count());
-            !st)
-          report.payload_error = st.error().message;
-      }
-    });
-  }
-
-  // The station: downlink and check-ins while on the pad (after the pilot).
-  auto note = [&](const StationNote& n) {
-    const std::string st(autonomy::to_string(engine->state()));
-    autonomy::EventRecord e{n.t_s, n.event, st, st, n.detail};
-    if (options.on_event) options.on_event(e);
-    if (options.keep_events) report.events.push_back(std::move(e));
-  };
-  auto station_step = [&](Timestamp t) {
-    if (operator_script) {
-      operator_script->step(t);
-      for (const StationNote& n : operator_script->take_notes()) note(n);
-    }
-    const MasterState s = engine->state();
-    const Vector3d d = in.state.p_WB - home;
-    const bool on_pad =
-        sim.resting() && on_the_ground(s) && d.head<2>().norm() < 0.5 * scenario.pad.size_m + 0.5;
-    const bool up = on_pad && !sim.faults().active(sim::FaultType::kLinkDown, t) &&
-                    !sim.faults().active(sim::FaultType::kStationDown, t);
-    station->step(t, up, captures.get(), [&](station::CheckIn& c) {
-      fill_check_in(c, t, *engine, in.state.p_WB, battery, geodetic, report.grounded_reason);
-    });
-    for (const StationNote& n : station->take_notes()) note(n);
-    apply_station(*station, *engine, config);
-  };
-  if (station) scheduler.add("station", Duration::period_of(kGuidanceRateHz), station_step);
-
-  stack.set_pilot([&](Timestamp t) {
-    for (auto& b : sim.take_battery(t)) battery = b;
-    for (auto& c : sim.take_charger(t)) charger = c;
-    for (auto& r : sim.take_rpm(t)) rpm = r;
-    in.t = t;
-    in.state = ekf.estimate(t);
-    in.health = ekf.estimator().health();
-    in.reference = stack.reference();
-    const auto* cur = stack.sequencer().current();
-    in.playing = cur ? std::optional<uint64_t>(cur->id) : std::nullopt;
-    in.armed = stack.controller().armed();
-    in.motors_idle = stack.controller().idle();
-    in.emergency_controller = stack.controller().emergency();
-    in.thrust_mps2 = stack.controller().rate_setpoint().thrust_mps2;
-    in.hover_thrust_mps2 = stack.controller().hover_thrust();
-    in.camera_on = io.camera_on();
-    in.camera_rate_hz = static_cast<double>(frame_times.size()) / 2.0;
-    in.pad = &vision.filter();
-    in.battery = battery;
-    in.charger = charger;
-    in.rpm = rpm;
-
-    bool reset = false;
-    for (size_t i = 0; i < reset_done.size(); ++i) {
-      const sim::Fault& f = sim.faults().faults()[i];
-      if (f.type == sim::FaultType::kComputerReset && !reset_done[i] &&
-          t.seconds() >= f.start_s()) {
-        reset_done[i] = true;
-        reset = true;
-      }
-    }
-    // A full disk: the storage takes no writes while the fault lasts.
-    storage->simulate_full_disk(sim.faults().active(sim::FaultType::kStorageFull, t) != nullptr);
-    if (reset) {
-      // A software reset: the engine's memory is gone, the storage is not.
-      pass_events();
-      if (!engine->flights().empty() && engine->flights().back().number > last_scored)
-        continued = engine->flights().back();
-      engine.reset();
-      auto again = autonomy::Engine::create(config, storage.get());
-      if (!again) {
-        report.storage_error = again.error().message;
-        scheduler.request_stop();
-        return;
-      }
-      engine = std::move(again).value();
-      // The payload process restarts too: its store recovers from the disk,
-      // and the link asks the station where its transfer stood.
-      if (captures) {
-        if (Status st = open_captures(); !st) report.payload_error = st.error().message;
-      }
-      if (station) {
-        station->reset();
-        apply_station(*station, *engine, config);
-      }
-    }
-    engine->step(in, io);
-    pass_events();
-    const MasterState s = engine->state();
-    phases.update(s, engine->flight_count(), sim.state().p_WB.z() - rest_height, sim);
-    if (autonomy::MasterStateMachine::airborne(s)) {
-      scorer.track(engine->flight_count() + (s == MasterState::kTakeoff ? 1 : 0), sim.state().p_WB);
-    }
-    report.time_in_state_s[std::string(autonomy::to_string(s))] += 1.0 / kGuidanceRateHz;
-    const bool down = s == MasterState::kCharging || s == MasterState::kLandedAway;
-    if (s != last_state && down && !engine->flights().empty()) {
-      // A touchdown: score where the vehicle really is, in the pad frame.
-      const autonomy::FlightRecord& f = engine->flights().back();
-      scorer.touchdown(f.number, sim.state().p_WB, sim.gps().drift().head<2>().norm());
-      touchdown_est_P = Eigen::Rotation2Dd(-config.surveyed_pad.yaw) *
-                        (in.state.p_WB.head<2>() - config.surveyed_pad.p_WP.head<2>());
-      if (f.number > last_scored && f.touchdown_s >= 0.0) end_flight(f, false);
-    }
-    last_state = s;
-    if (checkpoint_now(s, t)) checkpoint(t);
-    if (options.stop_requested && options.stop_requested()) {
-      report.interrupted = true;
-      scheduler.request_stop();
-    }
-    if (options.progress && t.seconds() - last_progress >= 60.0) {
-      last_progress = t.seconds();
-      options.progress(t.seconds(), engine->flight_count());
-    }
-    const bool terminal =
-        s == MasterState::kDone || s == MasterState::kGrounded || s == MasterState::kLandedAway;
-    // A flight in the air at the end is flown to its end, not cut.
-    const bool airborne = autonomy::MasterStateMachine::airborne(s);
-    const bool over =
-        t.seconds() >= end_s && (!airborne || t.seconds() >= end_s + options.finish_flight_s);
-    // A terminal state ends the run once the vehicle is at rest (a touchdown
-    // misjudged in the air must still fall and be scored).
-    if (terminal && !terminal_since) terminal_since = t.seconds();
-    const bool settled = terminal && (sim.resting() || t.seconds() - *terminal_since > 60.0);
-    if (sim.crash() || settled || over) scheduler.request_stop();
-  });
-  scheduler.run_until(Timestamp::from_seconds(end_s + options.finish_flight_s + 1.0));
-
-  // The station hears of the state the run ended in.
-  if (station && !sim.crash()) {
-    station->check_in_next_step();
-    station_step(scheduler.now());
-  }
-  report.sim_s = scheduler.now().seconds();
-  report.wall_s =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  pass_events();
-  // The flight in the air when the run ended (a crash, or the end of time).
-  if (!engine->flights().empty() && engine->flights().back().number > last_scored) {
-    end_flight(engine->last_flight(), sim.crash().has_value());
-  } else if (continued) {
-    end_flight(*continued, sim.crash().has_value());
-  }
-  // The end of a run on the ground is a checkpoint too: a longer --duration
-  // resumes from exactly there.
-  if (!options.checkpoint_path.empty() && on_the_ground(engine->state()) && sim.resting() &&
-      !sim.crash())
-    checkpoint(scheduler.now());
-  tally(scorer, report);
-  if (sim.crash()) {
-    report.crash_reason = sim.crash()->reason;
-    report.crashes = 1;  // also when it came after a touchdown (a tip-over)
-  }
-  report.final_state = std::string(autonomy::to_string(engine->state()));
-  report.engine_flight_count = engine->flight_count();
-  if (engine->state() != MasterState::kGrounded) report.grounded_reason.reset();
-  if (!report.storage_error) report.storage_error = engine->storage_error();
-  if (station) {
-    const StationLink& link = station->link();
-    report.downlinked = link.tally().downlinked;
-    report.downlinked_bytes = link.tally().downlinked_bytes;
-    report.downlink_s = link.tally().downlink_s;
-    report.link_interruptions = link.tally().interruptions;
-    report.link_error = link.last_error();
-  }
-  report.final_soc = sim.battery().state_of_charge();
-  report.on_pad = sim.resting() && !sim.crash() && scenario.pad.contains(sim.state().p_WB);
-  if (captures) {
-    if (auto lost = captures->lost(); lost) report.data_lost = *lost;
-    report.captures = captures->count();
-    report.capture_bytes = captures->total_bytes();
-    report.captures_refused = captures->refused();
-    captures.reset();
-  }
-  if (!keep_payload) std::filesystem::remove_all(payload_dir);
-  if (options.storage_path.empty()) {
-    storage.reset();
-    for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(storage_path + suffix);
-  }
-  return report;
+  SitlRun run(vehicle, scenario, options);
+  if (Status st = run.build(mission, std::move(planned).value(), *bundle); !st) return st.error();
+  return run.run();
 }
 
 }  // namespace aerie::runtime

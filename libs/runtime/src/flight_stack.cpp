@@ -5,10 +5,10 @@
 
 namespace aerie::runtime {
 
-FlightStack::FlightStack(const VehicleConfig& vehicle, sim::Simulator& sim, Scheduler& scheduler,
-                         StateSource& state)
-    : vehicle_(vehicle), sim_(sim), state_source_(state), controller_(vehicle.control) {
-  const control::ControlParams& c = vehicle.control;
+FlightStack::FlightStack(const VehicleConfig& config, vehicle::Vehicle& vehicle,
+                         Scheduler& scheduler, StateSource& state)
+    : vehicle_(config), io_(vehicle), state_source_(state), controller_(config.control) {
+  const control::ControlParams& c = config.control;
   translation_dt_ = Duration::period_of(c.translation_rate_hz);
   attitude_dt_ = Duration::period_of(c.attitude_rate_hz);
   const Timestamp start = scheduler.now();
@@ -35,7 +35,7 @@ void FlightStack::arm(Timestamp t) {
 void FlightStack::disarm() {
   controller_.disarm();
   msgs::MotorCommand off;
-  sim_.command(off);
+  io_.command(off);
 }
 
 void FlightStack::guidance_tick(Timestamp t) {
@@ -67,7 +67,7 @@ void FlightStack::rate_tick(Timestamp t) {
   if (!controller_.armed()) return;
   const msgs::StateEstimate s = state_source_.estimate(t);
   const msgs::MotorCommand cmd = controller_.rate_step(t, s.w_WB_B, s.rates_measured);
-  sim_.command(cmd);
+  io_.command(cmd);
 }
 
 }  // namespace aerie::runtime

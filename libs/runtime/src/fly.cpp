@@ -6,6 +6,8 @@
 
 #include "aerie/geometry/rotation.hpp"
 #include "aerie/runtime/ekf_state_source.hpp"
+#include "aerie/runtime/sitl_site.hpp"
+#include "aerie/runtime/truth_state_source.hpp"
 
 namespace aerie::runtime {
 
@@ -23,7 +25,8 @@ Result<FlightReport> fly(const VehicleConfig& vehicle, const sim::Scenario& scen
   Scheduler scheduler;
   sim::Simulator sim(vehicle.sim, scenario, scheduler);
   TruthStateSource truth(sim);
-  EkfStateSource ekf(sim, vehicle.estimator, site_of(scenario, vehicle.sim.model));
+  EkfStateSource ekf(sim, estimator_params_for(scenario, vehicle.estimator),
+                     site_of(scenario, vehicle.sim.model));
   StateSource& source = options.state == StateSourceKind::kEkf ? static_cast<StateSource&>(ekf)
                                                                : static_cast<StateSource&>(truth);
   std::optional<Timestamp> lost_at;

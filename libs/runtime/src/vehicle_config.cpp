@@ -19,6 +19,7 @@ Result<VehicleConfig> load_vehicle_config(const std::string& path) {
     v.control = control::ControlParams::read(r, geometry::kGravity);
     v.estimator = estimation::EstimatorParams::read(r, geometry::kGravity);
     v.autonomy = autonomy::AutonomyParams::read(r);
+    v.vision = vision::LandingVisionParams::read(r.section("vision"));
     if (auto p = r.optional_section("payload")) v.payload = PayloadParams::read(*p);
     // The spiral search is planned only when the pad is not found, maybe
     // weeks into a deployment: a search that cannot be planned is refused here.

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "aerie/geometry/rotation.hpp"
+#include "aerie/vision/gray_image.hpp"
 
 namespace aerie::sim {
 
@@ -181,7 +182,7 @@ void Simulator::camera_tick(Timestamp t) {
   frame.t = t;
   frame.exposure_s = renderer_->exposure_s();
   frame.gain = renderer_->gain();
-  frame.image = renderer_->render(at(-half), at(half), illumination);
+  frame.image = vision::gray_image_of(renderer_->render(at(-half), at(half), illumination));
   if (dropped(SensorId::kCamera, t)) return;
   camera_out_.push(t + Duration::seconds(camera_->latency_s), std::move(frame));
 }

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "aerie/geometry/rotation.hpp"
+#include "aerie/vision/gray_image.hpp"
 #include "sim_test_support.hpp"
 
 namespace {
@@ -348,10 +349,10 @@ TEST(Simulator, CameraFramesAtItsRateAfterItsLatencyOnlyWhenOn) {
   const auto frames = sim.take_camera(sched.now());
   EXPECT_NEAR(static_cast<double>(frames.size()), cam.rate_hz, 1.0);
   ASSERT_FALSE(frames.empty());
-  EXPECT_EQ(frames[0].image.cols, 752);
+  EXPECT_EQ(frames[0].image.width_px, 752);
   EXPECT_LE(frames.back().t + Duration::seconds(cam.latency_s), sched.now());
   // On the pad, straight down at the charging surface: bright station, dark ground.
-  EXPECT_GT(cv::mean(frames.back().image)[0], 20.0);
+  EXPECT_GT(cv::mean(aerie::vision::view_of(frames.back().image))[0], 20.0);
   sched.run_until(Timestamp::from_seconds(5.0));
   int in_dropout = 0;
   for (const auto& f : sim.take_camera(sched.now()))

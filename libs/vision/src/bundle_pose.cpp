@@ -12,6 +12,18 @@ namespace aerie::vision {
 
 using Eigen::Vector3d;
 
+BundlePoseParams BundlePoseParams::read(const params::Reader& r) {
+  using params::Bounds;
+  BundlePoseParams p;
+  p.outlier_px = r.number("outlier_px", Bounds::positive());
+  p.prior_cone_rad = r.number("prior_cone_rad", Bounds::open_closed(0.0, 3.14159));
+  p.min_sigma_px = r.number("min_sigma_px", Bounds::positive());
+  p.level_prior_sigma_rad = r.number("level_prior_sigma_rad", Bounds::closed(0.0, 1.0));
+  p.pixel_sigma_px = r.number("pixel_sigma_px", Bounds::positive());
+  r.finish();
+  return p;
+}
+
 namespace {
 
 struct Correspondences {

@@ -2,6 +2,16 @@
 
 namespace aerie::vision {
 
+LandingVisionParams LandingVisionParams::read(const params::Reader& r) {
+  LandingVisionParams p;
+  p.detector = DetectorParams::read(r.section("detector"));
+  p.pose = BundlePoseParams::read(r.section("pose"));
+  p.filter = PadFilterParams::read(r.section("filter"));
+  p.tracking = TrackingParams::read(r.section("tracking"));
+  r.finish();
+  return p;
+}
+
 namespace {
 std::shared_ptr<TagFamily> family_of(const TagBundle& b) {
   auto f = TagFamily::create(b.family);

@@ -34,7 +34,7 @@ PadFilterParams PadFilterParams::read(const params::Reader& r) {
   p.forgetting = r.number("forgetting", Bounds::open_closed(0.5, 1.0));
   p.min_measurements = static_cast<int>(r.integer("min_measurements", Bounds::closed(1, 1000)));
   p.converged_position_m = r.number("converged_position_m", Bounds::positive());
-  p.converged_yaw_rad = geometry::deg_to_rad(r.number("converged_yaw_deg", Bounds::positive()));
+  p.converged_yaw_rad = r.number("converged_yaw_rad", Bounds::positive());
   r.finish();
   return p;
 }

@@ -5,6 +5,19 @@
 
 namespace aerie::vision {
 
+TrackingParams TrackingParams::read(const params::Reader& r) {
+  using params::Bounds;
+  TrackingParams p;
+  p.enabled = r.boolean("enabled");
+  p.full_search_every = static_cast<int>(r.integer("full_search_every", Bounds::closed(1, 10000)));
+  p.margin_fraction = r.number("margin_fraction", Bounds::closed(0.0, 10.0));
+  p.margin_px = r.number("margin_px", Bounds::closed(0.0, 1000.0));
+  p.min_expected_side_px = r.number("min_expected_side_px", Bounds::closed(0.0, 10000.0));
+  p.max_window_fraction = r.number("max_window_fraction", Bounds::open_closed(0.0, 1.0));
+  r.finish();
+  return p;
+}
+
 namespace {
 
 cv::Rect2d box_of(const std::array<Eigen::Vector2d, 4>& corners) {

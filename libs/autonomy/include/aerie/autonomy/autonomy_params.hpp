@@ -62,11 +62,11 @@ struct EmergencyLanderParams {
 /// Holding position: the tracking error that says the vehicle cannot (a
 /// wind beyond its limit, a failing motor).
 struct PositionHoldParams {
-  double max_error_m = 4.0;  ///< horizontal, reference to estimate
-  double time_s = 6.0;       ///< beyond it this long ...
-  double closing_mps = 0.5;  ///< ... closing in on the reference slower: position_not_held
+  double max_error_m = 4.0;    ///< horizontal, reference to estimate
+  double time_s = 6.0;         ///< beyond it this long ...
+  double closing_mps = 0.5;    ///< ... closing in on the reference slower: position_not_held
   double closing_tau_s = 0.5;  ///< the closing rate's low-pass (short: a gust's end shows soon)
-  double far_error_m = 25.0;  ///< this far off and moving away: position_not_held at once
+  double far_error_m = 25.0;   ///< this far off and moving away: position_not_held at once
 };
 
 struct BatteryPolicyParams {
@@ -100,7 +100,14 @@ struct AutonomyParams {
   PositionHoldParams hold;
   BatteryPolicyParams battery;
   ChargingParams charging;
-  double state_lost_s = 0.25;      ///< invalid estimate this long in the air: lost
+  double state_lost_s = 0.25;  ///< invalid estimate this long in the air: lost
+  /// The camera on for camera_grace_s and delivering fewer frames a second
+  /// than this: failing.
+  double min_camera_rate_hz = 3.0;
+  double camera_grace_s = 2.0;
+  /// A rotor slower than this while armed, for motor_rpm_low_s, has failed.
+  double min_armed_rpm = 500.0;
+  double motor_rpm_low_s = 0.5;
   /// After a geofence breach, the estimate must be back inside the fence
   /// this long before another breach is an event of its own [s].
   double geofence_rearm_s = 2.0;

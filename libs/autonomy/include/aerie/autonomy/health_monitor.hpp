@@ -6,6 +6,7 @@
 /// (the engine hands over to the emergency landing controller); the rest are
 /// warnings the engine logs as they start and end.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,7 +19,12 @@ namespace aerie::autonomy {
 struct HealthParams {
   double state_lost_s = 0.25;
   double min_camera_rate_hz = 3.0;
+  /// The camera on this long before its rate is judged (the rate is counted
+  /// over the last 2 s of frames) [s].
+  double camera_grace_s = 2.0;
   double min_armed_rpm = 500.0;  ///< a rotor slower than this while armed has failed
+  /// ... for this long: the first RPM windows after a spin-up still count the idle [s].
+  double motor_rpm_low_s = 0.5;
   PositionHoldParams hold;
 };
 
@@ -27,7 +33,7 @@ struct HealthParams {
 /// out, lost, stuck or inconsistent, a disturbed magnetometer, a diverged or
 /// uncertain filter. The pre-flight check of the takeoff (PX4 refuses to arm
 /// on the same conditions).
-[[nodiscard]] std::string preflight_problems(const estimation::EstimatorHealth& h);
+[[nodiscard]] std::string preflight_problems(const msgs::EstimatorHealth& h);
 
 class HealthMonitor {
  public:
@@ -55,6 +61,7 @@ class HealthMonitor {
   void warn(const std::string& name, bool on);
 
   HealthParams p_;
+  std::optional<Timestamp> last_update_;
   double invalid_s_ = 0.0;
   double camera_on_s_ = 0.0;
   double slow_s_ = 0.0;

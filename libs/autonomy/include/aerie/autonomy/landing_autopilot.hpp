@@ -34,7 +34,7 @@ struct LandingGoal {
   double pad_yaw = 0.0;        ///< the pad's yaw (stored prior)
   double rest_height_m = 0.0;  ///< B above the landing surface at rest
   Eigen::Quaterniond q_BC = Eigen::Quaterniond::Identity();  ///< camera mounting
-  double approach_altitude_m = 0.0;  ///< above home; 0: the configured one
+  double approach_altitude_m = 0.0;                          ///< above home; 0: the configured one
 };
 
 class LandingAutopilot final : public Autopilot {
@@ -64,6 +64,7 @@ class LandingAutopilot final : public Autopilot {
   LandingGoal goal_;
   Phase phase_ = Phase::kReturn;
   Timestamp since_;
+  Timestamp last_step_;  // the last step's time (its start's, before the first)
   uint64_t element_ = 0;
   int approaches_ = 0;
   bool searched_ = false;

@@ -1,29 +1,30 @@
 #pragma once
 /// What the autonomy engine sees of the vehicle each 20 Hz tick, and what it
-/// may ask of it. The engine and its autopilots never touch the simulator or
-/// the flight stack directly: `runtime` fills `VehicleInputs` and implements
-/// `VehicleCommands` (over the simulator now, over hardware drivers later).
+/// may ask of it, all in plain values. The engine and its autopilots never
+/// touch the vehicle, the estimator, the vision or the flight stack directly:
+/// `runtime::Onboard` fills `VehicleInputs` and `runtime::StackCommands`
+/// carries out `VehicleCommands` (docs/architecture.md).
 
 #include <Eigen/Core>
 #include <memory>
 #include <optional>
 #include <string>
 
-#include "aerie/estimation/estimator.hpp"
 #include "aerie/guidance/sequencer.hpp"
+#include "aerie/msgs/estimator_health.hpp"
+#include "aerie/msgs/pad_estimate.hpp"
 #include "aerie/msgs/sensors.hpp"
 #include "aerie/msgs/state_estimate.hpp"
 #include "aerie/msgs/trajectory_point.hpp"
-#include "aerie/vision/pad_filter.hpp"
 
 namespace aerie::autonomy {
 
 struct VehicleInputs {
   Timestamp t;
-  msgs::StateEstimate state;           ///< the EKF's output estimate
-  estimation::EstimatorHealth health;  ///< its health
-  msgs::TrajectoryPoint reference;     ///< latest reference of the guidance group
-  std::optional<uint64_t> playing;     ///< sequencer element being played (none: idle)
+  msgs::StateEstimate state;        ///< the EKF's output estimate
+  msgs::EstimatorHealth health;     ///< its health
+  msgs::TrajectoryPoint reference;  ///< latest reference of the guidance group
+  std::optional<uint64_t> playing;  ///< sequencer element being played (none: idle)
   bool armed = false;
   bool motors_idle = false;           ///< armed at idle speed, loops off (on the ground)
   bool emergency_controller = false;  ///< the -2 m/s emergency landing controller is flying
@@ -33,7 +34,7 @@ struct VehicleInputs {
   bool camera_on = false;
   double camera_rate_hz = 0.0;             ///< frames processed per second, lately
   std::optional<Timestamp> last_tag_seen;  ///< image time of the latest frame with a tag
-  const vision::PadFilter* pad = nullptr;  ///< the RLS pad estimate (null: no vision)
+  std::optional<msgs::PadEstimate> pad;    ///< the RLS pad estimate (none: no vision)
   // Power and motors.
   std::optional<msgs::BatteryStatus> battery;
   std::optional<msgs::ChargerStatus> charger;

@@ -1,5 +1,5 @@
 #pragma once
-/// Strict YAML parameter loading (DESIGN §2 "Parameters").
+/// Strict YAML parameter loading (docs/architecture.md, "Parameters").
 ///
 /// A `params::Reader` walks one YAML map. Every accessor names a key and the
 /// type and range it expects; `finish()` then rejects any key nobody asked for.

@@ -1,7 +1,7 @@
 #pragma once
 /// `Result<T>`: the value of an operation that can fail for an expected reason
 /// (bad input, infeasible request). Library code returns it instead of throwing
-/// (DESIGN §2 "Errors"); the message is one sentence naming what, where and what
+/// (docs/architecture.md, "Errors"); the message is one sentence naming what, where and what
 /// was expected, ready to be shown to a user.
 
 #include <string>

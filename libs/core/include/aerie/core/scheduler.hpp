@@ -1,6 +1,6 @@
 #pragma once
-/// A deterministic lockstep scheduler of rate groups (DESIGN §2, "rates are
-/// declared, not threaded"). Each task has a period and is run at every
+/// A deterministic lockstep scheduler of rate groups (docs/architecture.md,
+/// "Time": "rate groups are declared, not threaded"). Each task has a period and is run at every
 /// multiple of it; tasks due at the same instant run in the order they were
 /// added, so a run is a pure function of its inputs. A task may change its own
 /// period (the simulator takes large steps while the vehicle rests) and may

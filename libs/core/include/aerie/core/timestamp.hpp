@@ -1,5 +1,5 @@
 #pragma once
-/// Time as an argument (DESIGN §2): algorithms never read a clock, they take a
+/// Time as an argument (docs/architecture.md, "Time"): algorithms never read a clock, they take a
 /// `Timestamp` or a `Duration`. Both are int64 nanoseconds so that the
 /// simulator's lockstep arithmetic is exact and bit-reproducible.
 

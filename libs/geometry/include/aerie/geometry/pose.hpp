@@ -1,6 +1,7 @@
 #pragma once
 /// Rigid transforms. A `Pose` named `T_AB` holds `q_AB` and `p_AB` and maps
-/// points expressed in B into A: x_A = q_AB * x_B + p_AB (DESIGN §2).
+/// points expressed in B into A: x_A = q_AB * x_B + p_AB
+/// (docs/architecture.md, "Frames and names").
 
 #include "aerie/geometry/rotation.hpp"
 

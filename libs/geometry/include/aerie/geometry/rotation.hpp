@@ -1,8 +1,8 @@
 #pragma once
-/// Rotation helpers in the conventions of DESIGN §2: Hamilton quaternions
-/// (Eigen, w x y z), `q_AB` rotates vectors expressed in B into A, angles in
-/// radians. World W is ENU, body B is FLU, so yaw is measured from east
-/// (x_W) counter-clockwise about z_W.
+/// Rotation helpers in the conventions of docs/architecture.md ("Frames and
+/// names"): Hamilton quaternions (Eigen, w x y z), `q_AB` rotates vectors
+/// expressed in B into A, angles in radians. World W is ENU, body B is FLU,
+/// so yaw is measured from east (x_W) counter-clockwise about z_W.
 
 #include <Eigen/Geometry>
 #include <algorithm>

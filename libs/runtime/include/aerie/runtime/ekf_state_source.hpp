@@ -1,5 +1,5 @@
 #pragma once
-/// The vehicle's own state estimate as the state source: the simulator's
+/// The vehicle's own state estimate as the state source: the vehicle's
 /// sensor samples, as they are delivered, go into the estimator.
 
 #include <optional>
@@ -7,12 +7,13 @@
 
 #include "aerie/estimation/estimator.hpp"
 #include "aerie/runtime/state_source.hpp"
+#include "aerie/vehicle/vehicle.hpp"
 
 namespace aerie::runtime {
 
 class EkfStateSource final : public StateSource {
  public:
-  EkfStateSource(sim::Simulator& sim, const estimation::EstimatorParams& params,
+  EkfStateSource(vehicle::Vehicle& vehicle, const estimation::EstimatorParams& params,
                  const estimation::Site& site);
 
   [[nodiscard]] msgs::StateEstimate estimate(Timestamp t) override;
@@ -29,16 +30,11 @@ class EkfStateSource final : public StateSource {
  private:
   void pump(Timestamp t);
 
-  sim::Simulator& sim_;
+  vehicle::Vehicle& vehicle_;
   estimation::Estimator estimator_;
   msgs::ImuSample imu_;
   Timestamp pumped_;
   std::optional<std::pair<Timestamp, Eigen::Vector3d>> gps_;
 };
-
-/// The site the simulated vehicle is told about: the scenario's datum and
-/// field, and where it rests on the (surveyed) pad.
-[[nodiscard]] estimation::Site site_of(const sim::Scenario& scenario,
-                                       const sim::VehicleModel& model);
 
 }  // namespace aerie::runtime

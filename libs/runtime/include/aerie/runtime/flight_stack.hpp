@@ -1,11 +1,14 @@
 #pragma once
-/// One vehicle stack on the lockstep scheduler (DESIGN §1, `runtime`): sensors
-/// -> state source -> sequencer -> controllers -> motors. The rate groups are
+/// One vehicle stack on the lockstep scheduler (docs/architecture.md, "One
+/// vehicle, wired"): sensors -> state source -> sequencer -> controllers ->
+/// motors. The rate groups are
 ///   guidance  20 Hz   pilot (who decides what to fly), sequencer, flatness
 ///   translation, attitude, body rate at the vehicle file's control rates,
-/// the last one sending rotor speeds to the simulator. The pilot -- the
-/// scripted flight of `aerie fly` now, the autonomy engine later -- only
-/// appends trajectories to the sequencer and arms or disarms the motors.
+/// the last one sending rotor speeds to the vehicle (vehicle::Vehicle: the
+/// simulator, or any other vehicle behind the boundary). The pilot -- the
+/// scripted flight of `aerie fly`, or the autonomy engine of `aerie sim`
+/// (runtime::Onboard) -- only appends trajectories to the sequencer and arms
+/// or disarms the motors.
 
 #include <functional>
 
@@ -14,7 +17,7 @@
 #include "aerie/guidance/sequencer.hpp"
 #include "aerie/runtime/state_source.hpp"
 #include "aerie/runtime/vehicle_config.hpp"
-#include "aerie/sim/simulator.hpp"
+#include "aerie/vehicle/vehicle.hpp"
 
 namespace aerie::runtime {
 
@@ -24,7 +27,7 @@ class FlightStack {
  public:
   using Pilot = std::function<void(Timestamp)>;
 
-  FlightStack(const VehicleConfig& vehicle, sim::Simulator& sim, Scheduler& scheduler,
+  FlightStack(const VehicleConfig& config, vehicle::Vehicle& vehicle, Scheduler& scheduler,
               StateSource& state);
 
   /// Stepped at the guidance rate, before the sequencer.
@@ -53,7 +56,7 @@ class FlightStack {
   void rate_tick(Timestamp t);
 
   VehicleConfig vehicle_;
-  sim::Simulator& sim_;
+  vehicle::Vehicle& io_;
   StateSource& state_source_;
   control::FlightController controller_;
   guidance::Sequencer sequencer_;

@@ -26,23 +26,12 @@ struct VehicleConfig {
   guidance::PlannerParams planner;
   control::ControlParams control;
   estimation::EstimatorParams estimator;
-  sim::SimVehicle sim;          ///< the physical model the simulator flies
-  vision::CameraConfig camera;  ///< the navigation camera (`camera.file`)
-  /// The landing vision's settings (not yet in the vehicle file).
-  vision::LandingVisionParams vision = flight_vision_params();
+  sim::SimVehicle sim;                 ///< the physical model the simulator flies
+  vision::CameraConfig camera;         ///< the navigation camera (`camera.file`)
+  vision::LandingVisionParams vision;  ///< the landing vision's settings (`vision`)
   autonomy::AutonomyParams autonomy;
   /// The thermal payload and its onboard store (`payload`; absent: none).
   std::optional<PayloadParams> payload;
-
-  /// What the flight stack runs: quad detection on the image decimated by 2,
-  /// 2.5x faster than full resolution, the corners still refined on the
-  /// full image; accuracy is unchanged up to 7 m and the bundle is still
-  /// found from 10 m (docs/autonomy.md) -- the landing flies at 2-6 m.
-  [[nodiscard]] static vision::LandingVisionParams flight_vision_params() {
-    vision::LandingVisionParams p;
-    p.detector.quad_decimate = 2.0f;
-    return p;
-  }
 };
 
 [[nodiscard]] Result<VehicleConfig> load_vehicle_config(const std::string& path);

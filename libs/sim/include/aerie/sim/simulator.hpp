@@ -29,6 +29,7 @@
 #include "aerie/sim/sensor_models.hpp"
 #include "aerie/sim/thermal_camera.hpp"
 #include "aerie/sim/wind.hpp"
+#include "aerie/vehicle/vehicle.hpp"
 #include "aerie/vision/camera_file.hpp"
 #include "aerie/vision/tag_bundle.hpp"
 
@@ -72,40 +73,50 @@ struct SimRestart {
   uint64_t stream_salt = 0;
 };
 
-class Simulator {
+/// The simulated vehicle in its world. To the onboard software it is one
+/// vehicle::Vehicle like any other; the truth below is for scoring and tests.
+class Simulator final : public vehicle::Vehicle {
  public:
   Simulator(const SimVehicle& vehicle, const Scenario& scenario, Scheduler& scheduler,
             SimTiming timing = {}, const std::optional<SimRestart>& restart = std::nullopt);
 
   /// The latest motor command; a non-zero command wakes a resting vehicle.
-  void command(const msgs::MotorCommand& cmd);
+  void command(const msgs::MotorCommand& cmd) override;
 
   /// Sensor samples delivered by `now` (sample time + latency <= now).
-  [[nodiscard]] std::vector<msgs::ImuSample> take_imu(Timestamp now) { return imu_out_.take(now); }
-  [[nodiscard]] std::vector<msgs::GpsFix> take_gps(Timestamp now) { return gps_out_.take(now); }
-  [[nodiscard]] std::vector<msgs::BaroSample> take_baro(Timestamp now) {
+  [[nodiscard]] std::vector<msgs::ImuSample> take_imu(Timestamp now) override {
+    return imu_out_.take(now);
+  }
+  [[nodiscard]] std::vector<msgs::GpsFix> take_gps(Timestamp now) override {
+    return gps_out_.take(now);
+  }
+  [[nodiscard]] std::vector<msgs::BaroSample> take_baro(Timestamp now) override {
     return baro_out_.take(now);
   }
-  [[nodiscard]] std::vector<msgs::MagSample> take_mag(Timestamp now) { return mag_out_.take(now); }
-  [[nodiscard]] std::vector<msgs::RpmSample> take_rpm(Timestamp now) { return rpm_out_.take(now); }
-  [[nodiscard]] std::vector<msgs::BatteryStatus> take_battery(Timestamp now) {
+  [[nodiscard]] std::vector<msgs::MagSample> take_mag(Timestamp now) override {
+    return mag_out_.take(now);
+  }
+  [[nodiscard]] std::vector<msgs::RpmSample> take_rpm(Timestamp now) override {
+    return rpm_out_.take(now);
+  }
+  [[nodiscard]] std::vector<msgs::BatteryStatus> take_battery(Timestamp now) override {
     return battery_out_.take(now);
   }
-  [[nodiscard]] std::vector<msgs::ChargerStatus> take_charger(Timestamp now) {
+  [[nodiscard]] std::vector<msgs::ChargerStatus> take_charger(Timestamp now) override {
     return charger_out_.take(now);
   }
 
   /// Switches the navigation sensors (IMU, GPS, barometer, magnetometer) on or
   /// off; the stack turns them off while it sits on the charger.
-  void set_navigation_sensors(bool on);
+  void set_navigation_sensors(bool on) override;
 
   /// Mounts the navigation camera looking at the landing station's `bundle`
   /// (rendered at the scenario's pad pose). Frames come at the camera's rate
   /// while it is switched on (`set_camera`), stamped at mid-exposure and
   /// delivered after its latency.
   void attach_camera(const vision::CameraConfig& camera, const vision::TagBundle& bundle);
-  void set_camera(bool on);
-  [[nodiscard]] std::vector<msgs::CameraFrame> take_camera(Timestamp now) {
+  void set_camera(bool on) override;
+  [[nodiscard]] std::vector<msgs::CameraFrame> take_camera(Timestamp now) override {
     return camera_out_.take(now);
   }
 
@@ -113,8 +124,8 @@ class Simulator {
   /// scenario's ground-temperature field. It captures at its rate while
   /// switched on (`set_payload`), each capture delivered at once.
   void attach_payload(const ThermalCameraParams& camera);
-  void set_payload(bool on);
-  [[nodiscard]] std::vector<msgs::ThermalImage> take_thermal(Timestamp now) {
+  void set_payload(bool on) override;
+  [[nodiscard]] std::vector<msgs::ThermalImage> take_thermal(Timestamp now) override {
     return thermal_out_.take(now);
   }
 

@@ -22,6 +22,7 @@
 #include <optional>
 #include <vector>
 
+#include "aerie/core/params.hpp"
 #include "aerie/geometry/pose.hpp"
 #include "aerie/vision/camera_model.hpp"
 #include "aerie/vision/tag_bundle.hpp"
@@ -43,6 +44,9 @@ struct BundlePoseParams {
   /// Corner noise assumed when weighting the prior: the bitmap fit gives 0.02-0.05
   /// px on rendered frames, libapriltag 0.05-0.12 px on tags above 32 px.
   double pixel_sigma_px = 0.1;
+
+  /// Reads the vehicle file's `vision.pose` section (finished).
+  [[nodiscard]] static BundlePoseParams read(const params::Reader& r);
 };
 
 struct BundlePose {

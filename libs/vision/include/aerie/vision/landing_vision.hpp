@@ -22,6 +22,9 @@ struct LandingVisionParams {
   BundlePoseParams pose;
   PadFilterParams filter;
   TrackingParams tracking;
+
+  /// Reads the vehicle file's `vision` section (finished).
+  [[nodiscard]] static LandingVisionParams read(const params::Reader& r);
 };
 
 struct FrameResult {

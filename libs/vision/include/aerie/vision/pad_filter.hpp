@@ -12,6 +12,7 @@
 #include "aerie/core/params.hpp"
 #include "aerie/core/timestamp.hpp"
 #include "aerie/geometry/pose.hpp"
+#include "aerie/msgs/pad_estimate.hpp"
 #include "aerie/vision/bundle_pose.hpp"
 
 namespace aerie::vision {
@@ -56,6 +57,10 @@ class PadFilter {
   [[nodiscard]] int measurements() const { return n_; }
   /// Enough measurements and small enough uncertainty to land on.
   [[nodiscard]] bool converged() const;
+  /// The estimate as a plain message (what the autonomy engine reads).
+  [[nodiscard]] msgs::PadEstimate estimate() const {
+    return {initialised(), converged(), p_WP_, yaw_};
+  }
 
  private:
   PadFilterParams p_;

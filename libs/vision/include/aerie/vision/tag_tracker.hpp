@@ -17,6 +17,7 @@
 #include <optional>
 #include <vector>
 
+#include "aerie/core/params.hpp"
 #include "aerie/geometry/pose.hpp"
 #include "aerie/vision/camera_model.hpp"
 #include "aerie/vision/tag_bundle.hpp"
@@ -39,6 +40,9 @@ struct TrackingParams {
   /// Above this fraction of the frame the windows are dropped for one
   /// whole-frame search (cheaper than many overlapping windows).
   double max_window_fraction = 0.5;
+
+  /// Reads the vehicle file's `vision.tracking` section (finished).
+  [[nodiscard]] static TrackingParams read(const params::Reader& r);
 };
 
 /// One frame's search: whole frame, or these windows (disjoint; none when
