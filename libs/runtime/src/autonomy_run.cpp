@@ -3,7 +3,6 @@
 #include <chrono>
 #include <filesystem>
 
-#include "aerie/runtime/fly.hpp"
 #include "aerie/runtime/onboard.hpp"
 #include "aerie/runtime/run_stop.hpp"
 #include "aerie/runtime/sitl_site.hpp"

@@ -82,7 +82,6 @@ Onboard::Onboard(const VehicleConfig& config, vehicle::Vehicle& vehicle, Schedul
                  const OnboardStorage& storage)
     : config_(config),
       vehicle_(vehicle),
-      site_(site),
       geodetic_(site.lat_deg, site.lon_deg, site.alt_m),
       ekf_(vehicle, estimator, site),
       stack_(config, vehicle, scheduler, ekf_),

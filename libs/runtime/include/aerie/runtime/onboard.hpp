@@ -153,7 +153,6 @@ class Onboard {
 
   const VehicleConfig& config_;
   vehicle::Vehicle& vehicle_;
-  estimation::Site site_;
   GeographicLib::LocalCartesian geodetic_;
   EkfStateSource ekf_;
   FlightStack stack_;
