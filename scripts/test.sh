@@ -34,16 +34,17 @@ studies+='|sim_cli_test\.SimCli\.(TheSeedsThatWereGroundedFlyTheirWholeDuration|
 studies+='|sim_outputs_test\.SimOutputs\.(AKilledRunResumesFromItsCheckpointToItsEnd|SigkillAtAnyMomentLeavesValidFilesAndAReadableStorage|AFinishedRunIsExtendedByALongerDuration)$'
 studies+='|vision_sitl_test\.VisionSitl\.(DetectionRangeOfEveryTagSizeOfThePapersStudy|PoseNeverFlipsOver1000NoisyFrontoParallelFrames)$)'
 
-# The console's browser test needs playwright-core (tests/package.json,
-# pinned by tests/package-lock.json) in tests/node_modules.
-browser_test_tools() {
+# The test-only npm packages (tests/package.json, pinned by
+# tests/package-lock.json) in tests/node_modules: playwright-core for the
+# console's browser test, node-mavlink for the MAVLink wire test.
+npm_test_tools() {
   command -v npm >/dev/null || bash scripts/ensure-packages.sh npm
   npm ci --prefix tests --no-audit --no-fund --loglevel=error
 }
 
 release() {
   bash scripts/build.sh
-  browser_test_tools
+  npm_test_tools
   ctest --test-dir build -LE long -j "$jobs" --output-on-failure --timeout 600
 }
 
@@ -52,7 +53,7 @@ release() {
 # there, narrowed by the arguments.
 sanitized() {
   bash scripts/ensure-packages.sh
-  [[ -d tests/node_modules/playwright-core ]] || browser_test_tools
+  [[ -d tests/node_modules/playwright-core && -d tests/node_modules/node-mavlink ]] || npm_test_tools
   cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=Release -DAERIE_SANITIZE=ON \
         -DAERIE_BUILD_BENCHMARKS=OFF >/dev/null
   cmake --build build-sanitize -j "$jobs"

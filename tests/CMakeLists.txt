@@ -83,3 +83,19 @@ if(AERIE_NODE)
   set_tests_properties(console_browser_test PROPERTIES
     LABELS "station;sitl" SKIP_RETURN_CODE 77 TIMEOUT 600)
 endif()
+
+# MAVLink on the wire against an independent implementation: node-mavlink
+# and mavlink-mappings from npm (tests/package.json), generated from the
+# official message definitions, read our frames and send us theirs through
+# mavlink_wire_peer. Skipped (exit 77) without tests/node_modules.
+add_executable(mavlink_wire_peer mavlink/mavlink_wire_peer.cpp)
+target_link_libraries(mavlink_wire_peer PRIVATE aerie::mavlink nlohmann_json::nlohmann_json)
+aerie_compile_options(mavlink_wire_peer)
+set_target_properties(mavlink_wire_peer PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+if(AERIE_NODE)
+  add_test(NAME mavlink_wire_test
+    COMMAND ${AERIE_NODE} ${PROJECT_SOURCE_DIR}/tests/mavlink/wire_test.mjs
+            $<TARGET_FILE:mavlink_wire_peer>)
+  set_tests_properties(mavlink_wire_test PROPERTIES
+    LABELS "mavlink" SKIP_RETURN_CODE 77 TIMEOUT 120)
+endif()
