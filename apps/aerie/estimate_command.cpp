@@ -18,7 +18,8 @@ struct ReplayCliOptions {
   std::string format = "inertialnav";
   std::string dir;
   std::string vehicle;
-  std::string track;  ///< CSV of the estimate (and the reference) per IMU step
+  std::string params;  ///< the replay's parameter file
+  std::string track;   ///< CSV of the estimate (and the reference) per IMU step
   bool json = false;
   bool ignore_delays = false;
   double declination_deg = 0.0, inclination_deg = 0.0;
@@ -55,24 +56,16 @@ void run_replay(const ReplayCliOptions& o) {
   auto vehicle = runtime::load_vehicle_config(
       o.vehicle.empty() ? config_path("vehicles/pelican.yaml") : o.vehicle);
   if (!vehicle) throw CommandError(vehicle.error().message);
+  auto profile = estimation::ReplayProfile::load(
+      o.params.empty() ? config_path("replay/inertialnav.yaml") : o.params);
+  if (!profile) throw CommandError(profile.error().message);
   auto log = estimation::read_inertialnav_log(o.dir);
   if (!log) throw CommandError(log.error().message);
   // The estimator's noise model for this vehicle's own sensors does not fit a
-  // different autopilot's: relax it to that class of sensors (see docs/estimation.md).
-  estimation::EstimatorParams p = vehicle->estimator;
-  p.process.gyro_noise = 5e-3;
-  p.process.accel_noise = 0.05;
-  p.process.gyro_bias_walk = 1e-4;
-  p.process.accel_bias_walk = 1e-3;
-  p.gps_antenna_B.setZero();
-  p.mag_hard_iron_ut.setZero();
-  p.mag_disturbance_ratio = 0.5;
-  p.gps_noise_h_m = 1.0;
-  p.gps_noise_v_m = 2.0;
-  p.gps_velocity_noise_mps = 0.3;
-  p.gps_velocity_noise_v_mps = 0.5;
-  p.mag_noise = 0.05;
-  estimation::ReplayOptions ro;
+  // different autopilot's: the replay's file gives that class of sensors'
+  // (see docs/estimation.md).
+  const estimation::EstimatorParams p = profile->noise.applied_to(vehicle->estimator);
+  estimation::ReplayOptions ro = profile->options;
   ro.declination_deg = o.declination_deg;
   ro.inclination_deg = o.inclination_deg;
   ro.ignore_delays = o.ignore_delays;
@@ -194,7 +187,11 @@ void add_estimate_commands(CLI::App& app) {
       ->check(CLI::IsMember({"inertialnav"}))
       ->required();
   rp->add_option("DIR", o->dir, "Directory of an unzipped log")->required();
-  rp->add_option("--vehicle", o->vehicle, "Vehicle YAML (estimator section)");
+  rp->add_option("--vehicle", o->vehicle,
+                 "Vehicle YAML, for its estimator section (default: vehicles/pelican.yaml)");
+  rp->add_option("--replay-params", o->params,
+                 "The replay's parameter file: the noise of the log's class of sensors and the "
+                 "replay's thresholds (default: replay/inertialnav.yaml)");
   // No default: a field that fits one site is wrong for every other log.
   rp->add_option("--declination-deg", o->declination_deg,
                  "Magnetic declination at the log's site and date (e.g. from NOAA's or BGS's "

@@ -1,5 +1,5 @@
 aerie_add_library(estimation
-  SOURCES src/ekf.cpp src/estimator.cpp src/accel_consistency.cpp src/vibration.cpp src/stillness.cpp src/inertialnav_log.cpp src/log_replay.cpp src/mag_calibration.cpp
+  SOURCES src/ekf.cpp src/estimator.cpp src/accel_consistency.cpp src/vibration.cpp src/stillness.cpp src/inertialnav_log.cpp src/log_replay.cpp src/replay_profile.cpp src/mag_calibration.cpp
   DEPS aerie::msgs aerie::geometry aerie::core ${GeographicLib_LIBRARIES})
 target_include_directories(aerie_estimation SYSTEM PUBLIC ${GeographicLib_INCLUDE_DIRS})
 

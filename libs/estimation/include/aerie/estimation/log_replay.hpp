@@ -14,7 +14,11 @@
 
 namespace aerie::estimation {
 
+/// How the replay runs. `declination_deg`, `inclination_deg` and
+/// `ignore_delays` come from the command line (they belong to the log); the
+/// rest from the replay's parameter file (ReplayProfile).
 struct ReplayOptions {
+  friend bool operator==(const ReplayOptions&, const ReplayOptions&) = default;
   double declination_deg = 8.5;  ///< site field (the f450 log: Colorado, NOAA WMM)
   double inclination_deg = 66.0;
   /// Fit the magnetometer's hard-iron offset to the log's own samples (a log
@@ -34,6 +38,32 @@ struct ReplayOptions {
   /// Window over which a vertical velocity's change is compared with the
   /// IMU's integral of vertical acceleration.
   double imu_consistency_window_s = 1.0;
+};
+
+/// The estimator's noise model for the class of sensors another vehicle
+/// flew, in place of the parts of the vehicle file's that describe its own
+/// sensors (the `noise` section of a replay parameter file).
+struct ReplayNoise {
+  friend bool operator==(const ReplayNoise&, const ReplayNoise&) = default;
+  double gyro_noise = 5e-3, gyro_bias_walk = 1e-4;    ///< rad/s/sqrt(Hz), rad/s^2/sqrt(Hz)
+  double accel_noise = 0.05, accel_bias_walk = 1e-3;  ///< m/s^2/sqrt(Hz), m/s^3/sqrt(Hz)
+  Eigen::Vector3d gps_antenna_B = Eigen::Vector3d::Zero();
+  double gps_noise_h_m = 1.0, gps_noise_v_m = 2.0;
+  double gps_velocity_noise_mps = 0.3, gps_velocity_noise_v_mps = 0.5;
+  double mag_noise = 0.05;
+  Eigen::Vector3d mag_hard_iron_ut = Eigen::Vector3d::Zero();
+  double mag_disturbance_ratio = 0.5;
+  /// `vehicle`'s estimator parameters with these in place of its sensors'.
+  [[nodiscard]] EstimatorParams applied_to(EstimatorParams vehicle) const;
+};
+
+/// A replay parameter file (config/replay/inertialnav.yaml): its defaults
+/// are that file's values.
+struct ReplayProfile {
+  friend bool operator==(const ReplayProfile&, const ReplayProfile&) = default;
+  ReplayNoise noise;
+  ReplayOptions options;
+  [[nodiscard]] static Result<ReplayProfile> load(const std::string& path);
 };
 
 /// One IMU step of the replay: our estimate and, when the log has one close
@@ -77,7 +107,7 @@ struct ReplayReport {
   int gps_used = 0;
   bool has_reference = false;      ///< some onboard samples were compared with ours
   bool log_has_reference = false;  ///< the log holds an onboard estimate at all
-  bool finite = true;  ///< no NaN anywhere
+  bool finite = true;              ///< no NaN anywhere
   int compared = 0;
   std::optional<HardIronFit> hard_iron;  ///< when fitted [uT]
   std::vector<ReplayTrackRow> track;     ///< every IMU step once initialised
