@@ -52,7 +52,7 @@ void image(const uint8_t* data, size_t size) {
         vision::load_camera_file(config_file("cameras/downward.yaml")).value();
     vision::TagBundle bundle = vision::load_bundle_file(config_file("bundles/flight.yaml")).value();
     vision::TagDetector detector{vision::TagFamily::create(bundle.family).value(),
-                                 vision::DetectorParams{}};
+                                 vision::DetectorParams::full_resolution()};
     vision::Undistorter undistorter{cam.model, cam.model.rectified()};
   };
   static const Pipeline p;

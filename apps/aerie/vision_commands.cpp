@@ -129,7 +129,7 @@ constexpr double kMaxStudyHeights = 1000.0;
 bool run_detect(const VisionOptions& o) {
   const vision::CameraConfig cam = camera_or_throw(o.camera, o.camera_id);
   const vision::TagBundle b = bundle_or_throw(o.bundle);
-  const vision::TagDetector detector(family_or_throw(b), vision::DetectorParams{});
+  const vision::TagDetector detector(family_or_throw(b), vision::DetectorParams::full_resolution());
   const vision::Undistorter undistorter(cam.model, cam.model.rectified());
   bool all_ok = true;
   for (const auto& path : o.images) {
@@ -180,7 +180,7 @@ void run_calibrate(const VisionOptions& o) {
     throw CommandError(o.bundle + ": --master " + std::to_string(o.master) +
                        " is not a tag of the bundle");
   }
-  const vision::TagDetector detector(family_or_throw(b), vision::DetectorParams{});
+  const vision::TagDetector detector(family_or_throw(b), vision::DetectorParams::full_resolution());
   const vision::Undistorter undistorter(cam.model, cam.model.rectified());
   vision::BundleCalibrator cal(b, o.master);
   int unreadable = 0;

@@ -352,11 +352,19 @@ autonomy:
     align_height_m: 2.0         # h_align (§4.1.2)
     align_tolerance_m: 0.06
     align_settle_s: 1.0
+    realign_factor: 3.0         # settling: this many tolerances off (or the pad moved by one) ...
+    realign_after_s: 1.0        # ... after this long: align again
+    settle_timeout_s: 15.0      # not settled this long: a new approach
     descent_speed_mps: 0.3
+    descent_overshoot_m: 0.5    # the descent line ends this far below the landing point
+    climb_back_speed_mps: 0.6   # back up to the alignment height after an abort
     touchdown_height_m: 0.3     # paper §7.5
     touchdown_speed_mps: 0.1    # paper §7.5
+    touchdown_thrust_fraction: 0.8   # ... and thrust below this of hover,
+    touchdown_hold_s: 0.5            # ... all held this long
     decision_height_m: 0.8
     lateral_tolerance_m: 0.15
+    decision_band_m: 0.05       # "at the decision height": within this of it
     max_approaches: 3
     touchdown_timeout_s: 5.0   # no touchdown this long after the descent ended: retry
     camera_wait_s: 60.0        # camera failing: hold this long for frames, then land in place

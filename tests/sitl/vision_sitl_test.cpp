@@ -50,7 +50,7 @@ struct Rig {
         scene(bundle, *family, aerie::sim::PadParams{}, seed),
         renderer(vehicle.camera.model, scene, vehicle.sim.camera_sensor, aerie::Rng(seed)),
         undistorter(vehicle.camera.model, vehicle.camera.model.rectified()),
-        detector(family, v::DetectorParams{}) {}
+        detector(family, v::DetectorParams::full_resolution()) {}
   // T_PC: camera in the pad frame (the pad is at the world origin).
   std::optional<v::BundlePose> measure(const geo::Pose& T_PC, const std::optional<Vector3d>& up_C,
                                        int settle = 0) {
@@ -334,7 +334,7 @@ TEST(VisionSitl, CornerFitBeatsLibapriltagOnSmallTagsAlsoAfterJpeg) {
     int corners = 0;
     for (int refine = 0; refine < 2; ++refine) {
       Rig rig(flight_bundle(), 3);
-      v::DetectorParams params;
+      v::DetectorParams params = v::DetectorParams::full_resolution();
       params.refine_corners = refine == 1;
       const v::TagDetector detector(rig.family, params);
       aerie::Rng rng(11);

@@ -22,9 +22,10 @@ const char* name(int phase) {
 LandingAutopilot::LandingAutopilot(const LandingParams& p, Planner planner)
     : p_(p),
       planner_(std::move(planner)),
-      // The paper's touchdown thresholds; thrust below 0.8 of hover, held 0.5 s.
-      land_detector_(
-          control::LandDetectorParams{p.touchdown_height_m, p.touchdown_speed_mps, 0.8, 0.5}) {}
+      // The paper's touchdown thresholds (§7.5), with the thrust's.
+      land_detector_(control::LandDetectorParams{p.touchdown_height_m, p.touchdown_speed_mps,
+                                                 p.touchdown_thrust_fraction, p.touchdown_hold_s}) {
+}
 
 void LandingAutopilot::to(Phase p, Timestamp t) {
   phase_ = p;
@@ -79,7 +80,7 @@ void LandingAutopilot::restart_approach(const VehicleInputs& in, VehicleCommands
   const Vector3d here = in.reference.p_WB;
   const double top = landing_point_B(in).z() + p_.align_height_m - goal_.rest_height_m;
   element_ = cmd.fly(planner_.line(here, Vector3d(here.x(), here.y(), std::max(top, here.z())),
-                                   p_.descent_speed_mps * 2.0, in.reference.yaw),
+                                   p_.climb_back_speed_mps, in.reference.yaw),
                      guidance::ElementType::kSingle, "climb back");
   to(Phase::kClimbBack, in.t);
 }
@@ -203,21 +204,21 @@ void LandingAutopilot::step(const VehicleInputs& in, VehicleCommands& cmd) {
       if (pad_lost(in)) {
         emit(Event::kPadLost);
         restart_approach(in, cmd, "pad lost while settling");
-      } else if ((err > 3.0 * p_.align_tolerance_m || moved > p_.align_tolerance_m) &&
-                 dwell > 1.0) {
+      } else if ((err > p_.realign_factor * p_.align_tolerance_m || moved > p_.align_tolerance_m) &&
+                 dwell > p_.realign_after_s) {
         // The pad estimate has moved: align again on it.
         to(Phase::kConverge, in.t);
       } else if (err <= p_.align_tolerance_m && dwell >= p_.align_settle_s) {
         const Vector3d top(target.x(), target.y(), in.reference.p_WB.z());
         // Through the landing point: the descent does not slow before the feet touch.
-        const Vector3d bottom = target - Vector3d(0, 0, 0.5);
+        const Vector3d bottom = target - Vector3d(0, 0, p_.descent_overshoot_m);
         element_ = cmd.fly(planner_.line(top, bottom, p_.descent_speed_mps, align_yaw_),
                            guidance::ElementType::kSingle, "descent");
         land_detector_.reset();
         descent_ended_.reset();
         ++approaches_;  // an approach is a descent attempt
         to(Phase::kDescend, in.t);
-      } else if (dwell > 15.0) {
+      } else if (dwell > p_.settle_timeout_s) {
         restart_approach(in, cmd, "could not settle over the landing point");
       }
       return;
@@ -234,8 +235,8 @@ void LandingAutopilot::step(const VehicleInputs& in, VehicleCommands& cmd) {
         return;
       }
       // At the decision height: commit or abort.
-      if (height < p_.decision_height_m + 0.05 && height > p_.decision_height_m - 0.05 &&
-          lateral > p_.lateral_tolerance_m) {
+      if (height < p_.decision_height_m + p_.decision_band_m &&
+          height > p_.decision_height_m - p_.decision_band_m && lateral > p_.lateral_tolerance_m) {
         restart_approach(in, cmd,
                          "lateral error " + std::to_string(lateral) + " m at the decision height");
       } else if (height > p_.decision_height_m && pad_lost(in)) {

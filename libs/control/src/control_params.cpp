@@ -14,6 +14,18 @@ double gain_for_bandwidth(double bandwidth, double tau) {
   return -tau * w * w + w * std::sqrt(2.0 * tau * tau * w * w + 1.0);
 }
 
+Eigen::Vector3d rate_gains_for(double tilt_bandwidth, double yaw_bandwidth, double motor_tau) {
+  const double tilt = gain_for_bandwidth(tilt_bandwidth, motor_tau);
+  return {tilt, tilt, gain_for_bandwidth(yaw_bandwidth, motor_tau)};
+}
+
+void ControlParams::derive_gains() {
+  rate_gain = rate_gains_for(body_rate_bandwidth_radps, yaw_rate_bandwidth_radps,
+                             plant.motor_time_constant_s);
+  attitude_gain = gain_for_bandwidth(attitude_bandwidth_radps, 1.0 / body_rate_bandwidth_radps);
+  yaw_gain = gain_for_bandwidth(yaw_bandwidth_radps, 1.0 / yaw_rate_bandwidth_radps);
+}
+
 double ControlParams::rotor_thrust(double w) const {
   return motor_map[0] * w * w + motor_map[1] * w + motor_map[2];
 }
@@ -108,21 +120,15 @@ ControlParams ControlParams::read(const params::Reader& root, double gravity_mps
     p.touchdown_specific_force_mps2 = e.number("touchdown_specific_force_mps2", Bounds::positive());
     e.finish();
   }
-  // Each loop sees the next-inner one as a first-order lag of 1/bandwidth.
-  const double tilt_rate_gain =
-      gain_for_bandwidth(p.body_rate_bandwidth_radps, p.plant.motor_time_constant_s);
-  p.rate_gain = {tilt_rate_gain, tilt_rate_gain,
-                 gain_for_bandwidth(p.yaw_rate_bandwidth_radps, p.plant.motor_time_constant_s)};
-  p.attitude_gain =
-      gain_for_bandwidth(p.attitude_bandwidth_radps, 1.0 / p.body_rate_bandwidth_radps);
-  p.yaw_gain = gain_for_bandwidth(p.yaw_bandwidth_radps, 1.0 / p.yaw_rate_bandwidth_radps);
+  p.derive_gains();
   if (p.translation_bandwidth_radps >= p.attitude_bandwidth_radps ||
       p.attitude_bandwidth_radps >= p.body_rate_bandwidth_radps) {
     c.fail("the loop bandwidths must increase inwards: translation < attitude < body_rate");
   }
   if (p.yaw_bandwidth_radps >= p.yaw_rate_bandwidth_radps) {
-    c.fail("the yaw bandwidths must increase inwards: attitude.yaw_bandwidth_radps < "
-           "body_rate.yaw_bandwidth_radps");
+    c.fail(
+        "the yaw bandwidths must increase inwards: attitude.yaw_bandwidth_radps < "
+        "body_rate.yaw_bandwidth_radps");
   }
   c.finish();
   return p;

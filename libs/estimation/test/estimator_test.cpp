@@ -228,8 +228,9 @@ TEST(Estimator, ARunOfRejectedPadFixesResetsThePositionToThePad) {
 // the datasheet's noise. Propagating with the datasheet's density the
 // filter believes its wandering estimate and rejects the pad's fixes; with
 // the measured density it keeps them.
-int rejected_pad_fixes_under_vibration(bool measure_vibration) {
+int rejected_pad_fixes_under_vibration(bool measure_vibration, uint64_t seed) {
   StillVehicle v;
+  v.rng = aerie::Rng{seed};
   v.landmark_sigma_m = 0.02;
   if (!measure_vibration) v.p.vibration.ratio = 1e9;
   v.p.landmark_reset_s = 0.0;
@@ -240,17 +241,26 @@ int rejected_pad_fixes_under_vibration(bool measure_vibration) {
   v.vibration_mps2 = 1.0;
   v.vibration_radps = 0.02;
   v.run(est, 30.0);  // 600 pad fixes
-  EXPECT_LT((est.estimate().p_WB - v.p_WB).norm(), 0.3);
+  // With the monitor the pad fixes hold the estimate; without it, those it
+  // rejects let it wander (on some seeds by more than this).
+  if (measure_vibration) {
+    EXPECT_LT((est.estimate().p_WB - v.p_WB).norm(), 0.3) << "seed " << seed;
+  }
   return est.health().position_rejected - before;
 }
 
+// Over eight seeds: one is an anecdote.
 TEST(Estimator, MeasuredVibrationKeepsThePadFixes) {
-  const int with = rejected_pad_fixes_under_vibration(true);
-  const int without = rejected_pad_fixes_under_vibration(false);
-  EXPECT_LT(with, 12) << "of 600";
+  int with = 0, without = 0;
+  constexpr int kSeeds = 8;
+  for (uint64_t seed = 1; seed <= kSeeds; ++seed) {
+    with += rejected_pad_fixes_under_vibration(true, seed);
+    without += rejected_pad_fixes_under_vibration(false, seed);
+  }
+  EXPECT_LT(with, 12 * kSeeds) << "of " << 600 * kSeeds;
   EXPECT_GT(without, 10 * std::max(with, 1)) << "the monitor made no difference";
-  std::printf("pad fixes rejected of 600: %d with the measured density, %d without\n", with,
-              without);
+  std::printf("pad fixes rejected of %d over %d seeds: %d with the measured density, %d without\n",
+              600 * kSeeds, kSeeds, with, without);
 }
 
 // A receiver three times noisier than the model: when it says so (its

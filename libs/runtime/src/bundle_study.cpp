@@ -22,7 +22,7 @@ std::vector<StudyRow> run_bundle_study(const VehicleConfig& vehicle, const sim::
   const sim::GroundScene scene(bundle, *family, pad, scenario.seed);
   const vision::CameraModel& model = vehicle.camera.model;
   const vision::Undistorter undistorter(model, model.rectified());
-  const vision::TagDetector detector(family, vision::DetectorParams{});
+  const vision::TagDetector detector(family, vision::DetectorParams::full_resolution());
   std::vector<StudyRow> rows;
   for (double h = from; h <= to + 1e-9; h += step) {
     sim::CameraRenderer renderer(model, scene, vehicle.sim.camera_sensor,

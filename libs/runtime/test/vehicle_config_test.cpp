@@ -46,6 +46,84 @@ TEST(VehicleConfig, LoadsTheDefaultVehicle) {
   EXPECT_NEAR(v->limits.max_tilt_rad, aerie::geometry::deg_to_rad(20.0), 1e-12);
 }
 
+// One source of defaults: the parameter structs' defaults are the reference
+// vehicle's, so that a struct built in code (a unit test, a tool) flies what
+// the vehicle file says. Loading config/vehicles/pelican.yaml gives exactly
+// the default-constructed parameters, section by section; a value changed in
+// one place and not the other fails here, naming the section.
+TEST(VehicleConfig, ThePelicanFileRestatesTheParameterDefaults) {
+  namespace a = aerie;
+  auto v = a::runtime::load_vehicle_config(std::string(AERIE_SOURCE_DIR) +
+                                           "/config/vehicles/pelican.yaml");
+  ASSERT_TRUE(v.ok()) << v.error().message;
+  const auto differs = [](const char* section, const char* type) {
+    return std::string("pelican.yaml's ") + section + " differs from " + type +
+           "'s defaults: change both, or neither";
+  };
+  EXPECT_TRUE(v->limits == a::guidance::VehicleLimits{}) << differs("limits", "VehicleLimits");
+  EXPECT_TRUE(v->planner == a::guidance::PlannerParams{}) << differs("guidance", "PlannerParams");
+  EXPECT_TRUE(v->control.plant == a::control::PlantModel{})
+      << differs("airframe, rotors and aero", "PlantModel");
+  EXPECT_TRUE(v->control == a::control::ControlParams{}) << differs("control", "ControlParams");
+  const a::estimation::EstimatorParams e;
+  EXPECT_TRUE(v->estimator.process == e.process)
+      << differs("sensors.imu and estimator.gps/baro", "ProcessNoise");
+  EXPECT_TRUE(v->estimator.still == e.still) << differs("estimator.init", "StillnessParams");
+  EXPECT_TRUE(v->estimator.accel_consistency == e.accel_consistency)
+      << differs("estimator.accel_consistency", "AccelConsistencyParams");
+  EXPECT_TRUE(v->estimator.vibration == e.vibration)
+      << differs("estimator.vibration", "VibrationParams");
+  EXPECT_TRUE(v->estimator == e) << differs("estimator", "EstimatorParams");
+  const a::sim::SimVehicle s;
+  EXPECT_TRUE(v->sim.model == s.model)
+      << differs("airframe, rotors, aero and contact", "VehicleModel");
+  EXPECT_TRUE(v->sim.battery == s.battery) << differs("battery", "BatteryParams");
+  EXPECT_TRUE(v->sim.charger == s.charger) << differs("charger", "ChargerParams");
+  EXPECT_TRUE(v->sim.sensors.imu == s.sensors.imu) << differs("sensors.imu", "ImuParams");
+  EXPECT_TRUE(v->sim.sensors.gps == s.sensors.gps) << differs("sensors.gps", "GpsParams");
+  EXPECT_TRUE(v->sim.sensors.baro == s.sensors.baro) << differs("sensors.baro", "BaroParams");
+  EXPECT_TRUE(v->sim.sensors.mag == s.sensors.mag) << differs("sensors.mag", "MagParams");
+  EXPECT_TRUE(v->sim.sensors.rpm == s.sensors.rpm) << differs("sensors.rpm", "RpmParams");
+  EXPECT_TRUE(v->sim.sensors.power == s.sensors.power)
+      << differs("sensors.power", "PowerSensorParams");
+  EXPECT_TRUE(v->sim.camera_sensor == s.camera_sensor)
+      << differs("camera.sensor", "CameraSensorParams");
+  a::sim::SimVehicle with_its_camera = s;
+  with_its_camera.camera_file = "../cameras/downward.yaml";  // a path, not a tunable
+  EXPECT_TRUE(v->sim == with_its_camera) << differs("the physical sections", "SimVehicle");
+  const a::vision::LandingVisionParams lv;
+  EXPECT_TRUE(v->vision.detector == lv.detector) << differs("vision.detector", "DetectorParams");
+  EXPECT_TRUE(v->vision.pose == lv.pose) << differs("vision.pose", "BundlePoseParams");
+  EXPECT_TRUE(v->vision.filter == lv.filter) << differs("vision.filter", "PadFilterParams");
+  EXPECT_TRUE(v->vision.tracking == lv.tracking) << differs("vision.tracking", "TrackingParams");
+  EXPECT_TRUE(v->vision == lv) << differs("vision", "LandingVisionParams");
+  a::autonomy::AutonomyParams au;
+  // The battery policy's copy of the pack's OCV table (autonomy does not
+  // depend on the simulator): the battery section's, flattened.
+  for (const auto& [soc, volts] : s.battery.ocv_per_cell) {
+    au.battery.ocv_per_cell.push_back(soc);
+    au.battery.ocv_per_cell.push_back(volts);
+  }
+  EXPECT_TRUE(v->autonomy.takeoff == au.takeoff) << differs("autonomy.takeoff", "TakeoffParams");
+  EXPECT_TRUE(v->autonomy.landing.search == au.landing.search)
+      << differs("autonomy.landing.search", "SpiralSearchParams");
+  EXPECT_TRUE(v->autonomy.landing == au.landing) << differs("autonomy.landing", "LandingParams");
+  EXPECT_TRUE(v->autonomy.battery == au.battery)
+      << differs("autonomy.battery", "BatteryPolicyParams");
+  EXPECT_TRUE(v->autonomy == au) << differs("autonomy", "AutonomyParams");
+  ASSERT_TRUE(v->payload.has_value());
+  EXPECT_TRUE(*v->payload == a::runtime::PayloadParams{}) << differs("payload", "PayloadParams");
+
+  // And the comparison sees a value changed in the file alone (the first
+  // `noise_m: 0.15` is the barometer's, sensors.baro).
+  const std::string changed =
+      write_temp("aerie_v_changed.yaml", pelican_with("noise_m: 0.15", "noise_m: 0.16"));
+  auto w = a::runtime::load_vehicle_config(changed);
+  ASSERT_TRUE(w.ok()) << w.error().message;
+  EXPECT_FALSE(w->sim.sensors.baro == s.sensors.baro);
+  EXPECT_FALSE(w->sim == with_its_camera);
+}
+
 TEST(VehicleConfig, BadVehicleFilesNameFileLineAndKey) {
   const std::string good_limits =
       "limits:\n  max_speed_mps: 5\n  max_accel_mps2: 3\n  max_jerk_mps3: 10\n"

@@ -17,6 +17,7 @@ BatteryParams BatteryParams::read(const params::Reader& r) {
   p.cutoff_v_per_cell = r.number("cutoff_v_per_cell", Bounds::positive());
   const auto table = r.number_list("ocv_per_cell", 4, Bounds::non_negative());
   if (table.size() % 2 != 0) r.fail("ocv_per_cell", "expected pairs of [soc, volts]");
+  p.ocv_per_cell.clear();  // the file's table replaces the default's
   for (size_t i = 0; i < table.size(); i += 2) p.ocv_per_cell.emplace_back(table[i], table[i + 1]);
   if (p.ocv_per_cell.front().first != 0.0 || p.ocv_per_cell.back().first != 1.0) {
     r.fail("ocv_per_cell", "the table must start at soc 0 and end at soc 1");

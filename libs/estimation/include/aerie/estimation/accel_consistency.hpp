@@ -31,10 +31,11 @@
 namespace aerie::estimation {
 
 struct AccelConsistencyParams {
-  double ratio = 2.0;         ///< low-passed innovation / sigma that counts as a disagreement
-  double time_s = 0.5;        ///< time constant of the low-pass [s]
-  double probation_s = 10.0;  ///< inflated process noise this long after the last trip [s]
-  double accel_noise = 0.5;   ///< while inconsistent [m/s^2/sqrt(Hz)]
+  friend bool operator==(const AccelConsistencyParams&, const AccelConsistencyParams&) = default;
+  double ratio = 2.0;            ///< low-passed innovation / sigma that counts as a disagreement
+  double time_s = 0.5;           ///< time constant of the low-pass [s]
+  double probation_s = 10.0;     ///< inflated process noise this long after the last trip [s]
+  double accel_noise = 0.5;      ///< while inconsistent [m/s^2/sqrt(Hz)]
   double accel_bias_walk = 0.2;  ///< while inconsistent [m/s^3/sqrt(Hz)]
   /// The bias step the covariance is opened for when the test trips [m/s^2].
   double bias_step_mps2 = 1.0;

@@ -61,6 +61,7 @@ struct NavState {
 
 /// Continuous noise densities of the process.
 struct ProcessNoise {
+  friend bool operator==(const ProcessNoise&, const ProcessNoise&) = default;
   double gyro_noise = 3.394e-4;      ///< [rad/s/sqrt(Hz)]
   double gyro_bias_walk = 3.879e-5;  ///< [rad/s^2/sqrt(Hz)]
   double accel_noise = 4.0e-3;       ///< [m/s^2/sqrt(Hz)]

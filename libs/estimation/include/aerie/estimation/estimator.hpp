@@ -45,6 +45,7 @@
 #include "aerie/estimation/ekf.hpp"
 #include "aerie/estimation/stillness.hpp"
 #include "aerie/estimation/vibration.hpp"
+#include "aerie/geometry/rotation.hpp"
 #include "aerie/msgs/estimator_health.hpp"
 #include "aerie/msgs/sensors.hpp"
 #include "aerie/msgs/state_estimate.hpp"
@@ -61,15 +62,16 @@ struct Site {
 };
 
 struct EstimatorParams {
+  friend bool operator==(const EstimatorParams&, const EstimatorParams&) = default;
   ProcessNoise process;
   double gravity_mps2 = 9.80665;
   Eigen::Vector3d gps_antenna_B = Eigen::Vector3d(0, 0, 0.12);
   double gps_noise_h_m = 0.3, gps_noise_v_m = 0.5;  ///< white part, 1 sigma
-  double gps_velocity_noise_mps = 0.1;              ///< horizontal, per axis
-  double gps_velocity_noise_v_mps = 0.15;
-  double baro_noise_m = 0.3;
+  double gps_velocity_noise_mps = 0.06;             ///< horizontal, per axis
+  double gps_velocity_noise_v_mps = 0.06;
+  double baro_noise_m = 0.15;
   double mag_noise = 0.02;  ///< of the unit field vector, per axis
-  Eigen::Vector3d mag_hard_iron_ut = Eigen::Vector3d::Zero();  ///< from the ground calibration
+  Eigen::Vector3d mag_hard_iron_ut = Eigen::Vector3d(4.0, -2.5, 1.5);  ///< ground calibration
   double mag_disturbance_ratio = 0.15;  ///< |m| off the site's field by more: disturbed
   // chi-square gates (probability 0.999)
   double gate_3dof = 16.27;
@@ -80,8 +82,9 @@ struct EstimatorParams {
   /// The at-rest test of the still period; its noise densities and bias are
   /// taken from `process` and `init_accel_bias_sigma` when it runs.
   StillnessParams still;
-  double init_attitude_sigma_rad = 0.035, init_yaw_sigma_rad = 0.09;
-  double init_gyro_bias_sigma = 0.01, init_accel_bias_sigma = 0.2;
+  double init_attitude_sigma_rad = geometry::deg_to_rad(2.0);
+  double init_yaw_sigma_rad = geometry::deg_to_rad(5.0);
+  double init_gyro_bias_sigma = 8.7e-3, init_accel_bias_sigma = 0.196;  ///< the IMU's turn-on bias
   // health
   double imu_timeout_s = 0.05, gps_timeout_s = 1.0, gps_lost_s = 5.0;
   double baro_timeout_s = 1.0, mag_timeout_s = 1.0;

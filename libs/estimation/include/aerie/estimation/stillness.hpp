@@ -28,6 +28,7 @@
 namespace aerie::estimation {
 
 struct StillnessParams {
+  friend bool operator==(const StillnessParams&, const StillnessParams&) = default;
   double gyro_noise_density = 3.4e-4;  ///< rad/s/sqrt(Hz), the data sheet's
   double accel_noise_density = 4e-3;   ///< m/s^2/sqrt(Hz)
   double accel_bias_sigma = 0.2;       ///< turn-on bias, 1 sigma per axis [m/s^2]

@@ -33,6 +33,7 @@
 namespace aerie::estimation {
 
 struct VibrationParams {
+  friend bool operator==(const VibrationParams&, const VibrationParams&) = default;
   double time_s = 1.0;  ///< time constant of the low-pass of the squared differences [s]
   double ratio = 3.0;   ///< measured density over the model's that counts as vibration
   double clip = 9.0;    ///< one squared difference counts for at most this x the mean

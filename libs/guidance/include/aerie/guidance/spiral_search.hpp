@@ -15,10 +15,11 @@
 namespace aerie::guidance {
 
 struct SpiralSearchParams {
+  friend bool operator==(const SpiralSearchParams&, const SpiralSearchParams&) = default;
   double altitude_m = 6.0;     ///< search altitude above the pad [m]
   double footprint_m = 8.0;    ///< ground width seen by the camera at that altitude [m]
   double overlap = 0.3;        ///< fraction of the footprint shared by adjacent passes
-  double max_radius_m = 15.0;  ///< half-width of the square to cover [m]
+  double max_radius_m = 12.0;  ///< half-width of the square to cover [m]
   double speed_mps = 1.0;
 };
 

@@ -21,8 +21,9 @@ namespace aerie::runtime {
 
 /// The vehicle file's `payload` section.
 struct PayloadParams {
+  friend bool operator==(const PayloadParams&, const PayloadParams&) = default;
   sim::ThermalCameraParams camera;
-  int64_t store_quota_bytes = int64_t{4} << 30;  ///< the onboard store's size
+  int64_t store_quota_bytes = int64_t{4000} * 1000 * 1000;  ///< the onboard store's size
   [[nodiscard]] static PayloadParams read(const params::Reader& section);
 };
 

@@ -21,6 +21,7 @@
 namespace aerie::sim {
 
 struct BatteryParams {
+  friend bool operator==(const BatteryParams&, const BatteryParams&) = default;
   int cells = 3;
   double capacity_ah = 6.2;
   double series_resistance_ohm = 0.03;         ///< R0 of the pack
@@ -28,15 +29,18 @@ struct BatteryParams {
   double polarization_time_constant_s = 30.0;  ///< R1 C1
   double cutoff_v_per_cell = 3.0;              ///< empty below this terminal voltage
   /// Open-circuit voltage of one cell vs state of charge: (soc, volts), soc ascending 0..1.
-  std::vector<std::pair<double, double>> ocv_per_cell;
+  std::vector<std::pair<double, double>> ocv_per_cell{
+      {0.0, 3.27},  {0.05, 3.61}, {0.10, 3.69}, {0.20, 3.73}, {0.30, 3.77}, {0.40, 3.79},
+      {0.50, 3.82}, {0.60, 3.87}, {0.70, 3.92}, {0.80, 3.97}, {0.90, 4.06}, {1.0, 4.20}};
 
   [[nodiscard]] static BatteryParams read(const params::Reader& section);
 };
 
 struct ChargerParams {
-  double current_a = 4.0;           ///< constant-current phase
-  double voltage_per_cell_v = 4.2;  ///< constant-voltage phase
-  double termination_current_a = 0.3;
+  friend bool operator==(const ChargerParams&, const ChargerParams&) = default;
+  double current_a = 4.0;               ///< constant-current phase
+  double voltage_per_cell_v = 4.2;      ///< constant-voltage phase
+  double termination_current_a = 0.31;  ///< C/20
 
   [[nodiscard]] static ChargerParams read(const params::Reader& section);
 };

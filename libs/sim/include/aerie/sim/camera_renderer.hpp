@@ -34,6 +34,7 @@
 namespace aerie::sim {
 
 struct CameraSensorParams {
+  friend bool operator==(const CameraSensorParams&, const CameraSensorParams&) = default;
   double full_well_e = 10000.0;  ///< MT9V034: 6 um pixels
   double read_noise_e = 18.0;    ///< gives its ~55 dB linear dynamic range
   double max_gain = 4.0;         ///< analog gain used once exposure is at its maximum
@@ -58,7 +59,7 @@ class GroundScene {
 
   struct Texture {
     std::vector<cv::Mat> levels;  ///< mip pyramid, level 0 finest, CV_8UC1 albedo
-    double texel_m = 0.01;                               ///< at level 0
+    double texel_m = 0.01;        ///< at level 0
     Eigen::Vector2d origin_m = Eigen::Vector2d::Zero();  ///< texture (0,0) in its frame
   };
   [[nodiscard]] const Texture& ground() const { return ground_; }

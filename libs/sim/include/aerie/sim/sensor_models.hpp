@@ -15,6 +15,7 @@
 namespace aerie::sim {
 
 struct ImuParams {
+  friend bool operator==(const ImuParams&, const ImuParams&) = default;
   double rate_hz = 200.0;
   double latency_s = 0.0;
   double gyro_noise_density = 3.394e-4;     ///< [rad/s/sqrt(Hz)]
@@ -51,9 +52,10 @@ class ImuModel {
 };
 
 struct GpsParams {
+  friend bool operator==(const GpsParams&, const GpsParams&) = default;
   double rate_hz = 10.0;
   double latency_s = 0.05;
-  Eigen::Vector3d antenna_B = Eigen::Vector3d(0.0, 0.0, 0.1);  ///< antenna offset in B [m]
+  Eigen::Vector3d antenna_B = Eigen::Vector3d(0.0, 0.0, 0.12);  ///< antenna offset in B [m]
   double white_h_m = 0.3;  ///< white noise, per horizontal axis [m]
   double white_v_m = 0.5;  ///< white noise, vertical [m]
   double drift_h_m = 0.7;  ///< stationary std of the Gauss-Markov error, per horizontal axis [m]
@@ -82,6 +84,7 @@ class GpsModel {
 };
 
 struct BaroParams {
+  friend bool operator==(const BaroParams&, const BaroParams&) = default;
   double rate_hz = 50.0;
   double latency_s = 0.02;
   double noise_m = 0.15;  ///< white noise as height [m]
@@ -110,6 +113,7 @@ class BaroModel {
 [[nodiscard]] double isa_altitude_m(double pressure_pa);
 
 struct MagParams {
+  friend bool operator==(const MagParams&, const MagParams&) = default;
   double rate_hz = 50.0;
   double latency_s = 0.01;
   double noise_ut = 0.3;                                           ///< white noise per axis [uT]
@@ -130,11 +134,13 @@ class MagModel {
 };
 
 struct RpmParams {
+  friend bool operator==(const RpmParams&, const RpmParams&) = default;
   double rate_hz = 10.0;  ///< one counting window per sample
   [[nodiscard]] static RpmParams read(const params::Reader& r);
 };
 
 struct PowerSensorParams {
+  friend bool operator==(const PowerSensorParams&, const PowerSensorParams&) = default;
   double rate_hz = 10.0;
   double voltage_noise_v = 0.01;
   double current_noise_a = 0.1;
@@ -142,6 +148,7 @@ struct PowerSensorParams {
 };
 
 struct SensorSuiteParams {
+  friend bool operator==(const SensorSuiteParams&, const SensorSuiteParams&) = default;
   ImuParams imu;
   GpsParams gps;
   BaroParams baro;

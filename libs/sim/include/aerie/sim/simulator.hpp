@@ -37,6 +37,7 @@ namespace aerie::sim {
 
 /// The physical sections of the vehicle file.
 struct SimVehicle {
+  friend bool operator==(const SimVehicle&, const SimVehicle&) = default;
   VehicleModel model;
   BatteryParams battery;
   ChargerParams charger;

@@ -18,6 +18,7 @@
 namespace aerie::sim {
 
 struct ThermalCameraParams {
+  friend bool operator==(const ThermalCameraParams&, const ThermalCameraParams&) = default;
   double rate_hz = 0.25;
   int width_px = 320, height_px = 256;
   double hfov_deg = 48.0;  ///< horizontal; the vertical follows from square pixels

@@ -7,21 +7,28 @@
 #include <array>
 
 #include "aerie/core/params.hpp"
+#include "aerie/geometry/rotation.hpp"
 
 namespace aerie::sim {
 
 struct Rotor {
+  friend bool operator==(const Rotor&, const Rotor&) = default;
   Eigen::Vector3d p_B = Eigen::Vector3d::Zero();  ///< hub position in B [m]
   double spin = 1.0;  ///< +1: counter-clockwise seen from above (angular velocity +z_B)
 };
 
 struct VehicleModel {
+  friend bool operator==(const VehicleModel&, const VehicleModel&) = default;
   // airframe
   double mass_kg = 1.65;
-  Eigen::Vector3d inertia_kgm2 = Eigen::Vector3d(0.0165, 0.0165, 0.03);  ///< principal, about B
+  Eigen::Vector3d inertia_kgm2 = Eigen::Vector3d(0.0165, 0.0165, 0.033);  ///< principal, about B
 
   // rotors: thrust T = k_f w^2 along z_B, drag torque -spin k_m T about z_B
-  std::array<Rotor, 4> rotors;
+  /// Front, left, back, right ("+" layout), 0.21 m out and 0.05 m up.
+  std::array<Rotor, 4> rotors{Rotor{Eigen::Vector3d(0.21, 0.0, 0.05), -1.0},
+                              Rotor{Eigen::Vector3d(0.0, 0.21, 0.05), 1.0},
+                              Rotor{Eigen::Vector3d(-0.21, 0.0, 0.05), -1.0},
+                              Rotor{Eigen::Vector3d(0.0, -0.21, 0.05), 1.0}};
   double thrust_coefficient = 9.9865e-6;  ///< k_f [N/(rad/s)^2]
   double moment_coefficient_m = 0.016;    ///< k_m [N m per N of thrust]
   double time_constant_up_s = 0.0125;
@@ -34,16 +41,18 @@ struct VehicleModel {
   int pole_pairs = 7;  ///< back-EMF zero crossings = 2 pole_pairs per revolution
 
   // aerodynamics of the body: F = -1/2 rho CdA |v| v per body axis (air-relative)
-  Eigen::Vector3d drag_area_m2 = Eigen::Vector3d(0.03, 0.03, 0.08);
+  Eigen::Vector3d drag_area_m2 = Eigen::Vector3d(0.02, 0.02, 0.08);
   double air_density_kgpm3 = 1.225;
 
   // ground contact: spring-damper feet with Coulomb friction
-  std::array<Eigen::Vector3d, 4> feet_B;
+  std::array<Eigen::Vector3d, 4> feet_B{
+      Eigen::Vector3d(0.15, 0.15, -0.12), Eigen::Vector3d(-0.15, 0.15, -0.12),
+      Eigen::Vector3d(-0.15, -0.15, -0.12), Eigen::Vector3d(0.15, -0.15, -0.12)};
   double contact_stiffness_npm = 2000.0;  ///< per foot
   double contact_damping_nspm = 40.0;     ///< per foot
   double friction_coefficient = 0.6;
   double crash_impact_mps = 3.0;  ///< foot touchdown speed above which it is a crash
-  double crash_tilt_rad = 1.05;   ///< tilt while on the ground above which it tipped over
+  double crash_tilt_rad = geometry::deg_to_rad(60.0);  ///< tilt on the ground: tipped over
 
   [[nodiscard]] double thrust_to_weight(double g) const {
     return 4.0 * thrust_coefficient * max_speed_radps * max_speed_radps / (mass_kg * g);

@@ -31,6 +31,7 @@
 namespace aerie::vision {
 
 struct BundlePoseParams {
+  friend bool operator==(const BundlePoseParams&, const BundlePoseParams&) = default;
   double outlier_px = 3.0;
   double prior_cone_rad = 1.0;  ///< max angle between the pad normal and the prior
   double min_sigma_px = 0.2;

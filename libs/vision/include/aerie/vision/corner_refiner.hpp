@@ -33,6 +33,7 @@
 namespace aerie::vision {
 
 struct CornerRefinerParams {
+  friend bool operator==(const CornerRefinerParams&, const CornerRefinerParams&) = default;
   int max_evaluations = 20;  ///< passes over the samples (one per trial step)
   int max_samples = 600;     ///< edge pixels used per tag (evenly thinned above)
   /// A fit that moves a corner further than this (the lesser of the two)

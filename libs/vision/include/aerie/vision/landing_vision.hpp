@@ -18,6 +18,7 @@
 namespace aerie::vision {
 
 struct LandingVisionParams {
+  friend bool operator==(const LandingVisionParams&, const LandingVisionParams&) = default;
   DetectorParams detector;
   BundlePoseParams pose;
   PadFilterParams filter;

@@ -31,6 +31,7 @@ struct PadMeasurement {
                                           const geometry::Pose& T_BC, const BundlePose& bundle);
 
 struct PadFilterParams {
+  friend bool operator==(const PadFilterParams&, const PadFilterParams&) = default;
   double forgetting = 0.98;  ///< per update, 1 = none
   int min_measurements = 10;
   double converged_position_m = 0.03;  ///< 1-sigma, horizontal

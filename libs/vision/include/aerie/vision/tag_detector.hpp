@@ -17,7 +17,8 @@ struct apriltag_detector;
 namespace aerie::vision {
 
 struct DetectorParams {
-  float quad_decimate = 1.0f;  ///< >1 trades small-tag range for speed
+  friend bool operator==(const DetectorParams&, const DetectorParams&) = default;
+  float quad_decimate = 2.0f;  ///< >1 trades small-tag range for speed
   float quad_sigma = 0.0f;     ///< Gaussian blur before quad detection [px]
   bool refine_edges = true;
   double decode_sharpening = 0.25;
@@ -33,6 +34,16 @@ struct DetectorParams {
   /// order that repeats from frame to frame under strong perspective (at 1 m,
   /// near the image edge), where libapriltag's errors average out.
   double refine_max_side_px = 32.0;
+
+  /// The vehicle's settings with every pixel searched for quads
+  /// (quad_decimate 1): what the analysis tools (`aerie detect`, the bundle
+  /// study) and the detection-range tests use, where the vehicle in flight
+  /// trades small-tag range for speed.
+  [[nodiscard]] static DetectorParams full_resolution() {
+    DetectorParams p;
+    p.quad_decimate = 1.0f;
+    return p;
+  }
 
   [[nodiscard]] static DetectorParams read(const params::Reader& r);
 };

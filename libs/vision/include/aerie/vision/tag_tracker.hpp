@@ -26,6 +26,7 @@
 namespace aerie::vision {
 
 struct TrackingParams {
+  friend bool operator==(const TrackingParams&, const TrackingParams&) = default;
   bool enabled = true;         ///< false: every frame is a whole-frame search
   int full_search_every = 32;  ///< frames; 1 = every frame
   /// Around each predicted tag, beyond the detector's reach
