@@ -114,7 +114,7 @@ TEST(ControlSitl, TranslationLoopBandwidthFromItsStepResponse) {
   Scheduler sched;
   aerie::sim::Simulator sim(v.sim, t::scenario(), sched);
   aerie::runtime::TruthStateSource truth(sim);
-  aerie::runtime::FlightStack stack(v, sim, sched, truth);
+  aerie::runtime::FlightStack stack(v.control, sim, sched, truth);
   // Climb to 10 m first, then step the reference.
   auto line = aerie::guidance::build_straight_line(
       sim.state().p_WB, sim.state().p_WB + Vector3d(0, 0, 10.0), 1.0, 0.0, v.limits, v.planner);

@@ -5,10 +5,9 @@
 
 namespace aerie::runtime {
 
-FlightStack::FlightStack(const VehicleConfig& config, vehicle::Vehicle& vehicle,
+FlightStack::FlightStack(const control::ControlParams& c, vehicle::Vehicle& vehicle,
                          Scheduler& scheduler, StateSource& state)
-    : vehicle_(config), io_(vehicle), state_source_(state), controller_(config.control) {
-  const control::ControlParams& c = config.control;
+    : gravity_mps2_(c.gravity_mps2), io_(vehicle), state_source_(state), controller_(c) {
   translation_dt_ = Duration::period_of(c.translation_rate_hz);
   attitude_dt_ = Duration::period_of(c.attitude_rate_hz);
   const Timestamp start = scheduler.now();
@@ -41,7 +40,7 @@ void FlightStack::disarm() {
 void FlightStack::guidance_tick(Timestamp t) {
   if (pilot_) pilot_(t);
   if (!sequencer_.idle() || sequencer_.size() > 0) reference_ = sequencer_.step(t);
-  const guidance::FlatState flat = guidance::flat_state(reference_, vehicle_.control.gravity_mps2);
+  const guidance::FlatState flat = guidance::flat_state(reference_, gravity_mps2_);
   w_ff_B_ = flat.w_WB_B;
 }
 

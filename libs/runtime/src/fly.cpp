@@ -32,8 +32,8 @@ Result<FlightReport> fly(const VehicleConfig& vehicle, const sim::Scenario& scen
   std::optional<Timestamp> lost_at;
   if (options.state_lost_at_s) lost_at = Timestamp::from_seconds(*options.state_lost_at_s);
   LossyStateSource lossy(source, lost_at);
-  FlightStack stack(vehicle, sim, scheduler, lossy);
-  ScriptedFlight pilot(stack, std::move(planned).value(), options.script);
+  FlightStack stack(vehicle.control, sim, scheduler, lossy);
+  ScriptedFlight pilot(stack, vehicle, std::move(planned).value(), options.script);
   stack.set_pilot([&](Timestamp t) { pilot.step(t); });
 
   FlightReport report;

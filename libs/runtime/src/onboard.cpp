@@ -84,7 +84,7 @@ Onboard::Onboard(const VehicleConfig& config, vehicle::Vehicle& vehicle, Schedul
       vehicle_(vehicle),
       geodetic_(site.lat_deg, site.lon_deg, site.alt_m),
       ekf_(vehicle, estimator, site),
-      stack_(config, vehicle, scheduler, ekf_),
+      stack_(config.control, vehicle, scheduler, ekf_),
       vision_(config.camera, bundle, config.vision),
       io_(stack_, vehicle, ekf_, vision_, site.home_p_WB->z()),
       engine_config_(std::move(engine)),

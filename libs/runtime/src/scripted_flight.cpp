@@ -33,12 +33,13 @@ const char* to_string(FlightPhase p) {
   return "?";
 }
 
-ScriptedFlight::ScriptedFlight(FlightStack& stack, guidance::Trajectory mission,
-                               ScriptedFlightParams params)
+ScriptedFlight::ScriptedFlight(FlightStack& stack, const VehicleConfig& vehicle,
+                               guidance::Trajectory mission, ScriptedFlightParams params)
     : stack_(stack),
+      vehicle_(vehicle),
       mission_(std::move(mission)),
       p_(params),
-      hold_(stack.vehicle().autonomy.hold) {}
+      hold_(vehicle.autonomy.hold) {}
 
 void ScriptedFlight::land_in_place() {
   position_held_ = false;
@@ -50,10 +51,9 @@ void ScriptedFlight::land_in_place() {
   failure_ = why;
   stack_.sequencer().clear();
   const Vector3d from = stack_.reference().p_WB;
-  auto down =
-      guidance::build_straight_line(from, Vector3d(from.x(), from.y(), home_.z() - 0.5),
-                                    stack_.vehicle().autonomy.emergency.wind_descent_speed_mps,
-                                    yaw_, stack_.vehicle().limits, stack_.vehicle().planner);
+  auto down = guidance::build_straight_line(from, Vector3d(from.x(), from.y(), home_.z() - 0.5),
+                                            vehicle_.autonomy.emergency.wind_descent_speed_mps,
+                                            yaw_, vehicle_.limits, vehicle_.planner);
   if (!down) return fail("could not hold its position, and the descent cannot be planned");
   start_segment(std::make_shared<const guidance::Trajectory>(std::move(down).value()),
                 FlightPhase::kDescent);
@@ -79,7 +79,7 @@ void ScriptedFlight::fail(const std::string& why) {
 
 void ScriptedFlight::step(Timestamp t) {
   const msgs::StateEstimate s = stack_.state_source().estimate(t);
-  const auto& vehicle = stack_.vehicle();
+  const VehicleConfig& vehicle = vehicle_;
   if (phase_ != FlightPhase::kOnPad && phase_ != FlightPhase::kLanded &&
       phase_ != FlightPhase::kEmergency && !s.valid) {
     stack_.controller().engage_emergency_landing(t, stack_.state(), home_.z());

@@ -12,11 +12,11 @@
 
 #include <functional>
 
+#include "aerie/control/control_params.hpp"
 #include "aerie/control/flight_controller.hpp"
 #include "aerie/core/scheduler.hpp"
 #include "aerie/guidance/sequencer.hpp"
 #include "aerie/runtime/state_source.hpp"
-#include "aerie/runtime/vehicle_config.hpp"
 #include "aerie/vehicle/vehicle.hpp"
 
 namespace aerie::runtime {
@@ -27,8 +27,9 @@ class FlightStack {
  public:
   using Pilot = std::function<void(Timestamp)>;
 
-  FlightStack(const VehicleConfig& config, vehicle::Vehicle& vehicle, Scheduler& scheduler,
-              StateSource& state);
+  /// The controllers' parameters are all the stack reads of the vehicle file.
+  FlightStack(const control::ControlParams& control, vehicle::Vehicle& vehicle,
+              Scheduler& scheduler, StateSource& state);
 
   /// Stepped at the guidance rate, before the sequencer.
   void set_pilot(Pilot pilot) { pilot_ = std::move(pilot); }
@@ -41,7 +42,6 @@ class FlightStack {
   /// The latest state estimate the controllers used.
   [[nodiscard]] const msgs::StateEstimate& state() const { return state_; }
   [[nodiscard]] StateSource& state_source() { return state_source_; }
-  [[nodiscard]] const VehicleConfig& vehicle() const { return vehicle_; }
 
   /// Spins the motors up at idle (loops off), arms with the loops reset to
   /// the current state, or disarms.
@@ -55,7 +55,7 @@ class FlightStack {
   void attitude_tick(Timestamp t);
   void rate_tick(Timestamp t);
 
-  VehicleConfig vehicle_;
+  double gravity_mps2_;
   vehicle::Vehicle& io_;
   StateSource& state_source_;
   control::FlightController controller_;

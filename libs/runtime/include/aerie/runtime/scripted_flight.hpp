@@ -18,6 +18,7 @@
 #include "aerie/control/land_detector.hpp"
 #include "aerie/guidance/trajectory.hpp"
 #include "aerie/runtime/flight_stack.hpp"
+#include "aerie/runtime/vehicle_config.hpp"
 
 namespace aerie::runtime {
 
@@ -45,7 +46,9 @@ enum class FlightPhase {
 
 class ScriptedFlight {
  public:
-  ScriptedFlight(FlightStack& stack, guidance::Trajectory mission, ScriptedFlightParams params);
+  /// `vehicle` (its limits, planner and position-hold settings) outlives the flight.
+  ScriptedFlight(FlightStack& stack, const VehicleConfig& vehicle, guidance::Trajectory mission,
+                 ScriptedFlightParams params);
 
   /// Called at the guidance rate.
   void step(Timestamp t);
@@ -68,6 +71,7 @@ class ScriptedFlight {
   void land_in_place();
 
   FlightStack& stack_;
+  const VehicleConfig& vehicle_;
   guidance::Trajectory mission_;
   ScriptedFlightParams p_;
   FlightPhase phase_ = FlightPhase::kOnPad;
