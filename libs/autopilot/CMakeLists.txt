@@ -1,0 +1,12 @@
+# The autopilot behind `aerie sim --autopilot` (a test fixture for the
+# companion mode): PX4's mode and arming rules as its documentation gives
+# them, as pure classes with time passed in.
+aerie_add_library(autopilot
+  SOURCES src/commander.cpp
+  DEPS aerie::mavlink aerie::core)
+
+if(AERIE_BUILD_TESTS)
+  aerie_add_test(autopilot_test LABELS autopilot
+    SOURCES test/commander_test.cpp
+    DEPS aerie::autopilot)
+endif()
