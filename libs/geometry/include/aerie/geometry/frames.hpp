@@ -34,6 +34,12 @@ namespace aerie::geometry {
   return (q_EN * q_NED_FRD * q_FRD_FLU).normalized();
 }
 
+/// q_NED_FRD from q_ENU_FLU: both fixed maps are rotations by pi, each its
+/// own inverse, so the same products undo the conversion above.
+[[nodiscard]] inline Quaterniond enu_flu_to_ned_frd(const Quaterniond& q_ENU_FLU) {
+  return ned_frd_to_enu_flu(q_ENU_FLU);
+}
+
 /// Compass heading (clockwise from north, as in NED) to ENU yaw (counter-clockwise
 /// from east).
 [[nodiscard]] inline double heading_to_enu_yaw(double heading) {

@@ -1,0 +1,111 @@
+#include "aerie/mavlink/local_ned.hpp"
+
+#include <cmath>
+
+#include "aerie/geometry/frames.hpp"
+
+namespace aerie::mavlink {
+
+namespace g = geometry;
+using Eigen::Vector3d;
+
+namespace {
+
+Vector3d vec(float x, float y, float z) {
+  return {x, y, z};
+}
+
+bool finite(const Vector3d& v) {
+  return v.allFinite();
+}
+
+// ENU yaw (counter-clockwise from east) and NED yaw (clockwise from north)
+// are the same map both ways.
+double swap_yaw(double yaw) {
+  return g::wrap_angle(g::kPi / 2.0 - yaw);
+}
+
+}  // namespace
+
+SetPositionTargetLocalNed setpoint_of(const msgs::TrajectoryPoint& r, uint32_t time_boot_ms,
+                                      Endpoint target) {
+  SetPositionTargetLocalNed s;
+  s.time_boot_ms = time_boot_ms;
+  s.target_system = target.system_id;
+  s.target_component = target.component_id;
+  s.coordinate_frame = kFrameLocalNed;
+  s.type_mask = typemask::kYawRate;
+  const Vector3d p = g::enu_to_ned(r.p_WB), v = g::enu_to_ned(r.v_WB), a = g::enu_to_ned(r.a_WB);
+  s.x = static_cast<float>(p.x()), s.y = static_cast<float>(p.y()), s.z = static_cast<float>(p.z());
+  s.vx = static_cast<float>(v.x()), s.vy = static_cast<float>(v.y()),
+  s.vz = static_cast<float>(v.z());
+  s.afx = static_cast<float>(a.x()), s.afy = static_cast<float>(a.y()),
+  s.afz = static_cast<float>(a.z());
+  s.yaw = static_cast<float>(swap_yaw(r.yaw));
+  return s;
+}
+
+Result<msgs::TrajectoryPoint> reference_of(const LocalNedTarget& s, Timestamp t, double hold_yaw) {
+  using namespace typemask;
+  if (s.coordinate_frame != kFrameLocalNed) {
+    return Error{"setpoint in frame " + std::to_string(s.coordinate_frame) +
+                 ": only MAV_FRAME_LOCAL_NED (1) is followed"};
+  }
+  const uint16_t m = s.type_mask;
+  if ((m & kPosition) != 0) return Error{"a setpoint without a position is not followed"};
+  if ((m & kForce) != 0) return Error{"force setpoints are not followed"};
+  const bool partial = [&] {
+    const auto group = [&](uint16_t bits) { return (m & bits) != 0 && (m & bits) != bits; };
+    return group(kVelocity) || group(kAcceleration);
+  }();
+  if (partial) return Error{"velocity and acceleration are followed on all three axes or none"};
+  msgs::TrajectoryPoint r;
+  r.t = t;
+  r.p_WB = g::ned_to_enu(vec(s.x, s.y, s.z));
+  if ((m & kVelocity) == 0) r.v_WB = g::ned_to_enu(vec(s.vx, s.vy, s.vz));
+  if ((m & kAcceleration) == 0) r.a_WB = g::ned_to_enu(vec(s.afx, s.afy, s.afz));
+  r.yaw = (m & kYaw) == 0 ? swap_yaw(s.yaw) : hold_yaw;
+  if (!finite(r.p_WB) || !finite(r.v_WB) || !finite(r.a_WB) || !std::isfinite(r.yaw)) {
+    return Error{"a setpoint with a field that is not finite is not followed"};
+  }
+  return r;
+}
+
+LocalPositionNed local_position_of(const msgs::StateEstimate& e, uint32_t time_boot_ms) {
+  LocalPositionNed l;
+  l.time_boot_ms = time_boot_ms;
+  const Vector3d p = g::enu_to_ned(e.p_WB), v = g::enu_to_ned(e.v_WB);
+  l.x = static_cast<float>(p.x()), l.y = static_cast<float>(p.y()), l.z = static_cast<float>(p.z());
+  l.vx = static_cast<float>(v.x()), l.vy = static_cast<float>(v.y()),
+  l.vz = static_cast<float>(v.z());
+  return l;
+}
+
+AttitudeQuaternion attitude_of(const msgs::StateEstimate& e, uint32_t time_boot_ms) {
+  AttitudeQuaternion a;
+  a.time_boot_ms = time_boot_ms;
+  const Eigen::Quaterniond q = g::enu_flu_to_ned_frd(e.q_WB);
+  a.q1 = static_cast<float>(q.w()), a.q2 = static_cast<float>(q.x()),
+  a.q3 = static_cast<float>(q.y()), a.q4 = static_cast<float>(q.z());
+  const Vector3d w = g::flu_to_frd(e.w_WB_B);
+  a.rollspeed = static_cast<float>(w.x()), a.pitchspeed = static_cast<float>(w.y()),
+  a.yawspeed = static_cast<float>(w.z());
+  return a;
+}
+
+msgs::StateEstimate estimate_of(const LocalPositionNed& p, const AttitudeQuaternion& q,
+                                Timestamp t) {
+  msgs::StateEstimate e;
+  e.t = t;
+  e.p_WB = g::ned_to_enu(vec(p.x, p.y, p.z));
+  e.v_WB = g::ned_to_enu(vec(p.vx, p.vy, p.vz));
+  const Eigen::Quaterniond q_NED_FRD(q.q1, q.q2, q.q3, q.q4);
+  const bool finite_q = std::isfinite(q.q1) && std::isfinite(q.q2) && std::isfinite(q.q3) &&
+                        std::isfinite(q.q4) && q_NED_FRD.norm() > 0.5;
+  e.q_WB = finite_q ? g::ned_frd_to_enu_flu(q_NED_FRD) : Eigen::Quaterniond::Identity();
+  e.w_WB_B = g::frd_to_flu(vec(q.rollspeed, q.pitchspeed, q.yawspeed));
+  e.valid = finite_q && finite(e.p_WB) && finite(e.v_WB) && finite(e.w_WB_B);
+  return e;
+}
+
+}  // namespace aerie::mavlink
