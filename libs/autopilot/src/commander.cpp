@@ -4,8 +4,8 @@
 
 namespace aerie::autopilot {
 
+using mavlink::MavResult;
 using mavlink::Px4Mode;
-using mavlink::Result;
 using params::Bounds;
 
 CommanderParams CommanderParams::read(const params::Reader& r) {
@@ -38,37 +38,37 @@ bool Commander::stream_alive(Timestamp t) const {
 
 CommandOutcome Commander::command(Timestamp t, const mavlink::CommandLong& c,
                                   const Preflight& preflight) {
-  switch (static_cast<mavlink::Cmd>(c.command)) {
-    case mavlink::Cmd::kComponentArmDisarm:
+  switch (static_cast<mavlink::MavCmd>(c.command)) {
+    case mavlink::MavCmd::kComponentArmDisarm:
       return arm_disarm(t, c, preflight);
-    case mavlink::Cmd::kDoSetMode:
+    case mavlink::MavCmd::kDoSetMode:
       return set_mode(t, c);
   }
-  return {Result::kUnsupported, "command " + std::to_string(c.command) + " is not supported"};
+  return {MavResult::kUnsupported, "command " + std::to_string(c.command) + " is not supported"};
 }
 
 CommandOutcome Commander::arm_disarm(Timestamp t, const mavlink::CommandLong& c,
                                      const Preflight& pre) {
   const bool forced = c.param2 == mavlink::kForceArmDisarm;
   if (c.param1 == 1.0f) {
-    if (armed_) return {Result::kAccepted, "already armed"};
-    if (!pre.ok && !forced) return {Result::kDenied, "arming refused: " + pre.reason};
+    if (armed_) return {MavResult::kAccepted, "already armed"};
+    if (!pre.ok && !forced) return {MavResult::kDenied, "arming refused: " + pre.reason};
     if (mode_ == Px4Mode::kOffboard && !stream_alive(t)) {
-      return {Result::kDenied, "arming refused: no offboard setpoint stream"};
+      return {MavResult::kDenied, "arming refused: no offboard setpoint stream"};
     }
     armed_ = true;
     landed_since_.reset();
     say(t, 6, std::string("armed in ") + mavlink::to_string(mode_));
-    return {Result::kAccepted, "armed"};
+    return {MavResult::kAccepted, "armed"};
   }
   if (c.param1 == 0.0f) {
-    if (!armed_) return {Result::kAccepted, "already disarmed"};
-    if (!landed_ && !forced) return {Result::kDenied, "disarming refused: not landed"};
+    if (!armed_) return {MavResult::kAccepted, "already disarmed"};
+    if (!landed_ && !forced) return {MavResult::kDenied, "disarming refused: not landed"};
     armed_ = false;
     say(t, 6, forced && !landed_ ? "disarmed in the air (forced)" : "disarmed");
-    return {Result::kAccepted, "disarmed"};
+    return {MavResult::kAccepted, "disarmed"};
   }
-  return {Result::kDenied, "param1 must be 1 (arm) or 0 (disarm)"};
+  return {MavResult::kDenied, "param1 must be 1 (arm) or 0 (disarm)"};
 }
 
 CommandOutcome Commander::set_mode(Timestamp t, const mavlink::CommandLong& c) {
@@ -77,19 +77,19 @@ CommandOutcome Commander::set_mode(Timestamp t, const mavlink::CommandLong& c) {
     return std::isfinite(v) && v >= 0.0f && v <= 255.0f ? static_cast<uint8_t>(v) : uint8_t{0};
   };
   if ((as_byte(c.param1) & mavlink::kModeFlagCustomModeEnabled) == 0) {
-    return {Result::kUnsupported, "only custom (PX4) modes are supported"};
+    return {MavResult::kUnsupported, "only custom (PX4) modes are supported"};
   }
   const auto wanted = mavlink::px4_mode_of(as_byte(c.param2), as_byte(c.param3));
-  if (!wanted) return {Result::kUnsupported, "unknown mode"};
+  if (!wanted) return {MavResult::kUnsupported, "unknown mode"};
   if (*wanted == Px4Mode::kOffboard && !stream_alive(t)) {
-    return {Result::kDenied, "OFFBOARD refused: setpoints must stream first"};
+    return {MavResult::kDenied, "OFFBOARD refused: setpoints must stream first"};
   }
   if (*wanted != mode_) {
     say(t, 6,
         std::string("mode ") + mavlink::to_string(mode_) + " -> " + mavlink::to_string(*wanted));
     mode_ = *wanted;
   }
-  return {Result::kAccepted, mavlink::to_string(mode_)};
+  return {MavResult::kAccepted, mavlink::to_string(mode_)};
 }
 
 void Commander::update(Timestamp t, bool landed) {
@@ -119,7 +119,7 @@ mavlink::Heartbeat Commander::heartbeat() const {
                 mavlink::kModeFlagGuidedEnabled | (armed_ ? mavlink::kModeFlagSafetyArmed : 0);
   h.custom_mode = mavlink::px4_custom_mode(mode_);
   h.system_status =
-      static_cast<uint8_t>(armed_ ? mavlink::State::kActive : mavlink::State::kStandby);
+      static_cast<uint8_t>(armed_ ? mavlink::MavState::kActive : mavlink::MavState::kStandby);
   return h;
 }
 

@@ -20,7 +20,7 @@ Timestamp at(double s) {
 
 ml::CommandLong arm(float on, float force = 0.0f) {
   ml::CommandLong c;
-  c.command = static_cast<uint16_t>(ml::Cmd::kComponentArmDisarm);
+  c.command = static_cast<uint16_t>(ml::MavCmd::kComponentArmDisarm);
   c.param1 = on;
   c.param2 = force;
   return c;
@@ -28,7 +28,7 @@ ml::CommandLong arm(float on, float force = 0.0f) {
 
 ml::CommandLong set_mode(ml::Px4Mode m) {
   ml::CommandLong c;
-  c.command = static_cast<uint16_t>(ml::Cmd::kDoSetMode);
+  c.command = static_cast<uint16_t>(ml::MavCmd::kDoSetMode);
   const uint32_t custom = ml::px4_custom_mode(m);
   c.param1 = ml::kModeFlagCustomModeEnabled;
   c.param2 = static_cast<float>((custom >> 16) & 0xFF);
@@ -66,26 +66,26 @@ TEST(Commander, TheModeTravelsInTheHeartbeatAsPx4EncodesIt) {
   ml::Heartbeat h = c.heartbeat();
   EXPECT_EQ(h.autopilot, ml::kAutopilotPx4);
   EXPECT_EQ(h.base_mode & ml::kModeFlagSafetyArmed, 0);
-  EXPECT_EQ(h.system_status, static_cast<uint8_t>(ml::State::kStandby));
-  ASSERT_EQ(c.command(at(0), arm(1), kReady).result, ml::Result::kAccepted);
+  EXPECT_EQ(h.system_status, static_cast<uint8_t>(ml::MavState::kStandby));
+  ASSERT_EQ(c.command(at(0), arm(1), kReady).result, ml::MavResult::kAccepted);
   h = c.heartbeat();
   EXPECT_NE(h.base_mode & ml::kModeFlagSafetyArmed, 0);
-  EXPECT_EQ(h.system_status, static_cast<uint8_t>(ml::State::kActive));
+  EXPECT_EQ(h.system_status, static_cast<uint8_t>(ml::MavState::kActive));
 }
 
 TEST(Commander, OffboardNeedsASetpointStreamBeforeTheSwitch) {
   ap::Commander c(ap::CommanderParams{});
   // No stream: refused with the reason.
   auto r = c.command(at(0), set_mode(ml::Px4Mode::kOffboard), kReady);
-  EXPECT_EQ(r.result, ml::Result::kDenied);
+  EXPECT_EQ(r.result, ml::MavResult::kDenied);
   EXPECT_NE(r.reason.find("stream"), std::string::npos) << r.reason;
   // Half a second of setpoints at 10 Hz: not yet (PX4 wants more than a second).
   stream(c, 0.0, 0.5, 10.0);
   EXPECT_EQ(c.command(at(0.5), set_mode(ml::Px4Mode::kOffboard), kReady).result,
-            ml::Result::kDenied);
+            ml::MavResult::kDenied);
   stream(c, 0.52, 1.2, 10.0);
   EXPECT_EQ(c.command(at(1.2), set_mode(ml::Px4Mode::kOffboard), kReady).result,
-            ml::Result::kAccepted);
+            ml::MavResult::kAccepted);
   EXPECT_EQ(c.mode(), ml::Px4Mode::kOffboard);
 }
 
@@ -94,7 +94,7 @@ TEST(Commander, AStreamSlowerThanTwoHertzIsNoStream) {
   stream(c, 0.0, 3.0, 1.5);  // gaps of 0.67 s
   EXPECT_FALSE(c.stream_alive(at(3.0)));
   EXPECT_EQ(c.command(at(3.0), set_mode(ml::Px4Mode::kOffboard), kReady).result,
-            ml::Result::kDenied);
+            ml::MavResult::kDenied);
   stream(c, 3.02, 5.0, 2.5);
   EXPECT_TRUE(c.stream_alive(at(5.0)));
 }
@@ -104,9 +104,9 @@ TEST(Commander, TheStreamStoppingInOffboardIsTheFailsafeAfterItsTimeout) {
   p.offboard_loss_action = ml::Px4Mode::kLand;
   ap::Commander c(p);
   stream(c, 0.0, 1.5, 20.0);
-  ASSERT_EQ(c.command(at(1.5), arm(1), kReady).result, ml::Result::kAccepted);
+  ASSERT_EQ(c.command(at(1.5), arm(1), kReady).result, ml::MavResult::kAccepted);
   ASSERT_EQ(c.command(at(1.5), set_mode(ml::Px4Mode::kOffboard), kReady).result,
-            ml::Result::kAccepted);
+            ml::MavResult::kAccepted);
   (void)c.take_events();
   stream(c, 1.52, 10.0, 20.0);
   EXPECT_EQ(c.mode(), ml::Px4Mode::kOffboard);
@@ -130,35 +130,36 @@ TEST(Commander, TheStreamStoppingInOffboardIsTheFailsafeAfterItsTimeout) {
 TEST(Commander, ArmingFollowsThePreflightChecksAndTheMode) {
   ap::Commander c(ap::CommanderParams{});
   auto r = c.command(at(0), arm(1), ap::Preflight{false, "no position estimate"});
-  EXPECT_EQ(r.result, ml::Result::kDenied);
+  EXPECT_EQ(r.result, ml::MavResult::kDenied);
   EXPECT_NE(r.reason.find("no position estimate"), std::string::npos) << r.reason;
   EXPECT_FALSE(c.armed());
   // In OFFBOARD, entered with a stream on the ground, whose setpoints have
   // paused for 0.7 s (no stream any more, not yet the loss): no arming.
   stream(c, 0.0, 1.5, 10.0, true);
   ASSERT_EQ(c.command(at(1.5), set_mode(ml::Px4Mode::kOffboard), kReady).result,
-            ml::Result::kAccepted);
+            ml::MavResult::kAccepted);
   stream(c, 1.52, 2.2, 0.0, true);
   ASSERT_EQ(c.mode(), ml::Px4Mode::kOffboard);
   r = c.command(at(2.2), arm(1), kReady);
-  EXPECT_EQ(r.result, ml::Result::kDenied);
+  EXPECT_EQ(r.result, ml::MavResult::kDenied);
   EXPECT_NE(r.reason.find("offboard"), std::string::npos) << r.reason;
   // With the stream back, it arms.
   stream(c, 2.22, 3.5, 10.0, true);
   ASSERT_EQ(c.mode(), ml::Px4Mode::kOffboard);
-  EXPECT_EQ(c.command(at(3.5), arm(1), kReady).result, ml::Result::kAccepted);
+  EXPECT_EQ(c.command(at(3.5), arm(1), kReady).result, ml::MavResult::kAccepted);
 }
 
 TEST(Commander, DisarmingInTheAirOnlyWhenForcedAndAutomaticallyAfterLanding) {
   ap::Commander c(ap::CommanderParams{});
-  ASSERT_EQ(c.command(at(0), arm(1), kReady).result, ml::Result::kAccepted);
+  ASSERT_EQ(c.command(at(0), arm(1), kReady).result, ml::MavResult::kAccepted);
   c.update(at(0.1), false);  // airborne
-  EXPECT_EQ(c.command(at(0.2), arm(0), kReady).result, ml::Result::kDenied);
+  EXPECT_EQ(c.command(at(0.2), arm(0), kReady).result, ml::MavResult::kDenied);
   EXPECT_TRUE(c.armed());
-  EXPECT_EQ(c.command(at(0.3), arm(0, ml::kForceArmDisarm), kReady).result, ml::Result::kAccepted);
+  EXPECT_EQ(c.command(at(0.3), arm(0, ml::kForceArmDisarm), kReady).result,
+            ml::MavResult::kAccepted);
   EXPECT_FALSE(c.armed());
 
-  ASSERT_EQ(c.command(at(1.0), arm(1), kReady).result, ml::Result::kAccepted);
+  ASSERT_EQ(c.command(at(1.0), arm(1), kReady).result, ml::MavResult::kAccepted);
   stream(c, 1.0, 5.0, 0.0, false);
   EXPECT_TRUE(c.armed());
   stream(c, 5.02, 6.9, 0.0, true);  // landed 1.9 s
@@ -171,17 +172,17 @@ TEST(Commander, UnknownCommandsAndModesAreAnsweredNotGuessed) {
   ap::Commander c(ap::CommanderParams{});
   ml::CommandLong takeoff;
   takeoff.command = 22;  // MAV_CMD_NAV_TAKEOFF
-  EXPECT_EQ(c.command(at(0), takeoff, kReady).result, ml::Result::kUnsupported);
+  EXPECT_EQ(c.command(at(0), takeoff, kReady).result, ml::MavResult::kUnsupported);
   ml::CommandLong acro = set_mode(ml::Px4Mode::kPosition);
   acro.param2 = 5.0f;
-  EXPECT_EQ(c.command(at(0), acro, kReady).result, ml::Result::kUnsupported);
+  EXPECT_EQ(c.command(at(0), acro, kReady).result, ml::MavResult::kUnsupported);
   ml::CommandLong nan_mode = set_mode(ml::Px4Mode::kPosition);
   nan_mode.param2 = std::numeric_limits<float>::quiet_NaN();
-  EXPECT_EQ(c.command(at(0), nan_mode, kReady).result, ml::Result::kUnsupported);
+  EXPECT_EQ(c.command(at(0), nan_mode, kReady).result, ml::MavResult::kUnsupported);
   ml::CommandLong base_only = set_mode(ml::Px4Mode::kHold);
   base_only.param1 = 0.0f;
-  EXPECT_EQ(c.command(at(0), base_only, kReady).result, ml::Result::kUnsupported);
-  EXPECT_EQ(c.command(at(0), arm(0.5f), kReady).result, ml::Result::kDenied);
+  EXPECT_EQ(c.command(at(0), base_only, kReady).result, ml::MavResult::kUnsupported);
+  EXPECT_EQ(c.command(at(0), arm(0.5f), kReady).result, ml::MavResult::kDenied);
   EXPECT_EQ(c.mode(), ml::Px4Mode::kPosition);
   EXPECT_FALSE(c.armed());
 }

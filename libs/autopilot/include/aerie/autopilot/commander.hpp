@@ -46,7 +46,7 @@ struct Preflight {
 
 /// The answer to one COMMAND_LONG (its COMMAND_ACK), and why.
 struct CommandOutcome {
-  mavlink::Result result = mavlink::Result::kUnsupported;
+  mavlink::MavResult result = mavlink::MavResult::kUnsupported;
   std::string reason;
 };
 

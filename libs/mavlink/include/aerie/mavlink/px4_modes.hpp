@@ -12,14 +12,14 @@
 namespace aerie::mavlink {
 
 /// MAV_CMD
-enum class Cmd : uint16_t {
+enum class MavCmd : uint16_t {
   kDoSetMode = 176,          ///< param1 base mode, param2 custom main mode, param3 sub mode
   kComponentArmDisarm = 400  ///< param1 1 arm, 0 disarm; param2 21196 forces it
 };
 inline constexpr float kForceArmDisarm = 21196.0f;
 
 /// MAV_RESULT
-enum class Result : uint8_t {
+enum class MavResult : uint8_t {
   kAccepted = 0,
   kTemporarilyRejected = 1,
   kDenied = 2,
@@ -35,7 +35,13 @@ inline constexpr uint8_t kModeFlagStabilizeEnabled = 16;
 inline constexpr uint8_t kModeFlagSafetyArmed = 128;
 
 /// MAV_STATE
-enum class State : uint8_t { kBoot = 1, kStandby = 3, kActive = 4, kCritical = 5, kEmergency = 6 };
+enum class MavState : uint8_t {
+  kBoot = 1,
+  kStandby = 3,
+  kActive = 4,
+  kCritical = 5,
+  kEmergency = 6
+};
 
 /// MAV_TYPE_QUADROTOR, MAV_AUTOPILOT_PX4, MAV_TYPE_ONBOARD_CONTROLLER.
 inline constexpr uint8_t kTypeQuadrotor = 2;

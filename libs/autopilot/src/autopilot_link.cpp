@@ -1,0 +1,104 @@
+#include "aerie/autopilot/autopilot_link.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <variant>
+
+namespace aerie::autopilot {
+
+namespace ml = mavlink;
+
+AutopilotLink::AutopilotLink(ml::Transport& transport, Commander& commander, AutopilotLinkParams p)
+    : transport_(transport), commander_(commander), p_(p) {}
+
+uint32_t AutopilotLink::boot_ms(Timestamp now) {
+  return static_cast<uint32_t>(std::max<int64_t>(0, now.ns() / 1'000'000));
+}
+
+void AutopilotLink::receive(Timestamp now, const Preflight& preflight, double hold_yaw,
+                            int timeout_ms) {
+  std::vector<ml::Frame> frames;
+  (void)transport_.poll(parser_, frames, timeout_ms);  // a failed read is counted there
+  for (const ml::Frame& f : frames) handle(now, f, preflight, hold_yaw);
+}
+
+void AutopilotLink::handle(Timestamp now, const ml::Frame& f, const Preflight& preflight,
+                           double hold_yaw) {
+  const auto m = ml::decode(f);
+  if (!m) return;
+  if (std::holds_alternative<ml::Heartbeat>(*m)) {
+    ++stats_.heartbeats_in;
+  } else if (const auto* s = std::get_if<ml::SetPositionTargetLocalNed>(&*m)) {
+    const bool for_us = s->target_system == 0 || s->target_system == p_.self.system_id;
+    if (!for_us) return;
+    ++stats_.setpoints;
+    auto r = ml::reference_of(*s, now, hold_yaw);
+    if (!r) {
+      ++stats_.setpoints_refused;
+      return;
+    }
+    setpoint_ = *r;
+    commander_.setpoint_received(now);
+  } else if (const auto* c = std::get_if<ml::CommandLong>(&*m)) {
+    const bool for_us = c->target_system == 0 || c->target_system == p_.self.system_id;
+    if (!for_us) return;
+    ++stats_.commands;
+    const CommandOutcome o = commander_.command(now, *c, preflight);
+    ml::CommandAck ack;
+    ack.command = c->command;
+    ack.result = static_cast<uint8_t>(o.result);
+    ack.target_system = f.from.system_id;
+    ack.target_component = f.from.component_id;
+    send(ack);
+  }
+}
+
+void AutopilotLink::send(const ml::Message& m) {
+  if (auto bytes = ml::encode(m, p_.self, sequence_++)) (void)transport_.send(*bytes);
+}
+
+namespace {
+
+// BATTERY_STATUS's units (mV, cA, %), with its "unknown" values for what is
+// not finite.
+ml::BatteryStatus battery_status(const AutopilotTelemetry& tm) {
+  ml::BatteryStatus b;
+  if (std::isfinite(tm.battery_v))
+    b.voltages[0] = static_cast<uint16_t>(std::clamp(tm.battery_v * 1000.0, 0.0, 65534.0));
+  if (std::isfinite(tm.battery_a))
+    b.current_battery = static_cast<int16_t>(std::clamp(tm.battery_a * 100.0, 0.0, 32767.0));
+  if (std::isfinite(tm.battery_remaining) && tm.battery_remaining >= 0.0)
+    b.battery_remaining =
+        static_cast<int8_t>(std::min(100.0, std::round(tm.battery_remaining * 100.0)));
+  return b;
+}
+
+}  // namespace
+
+void AutopilotLink::send_due(Timestamp now, const AutopilotTelemetry& tm) {
+  for (const CommanderEvent& e : commander_.take_events()) {
+    ml::StatusText st;
+    st.severity = e.severity;
+    std::copy_n(e.text.begin(), std::min(e.text.size(), st.text.size()), st.text.begin());
+    send(st);
+  }
+  const uint32_t ms = boot_ms(now);
+  if (now >= next_heartbeat_) {
+    send(commander_.heartbeat());
+    next_heartbeat_ = now + Duration::period_of(p_.heartbeat_hz);
+  }
+  if (now >= next_state_) {
+    send(ml::attitude_of(tm.estimate, ms));
+    send(ml::local_position_of(tm.estimate, ms));
+    next_state_ = now + Duration::period_of(p_.state_hz);
+  }
+  if (now >= next_status_) {
+    ml::ExtendedSysState x;
+    x.landed_state = tm.landed ? 1 : 2;  // MAV_LANDED_STATE_ON_GROUND, _IN_AIR
+    send(x);
+    send(battery_status(tm));
+    next_status_ = now + Duration::period_of(p_.status_hz);
+  }
+}
+
+}  // namespace aerie::autopilot
