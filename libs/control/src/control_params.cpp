@@ -4,6 +4,7 @@
 
 #include "aerie/control/mixer.hpp"
 #include "aerie/geometry/rotation.hpp"
+#include "aerie/geometry/vector_params.hpp"
 
 namespace aerie::control {
 
@@ -37,14 +38,7 @@ double ControlParams::rotor_speed_for(double thrust) const {
   return std::max(0.0, (-b + std::sqrt(disc)) / (2.0 * a));
 }
 
-namespace {
-
-Eigen::Vector3d vec3(const params::Reader& r, std::string_view key) {
-  const auto v = r.numbers(key, 3);
-  return {v[0], v[1], v[2]};
-}
-
-}  // namespace
+namespace {}  // namespace
 
 ControlParams ControlParams::read(const params::Reader& root, double gravity_mps2) {
   ControlParams p;
@@ -53,11 +47,11 @@ ControlParams ControlParams::read(const params::Reader& root, double gravity_mps
   // the rest of these sections).
   const params::Reader airframe = root.section("airframe");
   p.plant.mass_kg = airframe.number("mass_kg", Bounds::positive());
-  p.plant.inertia_kgm2 = vec3(airframe, "inertia_kgm2");
+  p.plant.inertia_kgm2 = geometry::read_vector3(airframe, "inertia_kgm2");
   const params::Reader rotors = root.section("rotors");
   const auto layout = rotors.list("layout", 4);
   for (size_t i = 0; i < 4 && i < layout.size(); ++i) {
-    p.plant.rotor_p_B[i] = vec3(layout[i], "p");
+    p.plant.rotor_p_B[i] = geometry::read_vector3(layout[i], "p");
     p.plant.rotor_spin[i] = layout[i].choice("spin", {"ccw", "cw"}) == "ccw" ? 1.0 : -1.0;
   }
   p.plant.moment_coefficient_m = rotors.number("moment_coefficient_m", Bounds::positive());
@@ -67,7 +61,7 @@ ControlParams ControlParams::read(const params::Reader& root, double gravity_mps
     rotors.fail("layout", "the mixer needs a symmetric layout (equal thrust per rotor in hover)");
   }
   const params::Reader aero = root.section("aero");
-  p.plant.drag_area_m2 = vec3(aero, "body_drag_area_m2");
+  p.plant.drag_area_m2 = geometry::read_vector3(aero, "body_drag_area_m2");
   p.plant.air_density_kgpm3 = aero.number("air_density_kgpm3", Bounds::positive());
 
   const params::Reader c = root.section("control");

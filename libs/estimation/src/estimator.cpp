@@ -6,6 +6,7 @@
 #include <numeric>
 
 #include "aerie/geometry/rotation.hpp"
+#include "aerie/geometry/vector_params.hpp"
 
 namespace aerie::estimation {
 
@@ -14,11 +15,6 @@ using Eigen::Vector3d;
 using params::Bounds;
 
 namespace {
-
-Vector3d vec3(const params::Reader& r, std::string_view key) {
-  const auto v = r.numbers(key, 3);
-  return {v[0], v[1], v[2]};
-}
 
 // ISA barometric height of a pressure [m] (the same standard the simulator uses).
 double isa_height(double pressure_pa) {
@@ -39,7 +35,7 @@ EstimatorParams EstimatorParams::read(const params::Reader& root, double gravity
   p.process.accel_bias_walk = imu.number("accel_bias_random_walk", Bounds::non_negative());
   p.init_gyro_bias_sigma = imu.number("gyro_turn_on_bias", Bounds::non_negative());
   p.init_accel_bias_sigma = imu.number("accel_turn_on_bias", Bounds::non_negative());
-  p.gps_antenna_B = vec3(sensors.section("gps"), "antenna_offset_m");
+  p.gps_antenna_B = geometry::read_vector3(sensors.section("gps"), "antenna_offset_m");
 
   const params::Reader e = root.section("estimator");
   {
@@ -63,7 +59,7 @@ EstimatorParams EstimatorParams::read(const params::Reader& root, double gravity
   {
     const params::Reader m = e.section("mag");
     p.mag_noise = m.number("noise", Bounds::positive());
-    p.mag_hard_iron_ut = vec3(m, "hard_iron_ut");
+    p.mag_hard_iron_ut = geometry::read_vector3(m, "hard_iron_ut");
     p.mag_disturbance_ratio = m.number("disturbance_ratio", Bounds::positive());
     m.finish();
   }
@@ -378,8 +374,8 @@ void Estimator::open_for_bias_step() {
     // its tilt as a horizontal accelerometer bias. (Not the tilt's: on the
     // real f450 log that made the vertical velocity stop following the
     // IMU; docs/estimation.md.)
-    P(idx::kBg + i, idx::kBg + i) = std::max(P(idx::kBg + i, idx::kBg + i),
-                                             p_.init_gyro_bias_sigma * p_.init_gyro_bias_sigma);
+    P(idx::kBg + i, idx::kBg + i) =
+        std::max(P(idx::kBg + i, idx::kBg + i), p_.init_gyro_bias_sigma * p_.init_gyro_bias_sigma);
   }
   ekf_.reset(ekf_.state(), P);
   history_.clear();

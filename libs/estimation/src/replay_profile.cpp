@@ -1,5 +1,6 @@
 #include "aerie/core/params.hpp"
 #include "aerie/estimation/log_replay.hpp"
+#include "aerie/geometry/vector_params.hpp"
 
 namespace aerie::estimation {
 
@@ -7,24 +8,19 @@ using params::Bounds;
 
 namespace {
 
-Eigen::Vector3d vec3(const params::Reader& r, std::string_view key) {
-  const auto v = r.numbers(key, 3, Bounds::closed(-1e3, 1e3));
-  return {v[0], v[1], v[2]};
-}
-
 ReplayNoise read_noise(const params::Reader& r) {
   ReplayNoise n;
   n.gyro_noise = r.number("gyro_noise_density", Bounds::positive());
   n.gyro_bias_walk = r.number("gyro_bias_random_walk", Bounds::positive());
   n.accel_noise = r.number("accel_noise_density", Bounds::positive());
   n.accel_bias_walk = r.number("accel_bias_random_walk", Bounds::positive());
-  n.gps_antenna_B = vec3(r, "gps_antenna_offset_m");
+  n.gps_antenna_B = geometry::read_vector3(r, "gps_antenna_offset_m", Bounds::closed(-1e3, 1e3));
   n.gps_noise_h_m = r.number("gps_noise_h_m", Bounds::positive());
   n.gps_noise_v_m = r.number("gps_noise_v_m", Bounds::positive());
   n.gps_velocity_noise_mps = r.number("gps_velocity_noise_h_mps", Bounds::positive());
   n.gps_velocity_noise_v_mps = r.number("gps_velocity_noise_v_mps", Bounds::positive());
   n.mag_noise = r.number("mag_noise", Bounds::positive());
-  n.mag_hard_iron_ut = vec3(r, "mag_hard_iron_ut");
+  n.mag_hard_iron_ut = geometry::read_vector3(r, "mag_hard_iron_ut", Bounds::closed(-1e3, 1e3));
   n.mag_disturbance_ratio = r.number("mag_disturbance_ratio", Bounds::positive());
   r.finish();
   return n;

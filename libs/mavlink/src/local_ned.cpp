@@ -15,10 +15,6 @@ Vector3d vec(float x, float y, float z) {
   return {x, y, z};
 }
 
-bool finite(const Vector3d& v) {
-  return v.allFinite();
-}
-
 // ENU yaw (counter-clockwise from east) and NED yaw (clockwise from north)
 // are the same map both ways.
 double swap_yaw(double yaw) {
@@ -65,7 +61,7 @@ Result<msgs::TrajectoryPoint> reference_of(const LocalNedTarget& s, Timestamp t,
   if ((m & kVelocity) == 0) r.v_WB = g::ned_to_enu(vec(s.vx, s.vy, s.vz));
   if ((m & kAcceleration) == 0) r.a_WB = g::ned_to_enu(vec(s.afx, s.afy, s.afz));
   r.yaw = (m & kYaw) == 0 ? swap_yaw(s.yaw) : hold_yaw;
-  if (!finite(r.p_WB) || !finite(r.v_WB) || !finite(r.a_WB) || !std::isfinite(r.yaw)) {
+  if (!r.p_WB.allFinite() || !r.v_WB.allFinite() || !r.a_WB.allFinite() || !std::isfinite(r.yaw)) {
     return Error{"a setpoint with a field that is not finite is not followed"};
   }
   return r;
@@ -104,7 +100,7 @@ msgs::StateEstimate estimate_of(const LocalPositionNed& p, const AttitudeQuatern
                         std::isfinite(q.q4) && q_NED_FRD.norm() > 0.5;
   e.q_WB = finite_q ? g::ned_frd_to_enu_flu(q_NED_FRD) : Eigen::Quaterniond::Identity();
   e.w_WB_B = g::frd_to_flu(vec(q.rollspeed, q.pitchspeed, q.yawspeed));
-  e.valid = finite_q && finite(e.p_WB) && finite(e.v_WB) && finite(e.w_WB_B);
+  e.valid = finite_q && e.p_WB.allFinite() && e.v_WB.allFinite() && e.w_WB_B.allFinite();
   return e;
 }
 

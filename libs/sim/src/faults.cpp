@@ -1,6 +1,7 @@
 #include "aerie/sim/faults.hpp"
 
 #include "aerie/core/duration_text.hpp"
+#include "aerie/geometry/vector_params.hpp"
 
 namespace aerie::sim {
 
@@ -21,11 +22,6 @@ const Fault* FaultTimeline::active(FaultType type, SensorId sensor, Timestamp t)
 }
 
 namespace {
-
-Eigen::Vector3d vec3(const params::Reader& r, std::string_view key) {
-  const auto v = r.numbers(key, 3);
-  return {v[0], v[1], v[2]};
-}
 
 SensorId read_sensor(const params::Reader& r) {
   const std::string s = r.choice("sensor", {"imu", "gps", "baro", "mag", "rpm", "power", "camera"});
@@ -83,13 +79,13 @@ Fault read_fault(const params::Reader& r) {
     f.type = FaultType::kGpsOutage;
   } else if (type == "gps_glitch") {
     f.type = FaultType::kGpsGlitch;
-    f.vector = vec3(r, "offset_m");
+    f.vector = geometry::read_vector3(r, "offset_m");
   } else if (type == "sensor_dropout" || type == "sensor_stuck") {
     f.type = type == "sensor_dropout" ? FaultType::kSensorDropout : FaultType::kSensorStuck;
     f.sensor = read_sensor(r);
   } else if (type == "mag_disturbance") {
     f.type = FaultType::kMagDisturbance;
-    f.vector = vec3(r, "field_ut");
+    f.vector = geometry::read_vector3(r, "field_ut");
   } else if (type == "motor_degradation") {
     f.type = FaultType::kMotorDegradation;
     f.motor = static_cast<int>(r.integer("motor", Bounds::closed(0, 3)));
@@ -114,8 +110,8 @@ Fault read_fault(const params::Reader& r) {
     f.value = r.number("gain", Bounds::closed(1e-3, 1e3));
   } else if (type == "imu_bias_jump") {
     f.type = FaultType::kImuBiasJump;
-    f.vector = vec3(r, "accel_mps2");
-    f.gyro_jump_radps = vec3(r, "gyro_radps");
+    f.vector = geometry::read_vector3(r, "accel_mps2");
+    f.gyro_jump_radps = geometry::read_vector3(r, "gyro_radps");
   } else if (type == "imu_vibration") {
     f.type = FaultType::kImuVibration;
     f.value = r.number("accel_rms_mps2", Bounds::closed(0, 100));
@@ -136,7 +132,7 @@ Fault read_fault(const params::Reader& r) {
     f.type = FaultType::kStationDown;
   } else {
     f.type = FaultType::kWindGust;
-    f.vector = vec3(r, "velocity_mps");
+    f.vector = geometry::read_vector3(r, "velocity_mps");
   }
   r.finish();
   return f;

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "aerie/geometry/vector_params.hpp"
+
 namespace aerie::sim {
 
 using Eigen::Vector3d;
@@ -11,11 +13,6 @@ namespace {
 
 Vector3d normal3(Rng& rng) {
   return {rng.normal(), rng.normal(), rng.normal()};
-}
-
-Vector3d vec3(const params::Reader& r, std::string_view key) {
-  const auto v = r.numbers(key, 3);
-  return {v[0], v[1], v[2]};
 }
 
 double read_latency_s(const params::Reader& r) {
@@ -79,7 +76,7 @@ GpsParams GpsParams::read(const params::Reader& r) {
   GpsParams p;
   p.rate_hz = r.number("rate_hz", Bounds::closed(0.1, 100));
   p.latency_s = read_latency_s(r);
-  p.antenna_B = vec3(r, "antenna_offset_m");
+  p.antenna_B = geometry::read_vector3(r, "antenna_offset_m");
   p.white_h_m = r.number("white_noise_h_m", Bounds::non_negative());
   p.white_v_m = r.number("white_noise_v_m", Bounds::non_negative());
   p.drift_h_m = r.number("drift_h_m", Bounds::non_negative());
@@ -148,7 +145,7 @@ MagParams MagParams::read(const params::Reader& r) {
   p.rate_hz = r.number("rate_hz", Bounds::closed(0.1, 1000));  // magnetometers: at most ~1 kHz
   p.latency_s = read_latency_s(r);
   p.noise_ut = r.number("noise_ut", Bounds::non_negative());
-  p.hard_iron_ut = vec3(r, "hard_iron_ut");
+  p.hard_iron_ut = geometry::read_vector3(r, "hard_iron_ut");
   r.finish();
   return p;
 }

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "aerie/geometry/rotation.hpp"
+#include "aerie/geometry/vector_params.hpp"
 
 namespace aerie::sim {
 
@@ -12,21 +13,14 @@ double VehicleModel::hover_speed_radps(double g) const {
   return std::sqrt(mass_kg * g / (4.0 * thrust_coefficient));
 }
 
-namespace {
-
-Eigen::Vector3d vec3(const params::Reader& r, std::string_view key, Bounds b = Bounds::any()) {
-  const auto v = r.numbers(key, 3, b);
-  return {v[0], v[1], v[2]};
-}
-
-}  // namespace
+namespace {}  // namespace
 
 VehicleModel read_vehicle_model(const params::Reader& root) {
   VehicleModel m;
   {
     const params::Reader a = root.section("airframe");
     m.mass_kg = a.number("mass_kg", Bounds::positive());
-    m.inertia_kgm2 = vec3(a, "inertia_kgm2", Bounds::positive());
+    m.inertia_kgm2 = geometry::read_vector3(a, "inertia_kgm2", Bounds::positive());
     a.finish();
   }
   {
@@ -35,7 +29,7 @@ VehicleModel read_vehicle_model(const params::Reader& root) {
     if (layout.size() != 4) r.fail("layout", "expected exactly 4 rotors (a quadrotor)");
     double spin_sum = 0.0;
     for (size_t i = 0; i < 4; ++i) {
-      m.rotors[i].p_B = vec3(layout[i], "p");
+      m.rotors[i].p_B = geometry::read_vector3(layout[i], "p");
       m.rotors[i].spin = layout[i].choice("spin", {"ccw", "cw"}) == "ccw" ? 1.0 : -1.0;
       layout[i].finish();
       spin_sum += m.rotors[i].spin;
@@ -55,7 +49,7 @@ VehicleModel read_vehicle_model(const params::Reader& root) {
   }
   {
     const params::Reader a = root.section("aero");
-    m.drag_area_m2 = vec3(a, "body_drag_area_m2", Bounds::non_negative());
+    m.drag_area_m2 = geometry::read_vector3(a, "body_drag_area_m2", Bounds::non_negative());
     m.air_density_kgpm3 = a.number("air_density_kgpm3", Bounds::positive());
     a.finish();
   }
@@ -64,7 +58,7 @@ VehicleModel read_vehicle_model(const params::Reader& root) {
     const auto feet = c.list("feet", 4);
     if (feet.size() != 4) c.fail("feet", "expected exactly 4 feet");
     for (size_t i = 0; i < 4; ++i) {
-      m.feet_B[i] = vec3(feet[i], "p");
+      m.feet_B[i] = geometry::read_vector3(feet[i], "p");
       if (m.feet_B[i].z() >= 0.0) feet[i].fail("p", "a foot must be below the body origin (z < 0)");
       feet[i].finish();
     }
