@@ -10,10 +10,10 @@ target_link_libraries(aerie_fuzz_station PUBLIC aerie::station aerie::payload ae
 target_compile_definitions(aerie_fuzz_station PRIVATE AERIE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 aerie_compile_options(aerie_fuzz_station)
 
-# The MAVLink codec's target links the codec alone.
-add_library(aerie_fuzz_mavlink STATIC mavlink_targets.cpp)
+# The MAVLink codec's targets link the codec and the autopilot fixture alone.
+add_library(aerie_fuzz_mavlink STATIC mavlink_targets.cpp autopilot_targets.cpp)
 target_include_directories(aerie_fuzz_mavlink PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(aerie_fuzz_mavlink PUBLIC aerie::mavlink)
+target_link_libraries(aerie_fuzz_mavlink PUBLIC aerie::autopilot aerie::mavlink)
 aerie_compile_options(aerie_fuzz_mavlink)
 
 add_library(aerie_fuzz_targets STATIC
@@ -26,12 +26,12 @@ aerie_compile_options(aerie_fuzz_targets)
 
 if(AERIE_FUZZ)
   foreach(target mission plan vehicle scenario camera bundle fault_matrix overrides inertialnav image
-                 station_request capture_png mavlink)
+                 station_request capture_png mavlink camera_channel autopilot_link)
     add_executable(fuzz_${target} fuzz_main.cpp)
     target_compile_definitions(fuzz_${target} PRIVATE AERIE_FUZZ_TARGET=${target})
     if(target STREQUAL "station_request" OR target STREQUAL "capture_png")
       target_link_libraries(fuzz_${target} PRIVATE aerie_fuzz_station)
-    elseif(target STREQUAL "mavlink")
+    elseif(target MATCHES "^(mavlink|camera_channel|autopilot_link)$")
       target_link_libraries(fuzz_${target} PRIVATE aerie_fuzz_mavlink)
     else()
       target_link_libraries(fuzz_${target} PRIVATE aerie_fuzz_targets)

@@ -17,6 +17,8 @@ const std::vector<NamedTarget>& targets() {
       {"station_request", station_request},
       {"capture_png", capture_png},
       {"mavlink", mavlink},
+      {"camera_channel", camera_channel},
+      {"autopilot_link", autopilot_link},
   };
   return all;
 }

@@ -37,6 +37,8 @@ void inertialnav(const uint8_t* data, size_t size);      ///< an InertialNav log
 void image(const uint8_t* data, size_t size);            ///< PNG or JPEG for `aerie detect`
 void station_request(const uint8_t* data, size_t size);  ///< an HTTP request to the station
 void capture_png(const uint8_t* data, size_t size);      ///< a capture file read back
-void mavlink(const uint8_t* data, size_t size);  ///< MAVLink bytes from a serial line or UDP
+void mavlink(const uint8_t* data, size_t size);         ///< MAVLink bytes from a serial line or UDP
+void camera_channel(const uint8_t* data, size_t size);  ///< the sitl:// camera stream, in pieces
+void autopilot_link(const uint8_t* data, size_t size);  ///< datagrams to the autopilot fixture
 
 }  // namespace aerie::fuzz

@@ -28,6 +28,10 @@ aerie_add_test(sim_long_test LABELS cli sitl long
   DEPS aerie::autonomy nlohmann_json::nlohmann_json)
 add_dependencies(sim_long_test aerie)
 
+aerie_add_test(autopilot_sitl_test LABELS autopilot sitl
+  SOURCES sitl/autopilot_sitl_test.cpp
+  DEPS aerie::runtime)
+
 aerie_add_test(control_sitl_test LABELS control sitl
   SOURCES sitl/control_sitl_test.cpp
   DEPS aerie::runtime)

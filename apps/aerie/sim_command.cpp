@@ -4,6 +4,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
@@ -15,6 +16,7 @@
 #include "aerie/core/duration_text.hpp"
 #include "aerie/guidance/mission_file.hpp"
 #include "aerie/runtime/autonomy_run.hpp"
+#include "aerie/runtime/autopilot_sitl.hpp"
 #include "aerie/sim/scenario.hpp"
 #include "cli_support.hpp"
 #include "run_checkpoint.hpp"
@@ -37,6 +39,8 @@ struct SimOptions {
   bool force = false;
   bool resume = false;
   std::string station, station_token, station_operator_token;
+  std::string autopilot;  // the MAVLink address of the simulated autopilot (none: full stack)
+  double realtime = 1.0;
 };
 
 // SIGINT and SIGTERM end a run cleanly: at the next engine tick, with
@@ -174,6 +178,79 @@ void check_same_scenario(const std::string& out, const sim::Scenario& scenario) 
   }
 }
 
+// `--autopilot`: the simulated vehicle behind a MAVLink autopilot, flown by
+// a companion computer on the far side (runtime/autopilot_sitl.hpp).
+void run_autopilot_sim(const SimOptions& o, const sim::Scenario& scenario,
+                       const runtime::VehicleConfig& vehicle, double duration_s) {
+  if (o.resume || !o.station.empty() || o.flights > 0)
+    throw CommandError(
+        "--autopilot: the companion computer flies the missions, talks to the station and "
+        "counts the flights; give no --resume, --station or --flights with it");
+  if (!std::isfinite(o.realtime) || o.realtime < 0.0)
+    throw CommandError(
+        "--realtime: expected simulated seconds per wall second, 0 or more (0: as "
+        "fast as it goes)");
+  auto address = mavlink::parse_link_address(o.autopilot);
+  if (!address) throw CommandError("--autopilot: " + address.error().message);
+  std::unique_ptr<RunDirectory> out;
+  if (!o.out.empty()) {
+    out = std::make_unique<RunDirectory>(o.out, o.force);
+    out->write_scenario(scenario.effective_yaml);
+  }
+  runtime::AutopilotSitlOptions ao;
+  ao.address = *address;
+  ao.duration_s = duration_s;
+  ao.realtime = o.realtime;
+  ao.on_listening = [&](uint16_t port) {
+    std::fprintf(stderr, "autopilot: listening on %s:%u (MAVLink over UDP; camera: sitl://%s:%u)\n",
+                 address->host.c_str(), port, address->host.c_str(), port);
+  };
+  ao.on_event = [](const autopilot::CommanderEvent& e) {
+    std::fprintf(stderr, "  %9.2f s  %s\n", e.t.seconds(), e.text.c_str());
+  };
+  const StopSignals signals;
+  ao.stop_requested = [] { return g_stop_signal != 0; };
+  auto report = runtime::run_autopilot_sitl(vehicle, scenario, ao);
+  if (!report) throw CommandError(o.scenario + ": " + report.error().message);
+  const auto& r = *report;
+  nlohmann::json j = {{"sim_s", r.sim_s},
+                      {"wall_s", r.wall_s},
+                      {"max_lag_s", r.max_lag_s},
+                      {"liftoffs", r.liftoffs},
+                      {"touchdowns", r.touchdowns},
+                      {"touchdowns_on_pad", r.touchdowns_on_pad},
+                      {"crashes", r.crash_reason ? 1 : 0},
+                      {"setpoints", r.link.setpoints},
+                      {"setpoints_refused", r.link.setpoints_refused},
+                      {"commands", r.link.commands},
+                      {"frames_in", r.parser.frames},
+                      {"bad_checksum", r.parser.bad_checksum},
+                      {"camera_frames", r.camera.frames},
+                      {"camera_frames_dropped", r.camera.frames_dropped}};
+  if (r.crash_reason) j["crash_reason"] = *r.crash_reason;
+  if (r.interrupted) j["interrupted"] = g_stop_signal == SIGINT ? "SIGINT" : "SIGTERM";
+  if (out) out->summary(j.dump(2) + "\n");
+  if (o.json) {
+    std::cout << j.dump() << std::endl;
+  } else {
+    std::printf(
+        "%s: %s simulated behind the autopilot in %.1f s (behind its pace by %.2f s at "
+        "most)\n",
+        scenario.name.c_str(), format_duration(Duration::seconds(r.sim_s)).c_str(), r.wall_s,
+        r.max_lag_s);
+    std::printf("  liftoffs %d, touchdowns %d (%d on the pad)%s\n", r.liftoffs, r.touchdowns,
+                r.touchdowns_on_pad,
+                r.crash_reason ? (", crashed: " + *r.crash_reason).c_str() : "");
+    std::printf("  link: %llu setpoints (%llu refused), %llu commands; camera: %llu frames sent\n",
+                static_cast<unsigned long long>(r.link.setpoints),
+                static_cast<unsigned long long>(r.link.setpoints_refused),
+                static_cast<unsigned long long>(r.link.commands),
+                static_cast<unsigned long long>(r.camera.frames));
+  }
+  if (r.crash_reason) throw RunFailed("crashed: " + *r.crash_reason);
+  if (r.interrupted) throw ExitRequest(128 + static_cast<int>(g_stop_signal));
+}
+
 void run_sim(const SimOptions& o) {
   std::optional<ResumePoint> resume;
   std::string scenario_path;
@@ -213,6 +290,7 @@ void run_sim(const SimOptions& o) {
                        format_duration(Duration::seconds(ro.duration_s)) +
                        "; give a longer --duration to continue it");
   }
+  if (!o.autopilot.empty()) return run_autopilot_sim(o, *scenario, *vehicle, ro.duration_s);
   if (o.flights < 0) throw CommandError("--flights: expected a number of flights >= 1");
   ro.max_flights = o.flights > 0 || !resume ? o.flights : resume->max_flights;
   std::unique_ptr<RunDirectory> out;
@@ -390,6 +468,13 @@ void add_sim_command(CLI::App& app) {
   s->add_option("--station-operator-token", o->station_operator_token,
                 "The operator's token file of --station (DATA/tokens/operator.token), with which "
                 "the scenario's operator: timeline is carried out");
+  s->add_option("--autopilot", o->autopilot,
+                "Fly no onboard software: expose the simulated vehicle as a PX4-like MAVLink "
+                "autopilot listening on udp://HOST:PORT, its camera on sitl://HOST:PORT (TCP), "
+                "for a companion computer (aerie vehicle)");
+  s->add_option("--realtime", o->realtime,
+                "With --autopilot: simulated seconds per wall second (0: as fast as it goes)")
+      ->default_val(1.0);
   s->add_flag("--json", o->json, "Print the summary as one JSON object");
   s->callback([o] { run_sim(*o); });
 }

@@ -18,7 +18,8 @@ aerie_add_library(runtime
     src/station_link.cpp
     src/station_session.cpp
     src/mission_check.cpp
-  DEPS aerie::station aerie::payload aerie::autonomy aerie::control aerie::estimation aerie::guidance aerie::sim aerie::vision aerie::core)
+    src/autopilot_sitl.cpp
+  DEPS aerie::autopilot aerie::station aerie::payload aerie::autonomy aerie::control aerie::estimation aerie::guidance aerie::sim aerie::vision aerie::core)
 
 if(AERIE_BUILD_TESTS)
   aerie_add_test(runtime_test LABELS runtime

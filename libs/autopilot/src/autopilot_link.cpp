@@ -70,13 +70,15 @@ ml::BatteryStatus battery_status(const AutopilotTelemetry& tm) {
   if (std::isfinite(tm.battery_remaining) && tm.battery_remaining >= 0.0)
     b.battery_remaining =
         static_cast<int8_t>(std::min(100.0, std::round(tm.battery_remaining * 100.0)));
+  if (tm.charging) b.charge_state = 7;  // MAV_BATTERY_CHARGE_STATE_CHARGING
   return b;
 }
 
 }  // namespace
 
-void AutopilotLink::send_due(Timestamp now, const AutopilotTelemetry& tm) {
-  for (const CommanderEvent& e : commander_.take_events()) {
+std::vector<CommanderEvent> AutopilotLink::send_due(Timestamp now, const AutopilotTelemetry& tm) {
+  std::vector<CommanderEvent> events = commander_.take_events();
+  for (const CommanderEvent& e : events) {
     ml::StatusText st;
     st.severity = e.severity;
     std::copy_n(e.text.begin(), std::min(e.text.size(), st.text.size()), st.text.begin());
@@ -99,6 +101,7 @@ void AutopilotLink::send_due(Timestamp now, const AutopilotTelemetry& tm) {
     send(battery_status(tm));
     next_status_ = now + Duration::period_of(p_.status_hz);
   }
+  return events;
 }
 
 }  // namespace aerie::autopilot

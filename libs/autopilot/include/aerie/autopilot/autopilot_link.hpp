@@ -31,6 +31,7 @@ struct AutopilotTelemetry {
   double battery_v = 0.0;
   double battery_a = 0.0;
   double battery_remaining = -1.0;  ///< fraction, -1: unknown
+  bool charging = false;            ///< on the charger, being charged
 };
 
 struct AutopilotLinkStats {
@@ -47,8 +48,9 @@ class AutopilotLink {
   /// Reads what has arrived (waiting at most `timeout_ms`) and hands it on.
   /// `hold_yaw` is the heading a setpoint without yaw keeps.
   void receive(Timestamp now, const Preflight& preflight, double hold_yaw, int timeout_ms = 0);
-  /// Sends what is due at `now`.
-  void send_due(Timestamp now, const AutopilotTelemetry& telemetry);
+  /// Sends what is due at `now`; returns the commander's events it
+  /// announced (as STATUSTEXT).
+  std::vector<CommanderEvent> send_due(Timestamp now, const AutopilotTelemetry& telemetry);
 
   /// The latest setpoint that could be followed.
   [[nodiscard]] const std::optional<msgs::TrajectoryPoint>& setpoint() const { return setpoint_; }

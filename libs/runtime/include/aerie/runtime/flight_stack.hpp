@@ -43,6 +43,12 @@ class FlightStack {
   [[nodiscard]] const msgs::StateEstimate& state() const { return state_; }
   [[nodiscard]] StateSource& state_source() { return state_source_; }
 
+  /// Flies `ref` from this guidance step on, in place of the sequencer's
+  /// reference (the sequencer must be idle): the stack as an autopilot that
+  /// follows an outside setpoint (runtime/autopilot_sitl.hpp). Called by the
+  /// pilot, before the step's feed-forward is derived from it.
+  void hold_reference(const msgs::TrajectoryPoint& ref) { reference_ = ref; }
+
   /// Spins the motors up at idle (loops off), arms with the loops reset to
   /// the current state, or disarms.
   void arm_idle() { controller_.arm_idle(); }
