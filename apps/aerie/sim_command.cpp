@@ -211,7 +211,7 @@ void run_autopilot_sim(const SimOptions& o, const sim::Scenario& scenario,
   const StopSignals signals;
   ao.stop_requested = [] { return g_stop_signal != 0; };
   auto report = runtime::run_autopilot_sitl(vehicle, scenario, ao);
-  if (!report) throw CommandError(o.scenario + ": " + report.error().message);
+  if (!report) throw CommandError(report.error().message);
   const auto& r = *report;
   nlohmann::json j = {{"sim_s", r.sim_s},
                       {"wall_s", r.wall_s},

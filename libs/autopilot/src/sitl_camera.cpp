@@ -212,7 +212,10 @@ std::vector<msgs::CameraFrame> CameraChannelReader::take(int timeout_ms) {
   pollfd p{fd_, POLLIN, 0};
   int wait = timeout_ms;
   uint8_t chunk[65536];
-  while (::poll(&p, 1, wait) > 0) {
+  // At most 4 MB a call: a peer that never stops sending cannot hold the
+  // caller here, nor pile up frames without end.
+  constexpr int kMaxReads = 64;
+  for (int reads = 0; reads<kMaxReads&& ::poll(&p, 1, wait)> 0; ++reads) {
     const ssize_t n = ::recv(fd_, chunk, sizeof chunk, MSG_DONTWAIT);
     if (n == 0 || (n < 0 && errno != EAGAIN && errno != EINTR)) {
       drop("the simulator closed the camera channel");

@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <thread>
 
 #include "aerie/control/land_detector.hpp"
 #include "aerie/geometry/rotation.hpp"
@@ -29,7 +28,11 @@ class FixtureNavigator {
  public:
   explicit FixtureNavigator(const AutopilotFixtureParams& p) : p_(p) {}
 
-  void armed_at(const msgs::StateEstimate& s) { home_ = s.p_WB; }
+  /// Home is where it is armed; each arming begins its mode afresh.
+  void armed_at(const msgs::StateEstimate& s) {
+    home_ = s.p_WB;
+    entry_.reset();
+  }
 
   /// The reference for `mode` at `t` (none: stay at idle on the ground).
   std::optional<msgs::TrajectoryPoint> reference(Timestamp t, Px4Mode mode,
@@ -49,7 +52,7 @@ class FixtureNavigator {
       case Px4Mode::kOffboard:
         if (!sp) return std::nullopt;
         // On the ground, a setpoint that does not lift it leaves it at idle.
-        if (landed && sp->p_WB.z() <= home_.z() + kLiftOff_m) return std::nullopt;
+        if (landed && sp->p_WB.z() <= home_.z() + p_.liftoff_setpoint_m) return std::nullopt;
         r = *sp;
         r.t = t;
         return r;
@@ -67,8 +70,6 @@ class FixtureNavigator {
   }
 
  private:
-  static constexpr double kLiftOff_m = 0.1;
-
   // Straight down from `from`, begun at `since`, through the ground until
   // the commander disarms (a LAND asked for on the ground leaves it at idle).
   std::optional<msgs::TrajectoryPoint> descent(Timestamp t, const Vector3d& from,

@@ -42,6 +42,9 @@ struct AutopilotFixtureParams {
   double return_altitude_m = 5.0;  ///< RTL_RETURN_ALT, above home
   double return_speed_mps = 3.0;
   double arrived_m = 0.5;  ///< RETURN: this near home, it lands
+  /// OFFBOARD on the ground: a setpoint less than this above home leaves
+  /// the motors at idle (no thrust for the wind to turn into a slide).
+  double liftoff_setpoint_m = 0.1;
 };
 
 struct AutopilotSitlOptions {
