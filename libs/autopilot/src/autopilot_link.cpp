@@ -50,6 +50,13 @@ void AutopilotLink::handle(Timestamp now, const ml::Frame& f, const Preflight& p
     ack.target_system = f.from.system_id;
     ack.target_component = f.from.component_id;
     send(ack);
+    // As PX4 does, a refusal is also said in words (its COMMAND_ACK has no room).
+    if (o.result != ml::MavResult::kAccepted && !o.reason.empty()) {
+      ml::StatusText st;
+      st.severity = 4;  // MAV_SEVERITY_WARNING
+      std::copy_n(o.reason.begin(), std::min(o.reason.size(), st.text.size()), st.text.begin());
+      send(st);
+    }
   }
 }
 

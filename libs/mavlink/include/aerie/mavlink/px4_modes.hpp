@@ -28,6 +28,25 @@ enum class MavResult : uint8_t {
   kInProgress = 5
 };
 
+/// MAV_RESULT's name in common.xml, less its prefix.
+[[nodiscard]] constexpr const char* to_string(MavResult r) {
+  switch (r) {
+    case MavResult::kAccepted:
+      return "ACCEPTED";
+    case MavResult::kTemporarilyRejected:
+      return "TEMPORARILY_REJECTED";
+    case MavResult::kDenied:
+      return "DENIED";
+    case MavResult::kUnsupported:
+      return "UNSUPPORTED";
+    case MavResult::kFailed:
+      return "FAILED";
+    case MavResult::kInProgress:
+      return "IN_PROGRESS";
+  }
+  return "?";
+}
+
 /// MAV_MODE_FLAG bits of HEARTBEAT's base_mode.
 inline constexpr uint8_t kModeFlagCustomModeEnabled = 1;
 inline constexpr uint8_t kModeFlagGuidedEnabled = 8;

@@ -1,0 +1,88 @@
+#pragma once
+/// The companion computer's side of PX4's offboard control (docs.px4.io,
+/// "Offboard Mode"): the setpoint stream, kept at `setpoint_rate_hz` while
+/// there is a reference to fly, begins before the mode switch; after
+/// `stream_before_offboard_s` of it OFFBOARD is asked for, then arming, each
+/// through the command protocol (mavlink::CommandClient: resends, time-outs).
+/// A refusal is kept with the autopilot's answer and what it said
+/// (STATUSTEXT), and asked again after `retry_after_refusal_s`. Once engaged,
+/// the autopilot leaving OFFBOARD or disarming (its failsafe, an operator)
+/// ends the session: it is never asked back without `engage`.
+///
+/// A pure class: time (the autopilot's clock) is passed in, and the
+/// messages to send are returned.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "aerie/companion/autopilot_view.hpp"
+#include "aerie/mavlink/command_client.hpp"
+#include "aerie/msgs/trajectory_point.hpp"
+
+namespace aerie::companion {
+
+struct OffboardParams {
+  friend bool operator==(const OffboardParams&, const OffboardParams&) = default;
+  double setpoint_rate_hz = 20.0;         ///< PX4 asks for more than 2 Hz
+  double stream_before_offboard_s = 1.5;  ///< PX4 asks for more than 1 s
+  double retry_after_refusal_s = 2.0;
+  mavlink::CommandClientParams commands;
+};
+
+enum class OffboardPhase {
+  kIdle,       ///< not asked to engage (setpoints still stream while there is a reference)
+  kStreaming,  ///< proving the stream before the switch
+  kSwitching,  ///< OFFBOARD asked for
+  kArming,     ///< arming asked for
+  kEngaged,    ///< armed in OFFBOARD, flying the setpoints
+  kRefused,    ///< the autopilot said no; asked again after a while
+  kEnded,      ///< the autopilot left OFFBOARD or disarmed after engaging
+};
+[[nodiscard]] const char* to_string(OffboardPhase p);
+
+class OffboardSession {
+ public:
+  /// `self`: the companion's endpoint; `autopilot`: the one it controls.
+  OffboardSession(OffboardParams p, mavlink::Endpoint self, mavlink::Endpoint autopilot);
+
+  /// The reference to stream from now on (the guidance group's, in ENU).
+  void set_reference(const msgs::TrajectoryPoint& r) { reference_ = r; }
+  /// Starts the entry sequence (stream, OFFBOARD, arm).
+  void engage(Timestamp now);
+  /// Asks for AUTO.LAND (the autopilot lands where it is).
+  void land(Timestamp now);
+  /// Asks to disarm; `force` also in the air (PX4's 21196).
+  void disarm(Timestamp now, bool force = false);
+  /// Stops streaming setpoints (the autopilot's offboard-loss failsafe follows).
+  void stop_streaming() { reference_.reset(); }
+
+  /// A COMMAND_ACK from `from`.
+  void on_ack(Timestamp now, const mavlink::CommandAck& a, mavlink::Endpoint from) {
+    commands_.on_ack(now, a, from);
+  }
+  /// Advances the sequence on what the autopilot reports; returns what to send.
+  [[nodiscard]] std::vector<mavlink::Message> step(Timestamp now, const AutopilotView& view);
+
+  [[nodiscard]] OffboardPhase phase() const { return phase_; }
+  /// Why the autopilot said no, or why the session ended ("" if it did not).
+  [[nodiscard]] const std::string& why() const { return why_; }
+  [[nodiscard]] const mavlink::CommandClient& commands() const { return commands_; }
+
+ private:
+  void submit(Timestamp now, mavlink::MavCmd cmd, float p1, float p2 = 0, float p3 = 0);
+  void advance(Timestamp now, const AutopilotView& view);
+  [[nodiscard]] std::optional<mavlink::CommandState> answer(mavlink::MavCmd cmd) const;
+  void refused(Timestamp now, const std::string& what, const AutopilotView& view);
+
+  OffboardParams p_;
+  mavlink::Endpoint self_, autopilot_;
+  mavlink::CommandClient commands_;
+  std::optional<msgs::TrajectoryPoint> reference_;
+  OffboardPhase phase_ = OffboardPhase::kIdle;
+  Timestamp phase_since_, next_setpoint_;
+  std::optional<Timestamp> streaming_since_;
+  std::string why_;
+};
+
+}  // namespace aerie::companion

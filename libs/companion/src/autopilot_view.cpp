@@ -1,0 +1,72 @@
+#include "aerie/companion/autopilot_view.hpp"
+
+#include <algorithm>
+#include <variant>
+
+#include "aerie/mavlink/local_ned.hpp"
+
+namespace aerie::companion {
+
+namespace ml = mavlink;
+
+namespace {
+constexpr size_t kMaxTexts = 64;             // a reader that never takes them keeps the latest
+constexpr uint8_t kLandedOnGround = 1;       // MAV_LANDED_STATE_ON_GROUND
+constexpr uint8_t kLandedInAir = 2;          // MAV_LANDED_STATE_IN_AIR
+constexpr uint8_t kChargeStateCharging = 7;  // MAV_BATTERY_CHARGE_STATE_CHARGING
+}  // namespace
+
+void TelemetryReader::clock_to(uint32_t time_boot_ms) {
+  const Timestamp t = Timestamp::from_ns(static_cast<int64_t>(time_boot_ms) * 1'000'000);
+  // An autopilot that rebooted starts its clock again; the companion's
+  // clock never runs backwards.
+  if (!view_.clock || t > *view_.clock) view_.clock = t;
+}
+
+void TelemetryReader::on_message(const ml::Message& m, ml::Endpoint from, double wall_s) {
+  if (const auto* h = std::get_if<ml::Heartbeat>(&m)) {
+    // The first autopilot heard is the one followed (a ground station's or
+    // another companion's heartbeat says MAV_AUTOPILOT_INVALID).
+    if (!view_.autopilot && h->autopilot != ml::kAutopilotInvalid) view_.autopilot = from;
+    if (view_.autopilot != from) return;
+    ++view_.heartbeats;
+    view_.last_heartbeat_wall_s = wall_s;
+    view_.armed = (h->base_mode & ml::kModeFlagSafetyArmed) != 0;
+    view_.mode = ml::px4_mode_of(h->custom_mode);
+    return;
+  }
+  if (view_.autopilot != from) return;  // only the followed autopilot's telemetry
+  if (const auto* p = std::get_if<ml::LocalPositionNed>(&m)) {
+    position_ = *p;
+    clock_to(p->time_boot_ms);
+  } else if (const auto* q = std::get_if<ml::AttitudeQuaternion>(&m)) {
+    attitude_ = *q;
+    clock_to(q->time_boot_ms);
+  } else if (const auto* x = std::get_if<ml::ExtendedSysState>(&m)) {
+    if (x->landed_state == kLandedOnGround) view_.landed = true;
+    if (x->landed_state == kLandedInAir) view_.landed = false;
+  } else if (const auto* b = std::get_if<ml::BatteryStatus>(&m)) {
+    if (b->voltages[0] != UINT16_MAX) view_.battery_v = b->voltages[0] * 1e-3;
+    if (b->current_battery != -1) view_.battery_a = b->current_battery * 1e-2;
+    if (b->battery_remaining >= 0) view_.battery_remaining = b->battery_remaining * 1e-2;
+    view_.charging = b->charge_state == kChargeStateCharging;
+  } else if (const auto* s = std::get_if<ml::StatusText>(&m)) {
+    const auto end = std::find(s->text.begin(), s->text.end(), '\0');
+    view_.texts.emplace_back(s->text.begin(), end);
+    if (view_.texts.size() > kMaxTexts) view_.texts.erase(view_.texts.begin());
+  }
+  if (position_ && attitude_ && view_.clock)
+    view_.estimate = ml::estimate_of(*position_, *attitude_, *view_.clock);
+}
+
+bool TelemetryReader::link_lost(double wall_s, double timeout_s) const {
+  return !view_.last_heartbeat_wall_s || wall_s - *view_.last_heartbeat_wall_s > timeout_s;
+}
+
+std::vector<std::string> TelemetryReader::take_texts() {
+  std::vector<std::string> out;
+  out.swap(view_.texts);
+  return out;
+}
+
+}  // namespace aerie::companion

@@ -1,0 +1,163 @@
+#include "aerie/companion/offboard_session.hpp"
+
+#include "aerie/mavlink/local_ned.hpp"
+
+namespace aerie::companion {
+
+namespace ml = mavlink;
+using ml::CommandState;
+using ml::MavCmd;
+
+const char* to_string(OffboardPhase p) {
+  switch (p) {
+    case OffboardPhase::kIdle:
+      return "idle";
+    case OffboardPhase::kStreaming:
+      return "streaming";
+    case OffboardPhase::kSwitching:
+      return "switching to OFFBOARD";
+    case OffboardPhase::kArming:
+      return "arming";
+    case OffboardPhase::kEngaged:
+      return "engaged";
+    case OffboardPhase::kRefused:
+      return "refused";
+    case OffboardPhase::kEnded:
+      return "ended";
+  }
+  return "?";
+}
+
+namespace {
+
+// DO_SET_MODE's parameters for a PX4 mode (px4_modes.hpp's packing).
+struct ModeParams {
+  float base, main, sub;
+};
+ModeParams mode_params(ml::Px4Mode m) {
+  const uint32_t c = ml::px4_custom_mode(m);
+  return {static_cast<float>(ml::kModeFlagCustomModeEnabled), static_cast<float>((c >> 16) & 0xFF),
+          static_cast<float>((c >> 24) & 0xFF)};
+}
+
+}  // namespace
+
+OffboardSession::OffboardSession(OffboardParams p, ml::Endpoint self, ml::Endpoint autopilot)
+    : p_(p), self_(self), autopilot_(autopilot), commands_(p.commands, self) {}
+
+void OffboardSession::submit(Timestamp now, MavCmd cmd, float p1, float p2, float p3) {
+  ml::CommandLong c;
+  c.target_system = autopilot_.system_id;
+  c.target_component = autopilot_.component_id;
+  c.command = static_cast<uint16_t>(cmd);
+  c.param1 = p1, c.param2 = p2, c.param3 = p3;
+  (void)commands_.submit(now, c);  // one of each in flight: a repeat waits for the first
+}
+
+void OffboardSession::engage(Timestamp now) {
+  phase_ = OffboardPhase::kStreaming;
+  phase_since_ = now;
+  why_.clear();
+}
+
+void OffboardSession::land(Timestamp now) {
+  const ModeParams m = mode_params(ml::Px4Mode::kLand);
+  submit(now, MavCmd::kDoSetMode, m.base, m.main, m.sub);
+  if (phase_ != OffboardPhase::kEnded) phase_ = OffboardPhase::kIdle;
+}
+
+void OffboardSession::disarm(Timestamp now, bool force) {
+  submit(now, MavCmd::kComponentArmDisarm, 0.0f,
+         force ? static_cast<float>(ml::kForceArmDisarm) : 0.0f);
+  if (phase_ != OffboardPhase::kEnded) phase_ = OffboardPhase::kIdle;
+}
+
+std::optional<CommandState> OffboardSession::answer(MavCmd cmd) const {
+  const auto s = commands_.status(static_cast<uint16_t>(cmd));
+  return s ? std::optional(s->state) : std::nullopt;
+}
+
+void OffboardSession::refused(Timestamp now, const std::string& what, const AutopilotView& view) {
+  const auto cmd = what == "OFFBOARD" ? MavCmd::kDoSetMode : MavCmd::kComponentArmDisarm;
+  const auto s = commands_.status(static_cast<uint16_t>(cmd));
+  why_ = what + " " +
+         (s && s->state == CommandState::kTimedOut
+              ? "had no answer"
+              : std::string("refused (") + ml::to_string(s ? s->result : ml::MavResult::kFailed) +
+                    ")");
+  if (!view.texts.empty()) why_ += ": " + view.texts.back();
+  phase_ = OffboardPhase::kRefused;
+  phase_since_ = now;
+}
+
+void OffboardSession::advance(Timestamp now, const AutopilotView& view) {
+  const double in_phase_s = (now - phase_since_).seconds();
+  const bool offboard = view.mode == ml::Px4Mode::kOffboard;
+  switch (phase_) {
+    case OffboardPhase::kIdle:
+    case OffboardPhase::kEnded:
+      return;
+    case OffboardPhase::kRefused:
+      if (in_phase_s >= p_.retry_after_refusal_s) engage(now);
+      return;
+    case OffboardPhase::kStreaming: {
+      const bool proven =
+          streaming_since_ && (now - *streaming_since_).seconds() >= p_.stream_before_offboard_s;
+      if (!proven) return;
+      const ModeParams m = mode_params(ml::Px4Mode::kOffboard);
+      submit(now, MavCmd::kDoSetMode, m.base, m.main, m.sub);
+      phase_ = OffboardPhase::kSwitching;
+      phase_since_ = now;
+      return;
+    }
+    case OffboardPhase::kSwitching: {
+      const auto a = answer(MavCmd::kDoSetMode);
+      if (a == CommandState::kRefused || a == CommandState::kTimedOut)
+        return refused(now, "OFFBOARD", view);
+      if (a != CommandState::kAccepted || !offboard) return;  // its heartbeat confirms it
+      submit(now, MavCmd::kComponentArmDisarm, 1.0f);
+      phase_ = OffboardPhase::kArming;
+      phase_since_ = now;
+      return;
+    }
+    case OffboardPhase::kArming: {
+      const auto a = answer(MavCmd::kComponentArmDisarm);
+      if (a == CommandState::kRefused || a == CommandState::kTimedOut)
+        return refused(now, "arming", view);
+      if (a == CommandState::kAccepted && view.armed && offboard) {
+        phase_ = OffboardPhase::kEngaged;
+        phase_since_ = now;
+      }
+      return;
+    }
+    case OffboardPhase::kEngaged:
+      if (!view.armed || !offboard) {
+        why_ = !view.armed ? "the autopilot disarmed"
+                           : std::string("the autopilot left OFFBOARD for ") +
+                                 (view.mode ? ml::to_string(*view.mode) : "a mode not known here");
+        if (!view.texts.empty()) why_ += ": " + view.texts.back();
+        phase_ = OffboardPhase::kEnded;
+        phase_since_ = now;
+      }
+      return;
+  }
+}
+
+std::vector<ml::Message> OffboardSession::step(Timestamp now, const AutopilotView& view) {
+  std::vector<ml::Message> out;
+  if (reference_) {
+    if (!streaming_since_) streaming_since_ = now;
+    if (now >= next_setpoint_) {
+      const uint32_t ms = static_cast<uint32_t>(std::max<int64_t>(0, now.ns() / 1'000'000));
+      out.emplace_back(ml::setpoint_of(*reference_, ms, autopilot_));
+      next_setpoint_ = now + Duration::period_of(p_.setpoint_rate_hz);
+    }
+  } else {
+    streaming_since_.reset();
+  }
+  advance(now, view);
+  for (const ml::CommandLong& c : commands_.due(now)) out.emplace_back(c);
+  return out;
+}
+
+}  // namespace aerie::companion

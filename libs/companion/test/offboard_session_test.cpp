@@ -1,0 +1,188 @@
+// The companion's offboard session against the autopilot fixture's
+// commander, over UDP on the loopback, both on one simulated clock stepped
+// at 50 Hz: the stream comes first, OFFBOARD is asked for after it, arming
+// is refused while the autopilot's checks fail (and the reason is kept),
+// asked again and granted; the companion's silence then brings the
+// autopilot's failsafe, which ends the session with the autopilot's words.
+
+#include "aerie/companion/offboard_session.hpp"
+
+#include <gtest/gtest.h>
+
+#include <set>
+#include <variant>
+
+#include "aerie/autopilot/autopilot_link.hpp"
+
+namespace ap = aerie::autopilot;
+namespace co = aerie::companion;
+namespace ml = aerie::mavlink;
+using aerie::Timestamp;
+
+namespace {
+
+constexpr ml::Endpoint kCompanion{1, 191}, kAutopilot{1, 1};
+
+struct Bench {
+  std::unique_ptr<ml::UdpTransport> autopilot_link, companion_link;
+  ap::Commander commander{ap::CommanderParams{}};
+  std::unique_ptr<ap::AutopilotLink> link;
+  co::TelemetryReader reader;
+  co::OffboardSession session{co::OffboardParams{}, kCompanion, kAutopilot};
+  ml::Parser parser;
+  uint8_t seq = 0;
+  double t = 0.0;
+  std::set<co::OffboardPhase> phases;
+  ap::AutopilotTelemetry tm;
+
+  Bench() {
+    ml::LinkAddress in;
+    in.kind = ml::LinkAddress::Kind::kUdpIn;
+    in.host = "127.0.0.1";
+    autopilot_link = ml::UdpTransport::open(in).value();
+    ml::LinkAddress out = in;
+    out.kind = ml::LinkAddress::Kind::kUdpOut;
+    out.port = autopilot_link->local_port();
+    companion_link = ml::UdpTransport::open(out).value();
+    link =
+        std::make_unique<ap::AutopilotLink>(*autopilot_link, commander, ap::AutopilotLinkParams{});
+    tm.estimate.valid = true;
+  }
+  void send(const ml::Message& m) {
+    (void)companion_link->send(ml::encode(m, kCompanion, seq++).value());
+  }
+
+  // Both sides to `until_s`; the autopilot's checks pass from `ready_at_s`;
+  // a silent companion sends nothing (its process stopped).
+  void run(double until_s, double ready_at_s, bool silent = false) {
+    for (; t < until_s - 1e-9; t += 0.02) {
+      const Timestamp now = Timestamp::from_seconds(t);
+      if (!silent) {
+        if (std::fmod(t + 1e-9, 1.0) < 0.02) send(ml::Heartbeat{});
+        for (const ml::Message& m : session.step(now, reader.view())) send(m);
+      }
+      const ap::Preflight pre = t >= ready_at_s
+                                    ? ap::Preflight{true, ""}
+                                    : ap::Preflight{false, "the estimator is not ready"};
+      link->receive(now, pre, 0.0, 1);
+      commander.update(now, false);
+      (void)link->send_due(now, tm);
+      std::vector<ml::Frame> frames;
+      (void)companion_link->poll(parser, frames, 1);
+      for (const ml::Frame& f : frames) {
+        const auto m = ml::decode(f);
+        if (!m) continue;
+        if (const auto* a = std::get_if<ml::CommandAck>(&*m)) session.on_ack(now, *a, f.from);
+        reader.on_message(*m, f.from, t);
+      }
+      phases.insert(session.phase());
+    }
+  }
+};
+
+}  // namespace
+
+TEST(OffboardSession, StreamsFirstIsRefusedUntilTheChecksPassThenEngages) {
+  Bench b;
+  aerie::msgs::TrajectoryPoint hover;
+  hover.p_WB = Eigen::Vector3d(0, 0, 2);
+  b.session.set_reference(hover);
+  b.session.engage(Timestamp{});
+  b.run(1.4, 3.0);
+  EXPECT_EQ(b.session.phase(), co::OffboardPhase::kStreaming) << "no switch before 1.5 s of stream";
+  EXPECT_EQ(b.commander.mode(), ml::Px4Mode::kPosition);
+  b.run(2.5, 3.0);
+  EXPECT_EQ(b.commander.mode(), ml::Px4Mode::kOffboard);
+  EXPECT_TRUE(b.phases.count(co::OffboardPhase::kRefused))
+      << "armed too early: " << b.session.why();
+  EXPECT_NE(
+      b.session.why().find("arming refused (DENIED): arming refused: the estimator is not ready"),
+      std::string::npos)
+      << b.session.why();
+  EXPECT_FALSE(b.commander.armed());
+  b.run(8.0, 3.0);
+  EXPECT_EQ(b.session.phase(), co::OffboardPhase::kEngaged) << b.session.why();
+  EXPECT_TRUE(b.commander.armed());
+  EXPECT_TRUE(b.reader.view().armed);
+  EXPECT_EQ(b.reader.view().autopilot, kAutopilot);
+  ASSERT_TRUE(b.reader.view().clock);
+  EXPECT_NEAR(b.reader.view().clock->seconds(), 8.0, 0.1) << "the autopilot's clock";
+  ASSERT_TRUE(b.link->setpoint());
+  EXPECT_NEAR(b.link->setpoint()->p_WB.z(), 2.0, 1e-5) << "the setpoint, back in ENU";
+}
+
+TEST(OffboardSession, TheAutopilotsFailsafeEndsTheSessionWithItsWords) {
+  Bench b;
+  aerie::msgs::TrajectoryPoint hover;
+  hover.p_WB = Eigen::Vector3d(0, 0, 2);
+  b.session.set_reference(hover);
+  b.session.engage(Timestamp{});
+  b.run(4.0, 0.0);
+  ASSERT_EQ(b.session.phase(), co::OffboardPhase::kEngaged) << b.session.why();
+  b.run(6.0, 0.0, /*silent=*/true);
+  EXPECT_EQ(b.commander.mode(), ml::Px4Mode::kLand) << "COM_OF_LOSS_T: 1 s";
+  b.run(6.5, 0.0);
+  EXPECT_EQ(b.session.phase(), co::OffboardPhase::kEnded);
+  EXPECT_EQ(b.session.why(),
+            "the autopilot left OFFBOARD for AUTO.LAND: offboard lost: failsafe AUTO.LAND");
+  b.run(10.0, 0.0);
+  EXPECT_EQ(b.commander.mode(), ml::Px4Mode::kLand) << "never asked back without engage";
+}
+
+TEST(TelemetryReader, FollowsTheFirstAutopilotHeardAndNoOneElse) {
+  co::TelemetryReader r;
+  ml::Heartbeat gcs;
+  gcs.autopilot = ml::kAutopilotInvalid;
+  r.on_message(gcs, {255, 190}, 0.0);
+  EXPECT_FALSE(r.view().autopilot) << "a ground station is not an autopilot";
+  EXPECT_TRUE(r.link_lost(0.0, 3.0));
+  ml::Heartbeat px4;
+  px4.autopilot = ml::kAutopilotPx4;
+  px4.base_mode = ml::kModeFlagCustomModeEnabled | ml::kModeFlagSafetyArmed;
+  px4.custom_mode = ml::px4_custom_mode(ml::Px4Mode::kHold);
+  r.on_message(px4, kAutopilot, 1.0);
+  r.on_message(ml::Heartbeat{}, {2, 1}, 1.0);  // a second vehicle
+  EXPECT_EQ(r.view().autopilot, kAutopilot);
+  EXPECT_TRUE(r.view().armed);
+  EXPECT_EQ(r.view().mode, ml::Px4Mode::kHold);
+  EXPECT_FALSE(r.link_lost(3.5, 3.0));
+  EXPECT_TRUE(r.link_lost(4.5, 3.0)) << "no heartbeat for 3 s of wall time";
+
+  ml::LocalPositionNed other;
+  other.time_boot_ms = 99'000;
+  r.on_message(other, {2, 1}, 1.0);
+  EXPECT_FALSE(r.view().clock) << "another system's clock is not ours";
+  ml::LocalPositionNed p;
+  p.time_boot_ms = 5'000;
+  p.x = 1.0f, p.y = 2.0f, p.z = -3.0f;  // NED
+  ml::AttitudeQuaternion q;
+  q.time_boot_ms = 5'010;
+  q.q1 = 1.0f;
+  r.on_message(p, kAutopilot, 1.1);
+  EXPECT_FALSE(r.view().estimate.valid) << "no attitude yet";
+  r.on_message(q, kAutopilot, 1.1);
+  ASSERT_TRUE(r.view().estimate.valid);
+  EXPECT_NEAR(r.view().estimate.p_WB.x(), 2.0, 1e-6) << "east";
+  EXPECT_NEAR(r.view().estimate.p_WB.z(), 3.0, 1e-6) << "up";
+  EXPECT_EQ(r.view().clock->ns(), 5'010'000'000);
+  p.time_boot_ms = 10;  // the autopilot rebooted
+  r.on_message(p, kAutopilot, 1.2);
+  EXPECT_EQ(r.view().clock->ns(), 5'010'000'000) << "the companion's clock never runs back";
+
+  ml::BatteryStatus b;
+  b.voltages[0] = 16'250;
+  b.current_battery = -310;
+  b.battery_remaining = 42;
+  b.charge_state = 7;
+  r.on_message(b, kAutopilot, 1.3);
+  EXPECT_DOUBLE_EQ(*r.view().battery_v, 16.25);
+  EXPECT_DOUBLE_EQ(*r.view().battery_a, -3.1);
+  EXPECT_DOUBLE_EQ(*r.view().battery_remaining, 0.42);
+  EXPECT_TRUE(r.view().charging);
+  ml::StatusText s;
+  const std::string words = "preflight fail: gyro";
+  std::copy(words.begin(), words.end(), s.text.begin());
+  r.on_message(s, kAutopilot, 1.4);
+  EXPECT_EQ(r.take_texts(), std::vector<std::string>{words});
+  EXPECT_TRUE(r.take_texts().empty());
+}
