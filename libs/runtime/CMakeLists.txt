@@ -2,6 +2,7 @@ aerie_add_library(runtime
   SOURCES
     src/vehicle_config.cpp
     src/flight_stack.cpp
+    src/motor_control.cpp
     src/scripted_flight.cpp
     src/fly.cpp
     src/bundle_study.cpp

@@ -161,24 +161,23 @@ class AutopilotSitl {
   // failsafes, then what the mode asks the flight stack to fly.
   void pilot(Timestamp t) {
     const msgs::StateEstimate s = stack_.state_source().estimate(t);
-    const double thrust = stack_.controller().rate_setpoint().thrust_mps2;
-    landed_ = !stack_.controller().armed() ||
-              land_detector_.update(1.0 / kGuidanceRateHz, s, home_z_m_, thrust,
-                                    stack_.controller().hover_thrust());
+    const ControlStatus c = stack_.control().status();
+    landed_ = !c.armed || land_detector_.update(1.0 / kGuidanceRateHz, s, home_z_m_, c.thrust_mps2,
+                                                c.hover_thrust_mps2);
     commander_.update(t, landed_);
     if (!commander_.armed()) {
-      if (stack_.controller().armed()) stack_.disarm();
+      if (c.armed) stack_.disarm();
       loops_on_ = false;
       return;
     }
-    if (!stack_.controller().armed()) {  // just armed: idle, home here
+    if (!c.armed) {  // just armed: idle, home here
       stack_.arm_idle();
       home_z_m_ = s.p_WB.z();
       navigator_.armed_at(s);
       land_detector_.reset();
     }
-    if (!s.valid && loops_on_ && !stack_.controller().emergency()) {
-      stack_.controller().engage_emergency_landing(t, stack_.state(), home_z_m_);
+    if (!s.valid && loops_on_ && !c.emergency) {
+      stack_.control().engage_emergency_landing(t, home_z_m_);
       return;
     }
     const auto ref = navigator_.reference(t, commander_.mode(), s, landed_, link_.setpoint());

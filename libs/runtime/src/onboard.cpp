@@ -18,7 +18,7 @@ uint64_t StackCommands::fly(std::shared_ptr<const guidance::Trajectory> t,
 
 void StackCommands::engage_emergency_controller(Timestamp t) {
   stack_.sequencer().clear();
-  stack_.controller().engage_emergency_landing(t, stack_.state(), ground_z_m_);
+  stack_.control().engage_emergency_landing(t, ground_z_m_);
 }
 
 void StackCommands::set_navigation_sensors(bool on) {
@@ -159,18 +159,18 @@ void Onboard::read_inputs(Timestamp t) {
   for (auto& b : vehicle_.take_battery(t)) battery_ = b;
   for (auto& c : vehicle_.take_charger(t)) charger_ = c;
   for (auto& r : vehicle_.take_rpm(t)) rpm_ = r;
-  const control::FlightController& c = stack_.controller();
+  const ControlStatus c = stack_.control().status();
   in_.t = t;
   in_.state = ekf_.estimate(t);
   in_.health = ekf_.estimator().health();
   in_.reference = stack_.reference();
   const auto* cur = stack_.sequencer().current();
   in_.playing = cur ? std::optional<uint64_t>(cur->id) : std::nullopt;
-  in_.armed = c.armed();
-  in_.motors_idle = c.idle();
-  in_.emergency_controller = c.emergency();
-  in_.thrust_mps2 = c.rate_setpoint().thrust_mps2;
-  in_.hover_thrust_mps2 = c.hover_thrust();
+  in_.armed = c.armed;
+  in_.motors_idle = c.idle;
+  in_.emergency_controller = c.emergency;
+  in_.thrust_mps2 = c.thrust_mps2;
+  in_.hover_thrust_mps2 = c.hover_thrust_mps2;
   in_.camera_on = io_.camera_on();
   in_.camera_rate_hz = static_cast<double>(frame_times_.size()) / kCameraRateWindow_s;
   in_.pad = vision_.filter().estimate();

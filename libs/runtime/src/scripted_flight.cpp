@@ -82,7 +82,7 @@ void ScriptedFlight::step(Timestamp t) {
   const VehicleConfig& vehicle = vehicle_;
   if (phase_ != FlightPhase::kOnPad && phase_ != FlightPhase::kLanded &&
       phase_ != FlightPhase::kEmergency && !s.valid) {
-    stack_.controller().engage_emergency_landing(t, stack_.state(), home_.z());
+    stack_.control().engage_emergency_landing(t, home_.z());
     if (failure_.empty()) {
       char why[128];
       std::snprintf(why, sizeof why,
@@ -167,16 +167,16 @@ void ScriptedFlight::step(Timestamp t) {
       return;
     }
     case FlightPhase::kDescent: {
-      const double thrust = stack_.controller().rate_setpoint().thrust_mps2;
-      if (land_detector_.update(1.0 / kGuidanceRateHz, s, home_.z(), thrust,
-                                stack_.controller().hover_thrust())) {
+      const ControlStatus c = stack_.control().status();
+      if (land_detector_.update(1.0 / kGuidanceRateHz, s, home_.z(), c.thrust_mps2,
+                                c.hover_thrust_mps2)) {
         stack_.disarm();
         phase_ = FlightPhase::kLanded;
       }
       return;
     }
     case FlightPhase::kEmergency:
-      if (!stack_.controller().armed()) phase_ = FlightPhase::kLanded;
+      if (!stack_.control().status().armed) phase_ = FlightPhase::kLanded;
       return;
     case FlightPhase::kLanded:
       return;
