@@ -2,7 +2,7 @@
 # companion mode): PX4's mode and arming rules as its documentation gives
 # them, as pure classes with time passed in.
 aerie_add_library(autopilot
-  SOURCES src/commander.cpp src/autopilot_link.cpp src/sitl_camera.cpp
+  SOURCES src/commander.cpp src/autopilot_link.cpp src/sitl_camera.cpp src/loopback_fixture.cpp
   DEPS aerie::mavlink aerie::msgs aerie::core)
 
 if(AERIE_BUILD_TESTS)

@@ -3,6 +3,7 @@ aerie_add_library(runtime
     src/vehicle_config.cpp
     src/flight_stack.cpp
     src/motor_control.cpp
+    src/offboard_control.cpp
     src/scripted_flight.cpp
     src/fly.cpp
     src/bundle_study.cpp
@@ -20,11 +21,12 @@ aerie_add_library(runtime
     src/station_session.cpp
     src/mission_check.cpp
     src/autopilot_sitl.cpp
-  DEPS aerie::autopilot aerie::station aerie::payload aerie::autonomy aerie::control aerie::estimation aerie::guidance aerie::sim aerie::vision aerie::core)
+  DEPS aerie::companion aerie::autopilot aerie::station aerie::payload aerie::autonomy aerie::control aerie::estimation aerie::guidance aerie::sim aerie::vision aerie::core)
 
 if(AERIE_BUILD_TESTS)
   aerie_add_test(runtime_test LABELS runtime
     SOURCES test/vehicle_config_test.cpp test/run_scoring_test.cpp test/run_stop_test.cpp test/station_link_test.cpp
+      test/offboard_control_test.cpp
       test/station_session_test.cpp
     DEPS aerie::runtime)
 endif()

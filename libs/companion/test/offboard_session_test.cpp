@@ -9,10 +9,11 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <set>
 #include <variant>
 
-#include "aerie/autopilot/autopilot_link.hpp"
+#include "aerie/autopilot/loopback_fixture.hpp"
 
 namespace ap = aerie::autopilot;
 namespace co = aerie::companion;
@@ -24,33 +25,11 @@ namespace {
 constexpr ml::Endpoint kCompanion{1, 191}, kAutopilot{1, 1};
 
 struct Bench {
-  std::unique_ptr<ml::UdpTransport> autopilot_link, companion_link;
-  ap::Commander commander{ap::CommanderParams{}};
-  std::unique_ptr<ap::AutopilotLink> link;
+  ap::LoopbackFixture fixture;
   co::TelemetryReader reader;
   co::OffboardSession session{co::OffboardParams{}, kCompanion, kAutopilot};
-  ml::Parser parser;
-  uint8_t seq = 0;
   double t = 0.0;
   std::set<co::OffboardPhase> phases;
-  ap::AutopilotTelemetry tm;
-
-  Bench() {
-    ml::LinkAddress in;
-    in.kind = ml::LinkAddress::Kind::kUdpIn;
-    in.host = "127.0.0.1";
-    autopilot_link = ml::UdpTransport::open(in).value();
-    ml::LinkAddress out = in;
-    out.kind = ml::LinkAddress::Kind::kUdpOut;
-    out.port = autopilot_link->local_port();
-    companion_link = ml::UdpTransport::open(out).value();
-    link =
-        std::make_unique<ap::AutopilotLink>(*autopilot_link, commander, ap::AutopilotLinkParams{});
-    tm.estimate.valid = true;
-  }
-  void send(const ml::Message& m) {
-    (void)companion_link->send(ml::encode(m, kCompanion, seq++).value());
-  }
 
   // Both sides to `until_s`; the autopilot's checks pass from `ready_at_s`;
   // a silent companion sends nothing (its process stopped).
@@ -58,22 +37,17 @@ struct Bench {
     for (; t < until_s - 1e-9; t += 0.02) {
       const Timestamp now = Timestamp::from_seconds(t);
       if (!silent) {
-        if (std::fmod(t + 1e-9, 1.0) < 0.02) send(ml::Heartbeat{});
-        for (const ml::Message& m : session.step(now, reader.view())) send(m);
+        if (std::fmod(t + 1e-9, 1.0) < 0.02) fixture.companion_send(ml::Heartbeat{}, kCompanion);
+        for (const ml::Message& m : session.step(now, reader.view()))
+          fixture.companion_send(m, kCompanion);
       }
       const ap::Preflight pre = t >= ready_at_s
                                     ? ap::Preflight{true, ""}
                                     : ap::Preflight{false, "the estimator is not ready"};
-      link->receive(now, pre, 0.0, 1);
-      commander.update(now, false);
-      (void)link->send_due(now, tm);
-      std::vector<ml::Frame> frames;
-      (void)companion_link->poll(parser, frames, 1);
-      for (const ml::Frame& f : frames) {
-        const auto m = ml::decode(f);
-        if (!m) continue;
-        if (const auto* a = std::get_if<ml::CommandAck>(&*m)) session.on_ack(now, *a, f.from);
-        reader.on_message(*m, f.from, t);
+      fixture.step(now, pre, false);
+      for (const auto& [m, from] : fixture.companion_receive()) {
+        if (const auto* a = std::get_if<ml::CommandAck>(&m)) session.on_ack(now, *a, from);
+        reader.on_message(m, from, t);
       }
       phases.insert(session.phase());
     }
@@ -90,25 +64,25 @@ TEST(OffboardSession, StreamsFirstIsRefusedUntilTheChecksPassThenEngages) {
   b.session.engage(Timestamp{});
   b.run(1.4, 3.0);
   EXPECT_EQ(b.session.phase(), co::OffboardPhase::kStreaming) << "no switch before 1.5 s of stream";
-  EXPECT_EQ(b.commander.mode(), ml::Px4Mode::kPosition);
+  EXPECT_EQ(b.fixture.commander.mode(), ml::Px4Mode::kPosition);
   b.run(2.5, 3.0);
-  EXPECT_EQ(b.commander.mode(), ml::Px4Mode::kOffboard);
+  EXPECT_EQ(b.fixture.commander.mode(), ml::Px4Mode::kOffboard);
   EXPECT_TRUE(b.phases.count(co::OffboardPhase::kRefused))
       << "armed too early: " << b.session.why();
   EXPECT_NE(
       b.session.why().find("arming refused (DENIED): arming refused: the estimator is not ready"),
       std::string::npos)
       << b.session.why();
-  EXPECT_FALSE(b.commander.armed());
+  EXPECT_FALSE(b.fixture.commander.armed());
   b.run(8.0, 3.0);
   EXPECT_EQ(b.session.phase(), co::OffboardPhase::kEngaged) << b.session.why();
-  EXPECT_TRUE(b.commander.armed());
+  EXPECT_TRUE(b.fixture.commander.armed());
   EXPECT_TRUE(b.reader.view().armed);
   EXPECT_EQ(b.reader.view().autopilot, kAutopilot);
   ASSERT_TRUE(b.reader.view().clock);
   EXPECT_NEAR(b.reader.view().clock->seconds(), 8.0, 0.1) << "the autopilot's clock";
-  ASSERT_TRUE(b.link->setpoint());
-  EXPECT_NEAR(b.link->setpoint()->p_WB.z(), 2.0, 1e-5) << "the setpoint, back in ENU";
+  ASSERT_TRUE(b.fixture.link().setpoint());
+  EXPECT_NEAR(b.fixture.link().setpoint()->p_WB.z(), 2.0, 1e-5) << "the setpoint, back in ENU";
 }
 
 TEST(OffboardSession, TheAutopilotsFailsafeEndsTheSessionWithItsWords) {
@@ -120,13 +94,13 @@ TEST(OffboardSession, TheAutopilotsFailsafeEndsTheSessionWithItsWords) {
   b.run(4.0, 0.0);
   ASSERT_EQ(b.session.phase(), co::OffboardPhase::kEngaged) << b.session.why();
   b.run(6.0, 0.0, /*silent=*/true);
-  EXPECT_EQ(b.commander.mode(), ml::Px4Mode::kLand) << "COM_OF_LOSS_T: 1 s";
+  EXPECT_EQ(b.fixture.commander.mode(), ml::Px4Mode::kLand) << "COM_OF_LOSS_T: 1 s";
   b.run(6.5, 0.0);
   EXPECT_EQ(b.session.phase(), co::OffboardPhase::kEnded);
   EXPECT_EQ(b.session.why(),
             "the autopilot left OFFBOARD for AUTO.LAND: offboard lost: failsafe AUTO.LAND");
   b.run(10.0, 0.0);
-  EXPECT_EQ(b.commander.mode(), ml::Px4Mode::kLand) << "never asked back without engage";
+  EXPECT_EQ(b.fixture.commander.mode(), ml::Px4Mode::kLand) << "never asked back without engage";
 }
 
 TEST(TelemetryReader, FollowsTheFirstAutopilotHeardAndNoOneElse) {

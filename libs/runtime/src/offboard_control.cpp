@@ -1,0 +1,61 @@
+#include "aerie/runtime/offboard_control.hpp"
+
+namespace aerie::runtime {
+
+OffboardControl::OffboardControl(companion::OffboardParams p, mavlink::Endpoint self,
+                                 mavlink::Endpoint autopilot, const companion::AutopilotView& view)
+    : session_(p, self, autopilot), view_(view) {}
+
+void OffboardControl::arm(Timestamp t) {
+  idle_ = false;
+  emergency_ = false;
+  disarm_asked_.reset();
+  land_asked_.reset();
+  session_.engage(t);
+}
+
+void OffboardControl::disarm() {
+  idle_ = false;
+  disarm_asked_ = now_;
+  session_.disarm(now_);
+}
+
+void OffboardControl::engage_emergency_landing(Timestamp t, double) {
+  emergency_ = true;
+  land_asked_ = t;
+  session_.land(t);  // the autopilot lands where it is, on its own estimate
+}
+
+void OffboardControl::follow(Timestamp t, const msgs::TrajectoryPoint& reference) {
+  now_ = t;
+  if (!emergency_) session_.set_reference(reference);
+}
+
+ControlStatus OffboardControl::status() const {
+  ControlStatus s;
+  // Armed as the autopilot says; between the ask and its heartbeat, as asked.
+  s.armed = view_.armed && !disarm_asked_;
+  s.idle = idle_ ||
+           (view_.armed && session_.phase() != companion::OffboardPhase::kEngaged && !emergency_);
+  s.emergency = emergency_ && view_.armed;
+  // The autopilot's thrust is its own: the pilot's landing detection goes
+  // by height and speed alone (a thrust at hover never reads as "stopped
+  // with low thrust").
+  s.thrust_mps2 = s.hover_thrust_mps2;
+  return s;
+}
+
+std::vector<mavlink::Message> OffboardControl::take_messages(Timestamp t) {
+  now_ = t;
+  std::vector<mavlink::Message> out = session_.step(t, view_);
+  // The disarm done (its heartbeat says so), or refused: armed is again
+  // what the autopilot says.
+  const auto answer =
+      session_.commands().status(static_cast<uint16_t>(mavlink::MavCmd::kComponentArmDisarm));
+  const bool refused = answer && (answer->state == mavlink::CommandState::kRefused ||
+                                  answer->state == mavlink::CommandState::kTimedOut);
+  if (disarm_asked_ && (!view_.armed || refused)) disarm_asked_.reset();
+  return out;
+}
+
+}  // namespace aerie::runtime

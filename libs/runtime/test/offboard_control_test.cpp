@@ -1,0 +1,87 @@
+// Companion mode's flight control against the autopilot fixture's
+// commander, over UDP on the loopback, on one simulated clock stepped at
+// 50 Hz: arming is the offboard entry sequence; the pilot is told what the
+// autopilot reports; the emergency landing is the autopilot's AUTO.LAND;
+// a disarm the autopilot refuses in the air leaves it armed, and says so.
+
+#include "aerie/runtime/offboard_control.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <variant>
+
+#include "aerie/autopilot/loopback_fixture.hpp"
+
+namespace ap = aerie::autopilot;
+namespace co = aerie::companion;
+namespace ml = aerie::mavlink;
+namespace rt = aerie::runtime;
+using aerie::Timestamp;
+
+namespace {
+
+constexpr ml::Endpoint kCompanion{1, 191}, kAutopilot{1, 1};
+
+struct Bench {
+  ap::LoopbackFixture fixture;
+  co::TelemetryReader reader;
+  rt::OffboardControl control{co::OffboardParams{}, kCompanion, kAutopilot, reader.view()};
+  double t = 0.0;
+  bool landed = true;
+
+  void run(double until_s, const aerie::msgs::TrajectoryPoint& ref) {
+    for (; t < until_s - 1e-9; t += 0.02) {
+      const Timestamp now = Timestamp::from_seconds(t);
+      if (std::fmod(t + 1e-9, 1.0) < 0.02) fixture.companion_send(ml::Heartbeat{}, kCompanion);
+      control.follow(now, ref);
+      for (const ml::Message& m : control.take_messages(now)) fixture.companion_send(m, kCompanion);
+      fixture.step(now, ap::Preflight{true, ""}, landed);
+      for (const auto& [m, from] : fixture.companion_receive()) {
+        if (const auto* a = std::get_if<ml::CommandAck>(&m))
+          control.session().on_ack(now, *a, from);
+        reader.on_message(m, from, t);
+      }
+    }
+  }
+};
+
+}  // namespace
+
+TEST(OffboardControl, ArmingIsTheOffboardEntryAndTheEmergencyIsTheAutopilotsLanding) {
+  Bench b;
+  aerie::msgs::TrajectoryPoint hover;
+  hover.p_WB = Eigen::Vector3d(0, 0, 2);
+  b.run(0.5, hover);
+  b.control.arm_idle();
+  EXPECT_TRUE(b.control.status().idle);
+  EXPECT_FALSE(b.control.status().armed) << "nothing armed before the entry sequence";
+  b.control.arm(Timestamp::from_seconds(b.t));
+  b.run(4.0, hover);
+  EXPECT_EQ(b.control.session().phase(), co::OffboardPhase::kEngaged) << b.control.session().why();
+  EXPECT_TRUE(b.control.status().armed);
+  EXPECT_FALSE(b.control.status().idle);
+  EXPECT_EQ(b.fixture.commander.mode(), ml::Px4Mode::kOffboard);
+  ASSERT_TRUE(b.fixture.link().setpoint());
+  EXPECT_NEAR(b.fixture.link().setpoint()->p_WB.z(), 2.0, 1e-5);
+
+  // In the air the autopilot refuses a disarm: the pilot is told it is armed.
+  b.landed = false;
+  b.run(4.2, hover);
+  b.control.disarm();
+  EXPECT_FALSE(b.control.status().armed) << "as asked, until the answer";
+  b.run(5.0, hover);
+  EXPECT_TRUE(b.fixture.commander.armed());
+  EXPECT_TRUE(b.control.status().armed) << "the refusal is heard";
+
+  b.control.engage_emergency_landing(Timestamp::from_seconds(b.t), 0.0);
+  b.run(6.0, hover);
+  EXPECT_EQ(b.fixture.commander.mode(), ml::Px4Mode::kLand);
+  EXPECT_TRUE(b.control.status().emergency);
+  // Down: the autopilot disarms after COM_DISARM_LAND.
+  b.landed = true;
+  b.run(9.0, hover);
+  EXPECT_FALSE(b.fixture.commander.armed());
+  EXPECT_FALSE(b.control.status().armed);
+  EXPECT_FALSE(b.control.status().emergency);
+}
