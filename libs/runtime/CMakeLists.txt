@@ -4,6 +4,7 @@ aerie_add_library(runtime
     src/flight_stack.cpp
     src/motor_control.cpp
     src/offboard_control.cpp
+    src/companion_vehicle.cpp
     src/scripted_flight.cpp
     src/fly.cpp
     src/bundle_study.cpp
@@ -26,7 +27,7 @@ aerie_add_library(runtime
 if(AERIE_BUILD_TESTS)
   aerie_add_test(runtime_test LABELS runtime
     SOURCES test/vehicle_config_test.cpp test/run_scoring_test.cpp test/run_stop_test.cpp test/station_link_test.cpp
-      test/offboard_control_test.cpp
+      test/offboard_control_test.cpp test/companion_vehicle_test.cpp
       test/station_session_test.cpp
     DEPS aerie::runtime)
 endif()

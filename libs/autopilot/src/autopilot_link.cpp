@@ -72,8 +72,13 @@ ml::BatteryStatus battery_status(const AutopilotTelemetry& tm) {
   ml::BatteryStatus b;
   if (std::isfinite(tm.battery_v))
     b.voltages[0] = static_cast<uint16_t>(std::clamp(tm.battery_v * 1000.0, 0.0, 65534.0));
-  if (std::isfinite(tm.battery_a))
-    b.current_battery = static_cast<int16_t>(std::clamp(tm.battery_a * 100.0, 0.0, 32767.0));
+  // Positive discharging, negative while charged; -1 would read "not
+  // measured", so a current that rounds to it is sent as none at all.
+  if (std::isfinite(tm.battery_a)) {
+    const auto cA =
+        static_cast<int16_t>(std::lround(std::clamp(tm.battery_a * 100.0, -32767.0, 32767.0)));
+    b.current_battery = cA == -1 ? int16_t{0} : cA;
+  }
   if (std::isfinite(tm.battery_remaining) && tm.battery_remaining >= 0.0)
     b.battery_remaining =
         static_cast<int8_t>(std::min(100.0, std::round(tm.battery_remaining * 100.0)));
