@@ -77,14 +77,16 @@ std::optional<CommandState> OffboardSession::answer(MavCmd cmd) const {
   return s ? std::optional(s->state) : std::nullopt;
 }
 
-void OffboardSession::refused(Timestamp now, const std::string& what, const AutopilotView& view) {
-  const auto cmd = what == "OFFBOARD" ? MavCmd::kDoSetMode : MavCmd::kComponentArmDisarm;
+void OffboardSession::refused(Timestamp now, MavCmd cmd, const char* what,
+                              const AutopilotView& view) {
   const auto s = commands_.status(static_cast<uint16_t>(cmd));
-  why_ = what + " " +
-         (s && s->state == CommandState::kTimedOut
-              ? "had no answer"
-              : std::string("refused (") + ml::to_string(s ? s->result : ml::MavResult::kFailed) +
-                    ")");
+  if (!s || s->state == CommandState::kAccepted) {
+    why_ = std::string(what) + " accepted, but the autopilot's heartbeat never showed it";
+  } else if (s->state == CommandState::kTimedOut) {
+    why_ = std::string(what) + " had no answer";
+  } else {
+    why_ = std::string(what) + " refused (" + ml::to_string(s->result) + ")";
+  }
   if (!view.texts.empty()) why_ += ": " + view.texts.back();
   phase_ = OffboardPhase::kRefused;
   phase_since_ = now;
@@ -113,8 +115,11 @@ void OffboardSession::advance(Timestamp now, const AutopilotView& view) {
     case OffboardPhase::kSwitching: {
       const auto a = answer(MavCmd::kDoSetMode);
       if (a == CommandState::kRefused || a == CommandState::kTimedOut)
-        return refused(now, "OFFBOARD", view);
-      if (a != CommandState::kAccepted || !offboard) return;  // its heartbeat confirms it
+        return refused(now, MavCmd::kDoSetMode, "OFFBOARD", view);
+      // Its heartbeat confirms it, or it did not happen.
+      if (a == CommandState::kAccepted && !offboard && in_phase_s > p_.confirm_timeout_s)
+        return refused(now, MavCmd::kDoSetMode, "OFFBOARD", view);
+      if (a != CommandState::kAccepted || !offboard) return;
       submit(now, MavCmd::kComponentArmDisarm, 1.0f);
       phase_ = OffboardPhase::kArming;
       phase_since_ = now;
@@ -123,8 +128,11 @@ void OffboardSession::advance(Timestamp now, const AutopilotView& view) {
     case OffboardPhase::kArming: {
       const auto a = answer(MavCmd::kComponentArmDisarm);
       if (a == CommandState::kRefused || a == CommandState::kTimedOut)
-        return refused(now, "arming", view);
-      if (a == CommandState::kAccepted && view.armed && offboard) {
+        return refused(now, MavCmd::kComponentArmDisarm, "arming", view);
+      const bool confirmed = view.armed && offboard;
+      if (a == CommandState::kAccepted && !confirmed && in_phase_s > p_.confirm_timeout_s)
+        return refused(now, MavCmd::kComponentArmDisarm, "arming", view);
+      if (a == CommandState::kAccepted && confirmed) {
         phase_ = OffboardPhase::kEngaged;
         phase_since_ = now;
       }

@@ -160,3 +160,29 @@ TEST(TelemetryReader, FollowsTheFirstAutopilotHeardAndNoOneElse) {
   EXPECT_EQ(r.take_texts(), std::vector<std::string>{words});
   EXPECT_TRUE(r.take_texts().empty());
 }
+
+TEST(OffboardSession, AnAcceptedSwitchTheHeartbeatNeverShowsIsNotTakenForOne) {
+  co::OffboardSession session(co::OffboardParams{}, kCompanion, kAutopilot);
+  co::AutopilotView view;  // its heartbeat says POSCTL throughout
+  view.autopilot = kAutopilot;
+  view.mode = ml::Px4Mode::kPosition;
+  session.set_reference(aerie::msgs::TrajectoryPoint{});
+  session.engage(Timestamp{});
+  bool answered = false;
+  for (double t = 0.0; t < 6.0; t += 0.02) {
+    const Timestamp now = Timestamp::from_seconds(t);
+    for (const ml::Message& m : session.step(now, view)) {
+      const auto* c = std::get_if<ml::CommandLong>(&m);
+      if (!c || answered) continue;
+      ml::CommandAck a;
+      a.command = c->command;
+      a.result = static_cast<uint8_t>(ml::MavResult::kAccepted);
+      session.on_ack(now, a, kAutopilot);
+      answered = true;
+    }
+    if (session.phase() == co::OffboardPhase::kRefused) break;
+  }
+  EXPECT_TRUE(answered);
+  EXPECT_EQ(session.phase(), co::OffboardPhase::kRefused);
+  EXPECT_EQ(session.why(), "OFFBOARD accepted, but the autopilot's heartbeat never showed it");
+}

@@ -27,6 +27,9 @@ struct OffboardParams {
   double setpoint_rate_hz = 20.0;         ///< PX4 asks for more than 2 Hz
   double stream_before_offboard_s = 1.5;  ///< PX4 asks for more than 1 s
   double retry_after_refusal_s = 2.0;
+  /// An accepted mode or arming the autopilot's heartbeat does not show
+  /// this long after the answer did not happen (3 heartbeats at PX4's 1 Hz).
+  double confirm_timeout_s = 3.0;
   mavlink::CommandClientParams commands;
 };
 
@@ -73,7 +76,7 @@ class OffboardSession {
   void submit(Timestamp now, mavlink::MavCmd cmd, float p1, float p2 = 0, float p3 = 0);
   void advance(Timestamp now, const AutopilotView& view);
   [[nodiscard]] std::optional<mavlink::CommandState> answer(mavlink::MavCmd cmd) const;
-  void refused(Timestamp now, const std::string& what, const AutopilotView& view);
+  void refused(Timestamp now, mavlink::MavCmd cmd, const char* what, const AutopilotView& view);
 
   OffboardParams p_;
   mavlink::Endpoint self_, autopilot_;
