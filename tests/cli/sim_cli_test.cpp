@@ -159,6 +159,36 @@ TEST(SimCli, BadInputFailsWithOneSentence) {
       << r.err;
 }
 
+// `--autopilot`: bad input is one sentence; with nobody on the link the
+// simulated vehicle rests on the pad for the duration and says so.
+TEST(SimCli, TheAutopilotFixtureRefusesBadInputAndRunsAlone) {
+  const std::string s = source_path("config/scenarios/default.yaml") + " --duration 1m";
+  auto r = run_aerie("sim " + s + " --autopilot tcp://127.0.0.1:14540");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err,
+            "aerie: --autopilot: MAVLink address 'tcp://127.0.0.1:14540': expected "
+            "udp://HOST:PORT, udpin://HOST:PORT or serial:DEVICE:BAUD\n");
+  r = run_aerie("sim " + s + " --autopilot udp://127.0.0.1:14540 --realtime -2");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("--realtime: expected simulated seconds per wall second"), std::string::npos)
+      << r.err;
+  r = run_aerie("sim " + s + " --autopilot udp://127.0.0.1:14540 --flights 2");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("give no --resume, --station or --flights with it"), std::string::npos)
+      << r.err;
+  r = run_aerie("sim " + s + " --autopilot udp://127.0.0.1:0");
+  EXPECT_EQ(r.exit_code, 1) << "port 0 is no address to give a companion";
+  // Alone, as fast as it goes: a minute on the pad, nothing heard, no crash.
+  r = run_aerie("sim " + s + " --autopilot udp://127.0.0.1:24541 --realtime 0 --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_DOUBLE_EQ(j["sim_s"].get<double>(), 60.0);
+  EXPECT_EQ(j["liftoffs"], 0);
+  EXPECT_EQ(j["crashes"], 0);
+  EXPECT_EQ(j["setpoints"], 0);
+  EXPECT_NE(r.err.find("autopilot: listening on 127.0.0.1:24541"), std::string::npos) << r.err;
+}
+
 TEST(SimCli, AStorageThatCannotBeReplacedIsAnError) {
   TempDir out;
   // A non-empty directory where the database file should be.
