@@ -74,19 +74,31 @@ void fill_check_in(station::CheckIn& c, Timestamp t, const autonomy::Engine& eng
   c.next_flight_s = engine.next_flight_s(t);
 }
 
+// What the engine is told of an autopilot's estimator: valid or not (its own
+// health checks are the autopilot's, and gate its arming).
+msgs::EstimatorHealth autopilot_health(const msgs::StateEstimate& e) {
+  msgs::EstimatorHealth h;
+  h.initialised = e.valid;
+  h.valid = e.valid;
+  return h;
+}
+
 }  // namespace
 
 Onboard::Onboard(const VehicleConfig& config, vehicle::Vehicle& vehicle, Scheduler& scheduler,
                  const estimation::EstimatorParams& estimator, const estimation::Site& site,
                  const vision::TagBundle& bundle, autonomy::EngineConfig engine,
-                 const OnboardStorage& storage)
+                 const OnboardStorage& storage, CompanionFlight companion)
     : config_(config),
       vehicle_(vehicle),
       geodetic_(site.lat_deg, site.lon_deg, site.alt_m),
       ekf_(vehicle, estimator, site),
-      stack_(config.control, vehicle, scheduler, ekf_),
+      companion_(companion),
+      stack_(companion.on()
+                 ? std::make_unique<FlightStack>(*companion.control, scheduler, *companion.state)
+                 : std::make_unique<FlightStack>(config.control, vehicle, scheduler, ekf_)),
       vision_(config.camera, bundle, config.vision),
-      io_(stack_, vehicle, ekf_, vision_, site.home_p_WB->z()),
+      io_(*stack_, vehicle, companion.on() ? nullptr : &ekf_, vision_, site.home_p_WB->z()),
       engine_config_(std::move(engine)),
       where_(storage),
       recorder_(site) {}
@@ -94,9 +106,10 @@ Onboard::Onboard(const VehicleConfig& config, vehicle::Vehicle& vehicle, Schedul
 Result<std::unique_ptr<Onboard>> Onboard::create(
     const VehicleConfig& config, vehicle::Vehicle& vehicle, Scheduler& scheduler,
     const estimation::EstimatorParams& estimator, const estimation::Site& site,
-    const vision::TagBundle& bundle, autonomy::EngineConfig engine, const OnboardStorage& storage) {
-  std::unique_ptr<Onboard> o(
-      new Onboard(config, vehicle, scheduler, estimator, site, bundle, std::move(engine), storage));
+    const vision::TagBundle& bundle, autonomy::EngineConfig engine, const OnboardStorage& storage,
+    CompanionFlight companion) {
+  std::unique_ptr<Onboard> o(new Onboard(config, vehicle, scheduler, estimator, site, bundle,
+                                         std::move(engine), storage, companion));
   auto opened = autonomy::Storage::open(storage.storage_path, config.autonomy.storage_max_events);
   if (!opened) return opened.error();
   o->storage_ = std::move(opened).value();
@@ -107,6 +120,10 @@ Result<std::unique_ptr<Onboard>> Onboard::create(
     if (Status st = o->open_captures(); !st) return st.error();
   }
   return o;
+}
+
+StateSource& Onboard::navigation() {
+  return companion_.on() ? *companion_.state : static_cast<StateSource&>(ekf_);
 }
 
 Status Onboard::open_captures() {
@@ -123,7 +140,7 @@ void Onboard::start(Scheduler& scheduler) {
   // Vehicle poses for the camera's latency compensation.
   scheduler.add("poses", Duration::period_of(50.0), [this](Timestamp t) {
     if (!io_.camera_on()) return;
-    const msgs::StateEstimate e = stack_.state();
+    const msgs::StateEstimate e = stack_->state();
     poses_.add(t, geometry::Pose{e.q_WB, e.p_WB});
   });
   scheduler.add("vision", period, [this](Timestamp t) { vision_tick(t); });
@@ -135,8 +152,9 @@ void Onboard::vision_tick(Timestamp t) {
   for (const auto& frame : vehicle_.take_camera(t)) {
     const std::optional<geometry::Pose> T_WB = poses_.at(frame.t);
     const vision::FrameResult r = vision_.process(vision::view_of(frame.image), frame.t, T_WB);
-    // §4.2: the pad in view re-localises the vehicle against its survey.
-    if (r.measurement && T_WB)
+    // §4.2: the pad in view re-localises the vehicle against its survey
+    // (the onboard EKF's; an autopilot's estimator is its own).
+    if (r.measurement && T_WB && !companion_.on())
       relocalise_on_pad(ekf_.estimator(), vision_.filter(), engine_config_.surveyed_pad.p_WP, *T_WB,
                         *r.measurement);
     frame_times_.push_back(frame.t);
@@ -149,7 +167,8 @@ void Onboard::vision_tick(Timestamp t) {
 void Onboard::payload_tick(Timestamp t) {
   for (const msgs::ThermalImage& img : vehicle_.take_thermal(t)) {
     if (payload_error_ || !captures_) continue;
-    if (Status st = recorder_.record(*captures_, img, ekf_.estimate(t), engine_->flight_count());
+    if (Status st =
+            recorder_.record(*captures_, img, navigation().estimate(t), engine_->flight_count());
         !st)
       payload_error_ = st.error().message;
   }
@@ -159,12 +178,12 @@ void Onboard::read_inputs(Timestamp t) {
   for (auto& b : vehicle_.take_battery(t)) battery_ = b;
   for (auto& c : vehicle_.take_charger(t)) charger_ = c;
   for (auto& r : vehicle_.take_rpm(t)) rpm_ = r;
-  const ControlStatus c = stack_.control().status();
+  const ControlStatus c = stack_->control().status();
   in_.t = t;
-  in_.state = ekf_.estimate(t);
-  in_.health = ekf_.estimator().health();
-  in_.reference = stack_.reference();
-  const auto* cur = stack_.sequencer().current();
+  in_.state = navigation().estimate(t);
+  in_.health = companion_.on() ? autopilot_health(in_.state) : ekf_.estimator().health();
+  in_.reference = stack_->reference();
+  const auto* cur = stack_->sequencer().current();
   in_.playing = cur ? std::optional<uint64_t>(cur->id) : std::nullopt;
   in_.armed = c.armed;
   in_.motors_idle = c.idle;

@@ -41,6 +41,15 @@ namespace aerie::runtime {
 /// How often the vehicle checks in with the station while on the pad [s].
 inline constexpr double kStationCheckInPeriod_s = 30.0;
 
+/// Companion mode (docs/architecture.md, "Two ways to fly"): the
+/// autopilot's estimate and flight control in place of aerie's EKF and
+/// controllers. Both outlive the onboard software.
+struct CompanionFlight {
+  StateSource* state = nullptr;      ///< the autopilot's estimate (AutopilotStateSource)
+  FlightControl* control = nullptr;  ///< its flight control (OffboardControl)
+  [[nodiscard]] bool on() const { return state != nullptr && control != nullptr; }
+};
+
 /// Where the onboard software keeps its data.
 struct OnboardStorage {
   std::string storage_path;  ///< the engine's SQLite file
@@ -51,7 +60,9 @@ struct OnboardStorage {
 /// The engine's commands, carried out by the flight stack and the vehicle.
 class StackCommands final : public autonomy::VehicleCommands {
  public:
-  StackCommands(FlightStack& stack, vehicle::Vehicle& vehicle, EkfStateSource& ekf,
+  /// `ekf`: the onboard estimator (none in companion mode: the autopilot's
+  /// estimator is not restarted from here).
+  StackCommands(FlightStack& stack, vehicle::Vehicle& vehicle, EkfStateSource* ekf,
                 vision::LandingVision& vision, double ground_z_m)
       : stack_(stack), vehicle_(vehicle), ekf_(ekf), vision_(vision), ground_z_m_(ground_z_m) {}
 
@@ -63,7 +74,7 @@ class StackCommands final : public autonomy::VehicleCommands {
   void disarm() override { stack_.disarm(); }
   void engage_emergency_controller(Timestamp t) override;
   void reinitialise_estimator(const Eigen::Vector3d& known_p_WB) override {
-    ekf_.estimator().request_reinit(known_p_WB);
+    if (ekf_) ekf_->estimator().request_reinit(known_p_WB);
   }
   void set_navigation_sensors(bool on) override;
   void set_camera(bool on) override;
@@ -74,7 +85,7 @@ class StackCommands final : public autonomy::VehicleCommands {
  private:
   FlightStack& stack_;
   vehicle::Vehicle& vehicle_;
-  EkfStateSource& ekf_;
+  EkfStateSource* ekf_;
   vision::LandingVision& vision_;
   double ground_z_m_;
   bool nav_on_ = true, camera_on_ = false, payload_on_ = false;
@@ -87,8 +98,8 @@ class Onboard {
   [[nodiscard]] static Result<std::unique_ptr<Onboard>> create(
       const VehicleConfig& config, vehicle::Vehicle& vehicle, Scheduler& scheduler,
       const estimation::EstimatorParams& estimator, const estimation::Site& site,
-      const vision::TagBundle& bundle, autonomy::EngineConfig engine,
-      const OnboardStorage& storage);
+      const vision::TagBundle& bundle, autonomy::EngineConfig engine, const OnboardStorage& storage,
+      CompanionFlight companion = {});
 
   /// Adds the onboard tasks (poses, vision, payload) to the scheduler.
   void start(Scheduler& scheduler);
@@ -126,7 +137,7 @@ class Onboard {
   [[nodiscard]] autonomy::Engine& engine() { return *engine_; }
   [[nodiscard]] const autonomy::Engine& engine() const { return *engine_; }
   [[nodiscard]] autonomy::Storage& storage() { return *storage_; }
-  [[nodiscard]] FlightStack& stack() { return stack_; }
+  [[nodiscard]] FlightStack& stack() { return *stack_; }
   [[nodiscard]] EkfStateSource& estimator() { return ekf_; }
   [[nodiscard]] const autonomy::VehicleInputs& inputs() const { return in_; }
   [[nodiscard]] const autonomy::EngineConfig& engine_config() const { return engine_config_; }
@@ -145,8 +156,10 @@ class Onboard {
   Onboard(const VehicleConfig& config, vehicle::Vehicle& vehicle, Scheduler& scheduler,
           const estimation::EstimatorParams& estimator, const estimation::Site& site,
           const vision::TagBundle& bundle, autonomy::EngineConfig engine,
-          const OnboardStorage& storage);
+          const OnboardStorage& storage, CompanionFlight companion);
   [[nodiscard]] Status open_captures();
+  /// The estimate the stack flies on: the EKF's, or the autopilot's.
+  [[nodiscard]] StateSource& navigation();
   void vision_tick(Timestamp t);
   void payload_tick(Timestamp t);
   void apply_station();
@@ -155,7 +168,8 @@ class Onboard {
   vehicle::Vehicle& vehicle_;
   GeographicLib::LocalCartesian geodetic_;
   EkfStateSource ekf_;
-  FlightStack stack_;
+  CompanionFlight companion_;
+  std::unique_ptr<FlightStack> stack_;
   vision::LandingVision vision_;
   vision::PoseBuffer poses_;
   StackCommands io_;
