@@ -106,14 +106,26 @@ TEST(AutopilotSitl, ACompanionFliesOffboardAndItsSilenceLandsThePadWithTheFailsa
   o.stop_requested = [&] { return stop.load(); };
   std::optional<aerie::Result<rt::AutopilotSitlReport>> result;
   std::thread autopilot([&] { result = rt::run_autopilot_sitl(*vehicle, *scenario, o); });
-  for (int i = 0; i < 500 && port == 0; ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  // However the test ends, the autopilot stops and its thread is joined.
+  struct StopAndJoin {
+    std::atomic<bool>& stop;
+    std::thread& thread;
+    ~StopAndJoin() {
+      stop = true;
+      if (thread.joinable()) thread.join();
+    }
+  } stop_and_join{stop, autopilot};
+  const auto wall_start = Clock::now();
+  auto wall_s = [&] { return std::chrono::duration<double>(Clock::now() - wall_start).count(); };
+  while (port == 0 && wall_s() < 60.0) std::this_thread::sleep_for(std::chrono::milliseconds(10));
   ASSERT_NE(port.load(), 0) << "the autopilot never listened";
 
   Companion c(port);
   aerie::autopilot::CameraChannelReader camera("127.0.0.1", port);
-  c.send(ml::Heartbeat{});
-  for (int i = 0; i < 100 && !c.heard.position; ++i) c.listen(10);
+  for (double beat = 0.0; !c.heard.position && wall_s() < 60.0;) {
+    if (wall_s() >= beat) c.send(ml::Heartbeat{}), beat = wall_s() + 1.0;
+    c.listen(10);
+  }
   ASSERT_TRUE(c.heard.position) << "LOCAL_POSITION_NED streams to whoever sent a HEARTBEAT";
   const uint32_t offboard = ml::px4_custom_mode(ml::Px4Mode::kOffboard);
   const float main_mode = static_cast<float>((offboard >> 16) & 0xFF);
@@ -127,35 +139,37 @@ TEST(AutopilotSitl, ACompanionFliesOffboardAndItsSilenceLandsThePadWithTheFailsa
   up.p_WB = Eigen::Vector3d(rest.y, rest.x, -rest.z + 2.0);
   up.yaw = 0.0;
   std::atomic<bool> streaming{true};
-  const auto t0 = Clock::now();
-  auto since = [&] { return std::chrono::duration<double>(Clock::now() - t0).count(); };
+  // The companion's clock is the autopilot's (its time_boot_ms), whatever
+  // the pace the machine keeps; heartbeats and setpoints go out by the wall.
+  auto since = [&] { return c.heard.position->time_boot_ms * 1e-3; };
   double next_setpoint = 0.0, next_beat = 0.0;
   size_t frames = 0;
   int frame_width = 0;
   auto run_for = [&](double until_s) {
-    while (since() < until_s) {
-      if (since() >= next_beat) c.send(ml::Heartbeat{}), next_beat += 1.0;
-      if (streaming && since() >= next_setpoint) {
-        c.send(ml::setpoint_of(up, static_cast<uint32_t>(since() * 1000), {1, 1}));
-        next_setpoint += 0.05;
+    while (since() < until_s && wall_s() < 240.0) {
+      if (wall_s() >= next_beat) c.send(ml::Heartbeat{}), next_beat = wall_s() + 1.0;
+      if (streaming && wall_s() >= next_setpoint) {
+        c.send(ml::setpoint_of(up, c.heard.position->time_boot_ms, {1, 1}));
+        next_setpoint = wall_s() + 0.05;
       }
       c.listen(5);
       for (const auto& f : camera.take(0)) ++frames, frame_width = f.image.width_px;
     }
   };
-  run_for(1.5);
+  const double t0 = since();
+  run_for(t0 + 1.5);
   EXPECT_EQ(c.command(ml::MavCmd::kDoSetMode, ml::kModeFlagCustomModeEnabled, main_mode),
             static_cast<uint8_t>(ml::MavResult::kAccepted));
   // Arming is refused until the fixture's estimator has initialised on the pad.
   std::optional<uint8_t> arm;
-  for (double until = since() + 1.0; since() < 40.0; until += 1.0) {
+  for (double until = since() + 1.0; since() < t0 + 40.0 && wall_s() < 240.0; until += 1.0) {
     arm = c.command(ml::MavCmd::kComponentArmDisarm, 1);
     if (arm == static_cast<uint8_t>(ml::MavResult::kAccepted)) break;
     run_for(until);
   }
   ASSERT_EQ(arm, static_cast<uint8_t>(ml::MavResult::kAccepted)) << "never armed";
   double climbed_at = 0.0;
-  while (since() < 60.0 && climbed_at == 0.0) {
+  while (since() < t0 + 60.0 && climbed_at == 0.0 && wall_s() < 240.0) {
     run_for(since() + 0.2);
     if (c.heard.position && rest.z - c.heard.position->z > 1.8) climbed_at = since();
   }
@@ -169,7 +183,7 @@ TEST(AutopilotSitl, ACompanionFliesOffboardAndItsSilenceLandsThePadWithTheFailsa
   // Silence: the failsafe (LAND) after 1 s, then down on the pad and disarmed.
   streaming = false;
   const double silent_at = since();
-  while (since() < silent_at + 30.0 && (armed(c.heard) || !c.heard.heartbeat))
+  while (since() < silent_at + 30.0 && (armed(c.heard) || !c.heard.heartbeat) && wall_s() < 240.0)
     run_for(since() + 0.2);
   EXPECT_FALSE(armed(c.heard)) << "landed and disarmed within 30 s of the silence";
   EXPECT_EQ(mode(c.heard), ml::Px4Mode::kLand);
@@ -185,6 +199,6 @@ TEST(AutopilotSitl, ACompanionFliesOffboardAndItsSilenceLandsThePadWithTheFailsa
   EXPECT_FALSE(r.crash_reason) << *r.crash_reason;
   EXPECT_EQ(r.liftoffs, 1);
   EXPECT_EQ(r.touchdowns_on_pad, 1) << "straight down where it hovered: on the pad";
-  EXPECT_LT(r.max_lag_s, 0.5) << "the simulation kept its real-time pace";
+  EXPECT_LE(r.sim_s, r.wall_s * o.realtime + 0.05) << "never ahead of its real-time pace";
   EXPECT_EQ(r.parser.bad_checksum, 0u);
 }

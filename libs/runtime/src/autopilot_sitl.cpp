@@ -284,9 +284,10 @@ Result<AutopilotSitlReport> run_autopilot_sitl(const VehicleConfig& vehicle,
   const uint16_t port = (*udp)->local_port();
   auto camera = autopilot::CameraChannelServer::listen(at.host, port);
   if (!camera) return camera.error();
-  if (options.on_listening) options.on_listening(port);
   AutopilotSitl run(vehicle, scenario, options, *bundle, std::move(udp).value(),
                     std::move(camera).value());
+  // Told once the vehicle is built: from here on it answers.
+  if (options.on_listening) options.on_listening(port);
   return run.run();
 }
 

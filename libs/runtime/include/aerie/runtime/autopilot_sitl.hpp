@@ -54,8 +54,9 @@ struct AutopilotSitlOptions {
   double realtime = 1.0;
   autopilot::CommanderParams commander;
   AutopilotFixtureParams fixture;
-  /// Called once the link listens, with its UDP port (the one asked for, or
-  /// the one the system chose for port 0).
+  /// Called once the link listens and the vehicle is built (it answers from
+  /// then on), with its UDP port (the one asked for, or the one the system
+  /// chose for port 0).
   std::function<void(uint16_t port)> on_listening;
   std::function<void(const autopilot::CommanderEvent&)> on_event;
   /// Polled at every link step: true ends the run there (a signal).
