@@ -11,6 +11,8 @@
 #include <cmath>
 #include <cstring>
 
+#include "aerie/mavlink/transport.hpp"
+
 namespace aerie::autopilot {
 
 namespace {
@@ -28,19 +30,6 @@ T get(const uint8_t* p) {
   T v;
   std::memcpy(&v, p, sizeof(T));
   return v;
-}
-
-std::optional<sockaddr_in> resolve(const std::string& host, uint16_t port) {
-  addrinfo hints{};
-  hints.ai_family = AF_INET;
-  hints.ai_socktype = SOCK_STREAM;
-  addrinfo* found = nullptr;
-  if (::getaddrinfo(host.c_str(), nullptr, &hints, &found) != 0 || !found) return std::nullopt;
-  sockaddr_in a{};
-  std::memcpy(&a, found->ai_addr, sizeof a);
-  ::freeaddrinfo(found);
-  a.sin_port = htons(port);
-  return a;
 }
 
 }  // namespace
@@ -106,8 +95,8 @@ bool CameraFrameParser::push(const uint8_t* data, size_t n, std::vector<msgs::Ca
 
 Result<std::unique_ptr<CameraChannelServer>> CameraChannelServer::listen(const std::string& host,
                                                                          uint16_t port) {
-  const auto where = resolve(host, port);
-  if (!where) return Error{"camera channel: cannot resolve host '" + host + "'"};
+  const auto where = mavlink::resolve_ipv4(host, port);
+  if (!where) return Error{"camera channel: " + where.error().message};
   const int fd = ::socket(AF_INET, SOCK_STREAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
   if (fd < 0) return Error{std::string("camera channel: cannot open a socket: ") + strerror(errno)};
   const int one = 1;
@@ -193,8 +182,8 @@ void CameraChannelReader::drop(std::string why) {
 }
 
 void CameraChannelReader::connect_once() {
-  const auto where = resolve(host_, port_);
-  if (!where) return drop("cannot resolve host '" + host_ + "'");
+  const auto where = mavlink::resolve_ipv4(host_, port_);
+  if (!where) return drop(where.error().message);
   const int fd = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
   if (fd < 0) return;
   if (::connect(fd, reinterpret_cast<const sockaddr*>(&*where), sizeof *where) != 0) {

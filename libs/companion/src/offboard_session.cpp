@@ -55,8 +55,7 @@ void OffboardSession::submit(Timestamp now, MavCmd cmd, float p1, float p2, floa
 }
 
 void OffboardSession::engage(Timestamp now) {
-  phase_ = OffboardPhase::kStreaming;
-  phase_since_ = now;
+  to(OffboardPhase::kStreaming, now);
   why_.clear();
 }
 
@@ -88,7 +87,24 @@ void OffboardSession::refused(Timestamp now, MavCmd cmd, const char* what,
     why_ = std::string(what) + " refused (" + ml::to_string(s->result) + ")";
   }
   if (!view.texts.empty()) why_ += ": " + view.texts.back();
-  phase_ = OffboardPhase::kRefused;
+  to(OffboardPhase::kRefused, now);
+}
+
+bool OffboardSession::confirmed(Timestamp now, MavCmd cmd, const char* what, bool shown,
+                                const AutopilotView& view) {
+  const auto a = answer(cmd);
+  // Its heartbeat confirms an accepted command, or it did not happen.
+  const bool unshown = a == CommandState::kAccepted && !shown &&
+                       (now - phase_since_).seconds() > p_.confirm_timeout_s;
+  if (a == CommandState::kRefused || a == CommandState::kTimedOut || unshown) {
+    refused(now, cmd, what, view);
+    return false;
+  }
+  return a == CommandState::kAccepted && shown;
+}
+
+void OffboardSession::to(OffboardPhase p, Timestamp now) {
+  phase_ = p;
   phase_since_ = now;
 }
 
@@ -108,44 +124,25 @@ void OffboardSession::advance(Timestamp now, const AutopilotView& view) {
       if (!proven) return;
       const ModeParams m = mode_params(ml::Px4Mode::kOffboard);
       submit(now, MavCmd::kDoSetMode, m.base, m.main, m.sub);
-      phase_ = OffboardPhase::kSwitching;
-      phase_since_ = now;
+      to(OffboardPhase::kSwitching, now);
       return;
     }
-    case OffboardPhase::kSwitching: {
-      const auto a = answer(MavCmd::kDoSetMode);
-      if (a == CommandState::kRefused || a == CommandState::kTimedOut)
-        return refused(now, MavCmd::kDoSetMode, "OFFBOARD", view);
-      // Its heartbeat confirms it, or it did not happen.
-      if (a == CommandState::kAccepted && !offboard && in_phase_s > p_.confirm_timeout_s)
-        return refused(now, MavCmd::kDoSetMode, "OFFBOARD", view);
-      if (a != CommandState::kAccepted || !offboard) return;
+    case OffboardPhase::kSwitching:
+      if (!confirmed(now, MavCmd::kDoSetMode, "OFFBOARD", offboard, view)) return;
       submit(now, MavCmd::kComponentArmDisarm, 1.0f);
-      phase_ = OffboardPhase::kArming;
-      phase_since_ = now;
+      to(OffboardPhase::kArming, now);
       return;
-    }
-    case OffboardPhase::kArming: {
-      const auto a = answer(MavCmd::kComponentArmDisarm);
-      if (a == CommandState::kRefused || a == CommandState::kTimedOut)
-        return refused(now, MavCmd::kComponentArmDisarm, "arming", view);
-      const bool confirmed = view.armed && offboard;
-      if (a == CommandState::kAccepted && !confirmed && in_phase_s > p_.confirm_timeout_s)
-        return refused(now, MavCmd::kComponentArmDisarm, "arming", view);
-      if (a == CommandState::kAccepted && confirmed) {
-        phase_ = OffboardPhase::kEngaged;
-        phase_since_ = now;
-      }
+    case OffboardPhase::kArming:
+      if (confirmed(now, MavCmd::kComponentArmDisarm, "arming", view.armed && offboard, view))
+        to(OffboardPhase::kEngaged, now);
       return;
-    }
     case OffboardPhase::kEngaged:
       if (!view.armed || !offboard) {
         why_ = !view.armed ? "the autopilot disarmed"
                            : std::string("the autopilot left OFFBOARD for ") +
                                  (view.mode ? ml::to_string(*view.mode) : "a mode not known here");
         if (!view.texts.empty()) why_ += ": " + view.texts.back();
-        phase_ = OffboardPhase::kEnded;
-        phase_since_ = now;
+        to(OffboardPhase::kEnded, now);
       }
       return;
   }

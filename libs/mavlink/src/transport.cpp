@@ -112,21 +112,21 @@ Result<LinkAddress> parse_link_address(std::string_view text) {
 
 // --- UDP -------------------------------------------------------------------
 
-namespace {
-
-Result<sockaddr_in> resolve(const std::string& host, uint16_t port) {
+Result<sockaddr_in> resolve_ipv4(const std::string& host, uint16_t port) {
   addrinfo hints{};
   hints.ai_family = AF_INET;
   hints.ai_socktype = SOCK_DGRAM;
   addrinfo* found = nullptr;
   if (const int rc = ::getaddrinfo(host.c_str(), nullptr, &hints, &found); rc != 0 || !found)
-    return Error{"MAVLink: cannot resolve host '" + host + "': " + ::gai_strerror(rc)};
+    return Error{"cannot resolve host '" + host + "': " + ::gai_strerror(rc)};
   sockaddr_in a{};
   std::memcpy(&a, found->ai_addr, sizeof a);
   ::freeaddrinfo(found);
   a.sin_port = htons(port);
   return a;
 }
+
+namespace {
 
 bool same_peer(const sockaddr_in& a, const sockaddr_in& b) {
   return a.sin_addr.s_addr == b.sin_addr.s_addr && a.sin_port == b.sin_port;
@@ -150,8 +150,8 @@ UdpTransport::~UdpTransport() {
 Result<std::unique_ptr<UdpTransport>> UdpTransport::open(const LinkAddress& address) {
   if (address.kind == LinkAddress::Kind::kSerial)
     return Error{"MAVLink: a serial address is not a UDP one"};
-  auto target = resolve(address.host, address.port);
-  if (!target) return target.error();
+  auto target = resolve_ipv4(address.host, address.port);
+  if (!target) return Error{"MAVLink: " + target.error().message};
   const int fd = ::socket(AF_INET, SOCK_DGRAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
   if (fd < 0) return Error{"MAVLink: cannot open a UDP socket: " + errno_text()};
   sockaddr_in local{};

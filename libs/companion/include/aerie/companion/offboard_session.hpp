@@ -77,6 +77,12 @@ class OffboardSession {
   void advance(Timestamp now, const AutopilotView& view);
   [[nodiscard]] std::optional<mavlink::CommandState> answer(mavlink::MavCmd cmd) const;
   void refused(Timestamp now, mavlink::MavCmd cmd, const char* what, const AutopilotView& view);
+  /// True once `cmd` is accepted and `shown` (the heartbeat says it took
+  /// effect); a refusal, no answer, or an accepted command not shown within
+  /// confirm_timeout_s goes to kRefused.
+  [[nodiscard]] bool confirmed(Timestamp now, mavlink::MavCmd cmd, const char* what, bool shown,
+                               const AutopilotView& view);
+  void to(OffboardPhase p, Timestamp now);
 
   OffboardParams p_;
   mavlink::Endpoint self_, autopilot_;

@@ -38,6 +38,10 @@ struct LinkAddress {
   int baud = 0;
 };
 
+/// HOST (a numeric IPv4 address or a name) and PORT as a socket address, or
+/// why not ("cannot resolve host ...").
+[[nodiscard]] Result<sockaddr_in> resolve_ipv4(const std::string& host, uint16_t port);
+
 /// The address in `text`, or one sentence naming what is wrong with it.
 [[nodiscard]] Result<LinkAddress> parse_link_address(std::string_view text);
 
