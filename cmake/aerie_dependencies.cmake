@@ -7,7 +7,7 @@ find_package(CLI11 REQUIRED)
 # GeographicLib ships only a find module.
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib REQUIRED)
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs calib3d videoio)
 # libapriltag: the detector is apriltag::apriltag; the image helpers
 # (image_u8_destroy, apriltag_to_image's result) live in libapriltag-utils.
 find_package(apriltag REQUIRED)

@@ -23,6 +23,17 @@ aerie_add_test(station_cli_test LABELS station cli sitl
   DEPS aerie::payload SQLite::SQLite3 nlohmann_json::nlohmann_json)
 add_dependencies(station_cli_test aerie)
 
+aerie_add_test(vehicle_cli_test LABELS companion cli sitl
+  FIRST "AFlightBesideTheAutopilot"
+  SOURCES cli/vehicle_cli_test.cpp
+  DEPS nlohmann_json::nlohmann_json)
+add_dependencies(vehicle_cli_test aerie)
+
+aerie_add_test(vehicle_long_test LABELS companion cli sitl long
+  SOURCES cli/vehicle_long_test.cpp
+  DEPS nlohmann_json::nlohmann_json)
+add_dependencies(vehicle_long_test aerie)
+
 aerie_add_test(sim_long_test LABELS cli sitl long
   SOURCES cli/sim_long_test.cpp
   DEPS aerie::autonomy nlohmann_json::nlohmann_json)

@@ -6,6 +6,8 @@ add_executable(aerie
   vision_commands.cpp
   estimate_command.cpp
   sim_command.cpp
+  vehicle_command.cpp
+  stop_signals.cpp
   station_commands.cpp
   run_directory.cpp
   run_checkpoint.cpp)

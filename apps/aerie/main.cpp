@@ -10,6 +10,7 @@
 #include "mission_commands.hpp"
 #include "sim_command.hpp"
 #include "station_commands.hpp"
+#include "vehicle_command.hpp"
 #include "vision_commands.hpp"
 
 int main(int argc, char** argv) {
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
   aerie::cli::add_estimate_commands(app);
   aerie::cli::add_sim_command(app);
   aerie::cli::add_station_commands(app);
+  aerie::cli::add_vehicle_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

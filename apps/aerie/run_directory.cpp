@@ -159,6 +159,10 @@ void RunDirectory::event(const autonomy::EventRecord& e) {
              csv_field(e.detail) + "\n");
 }
 
+void RunDirectory::engine_flight(const autonomy::FlightRecord& f) {
+  append(flights_, "flights.csv", engine_flight_row(f));
+}
+
 void RunDirectory::flight(const runtime::ScoredFlight& f) {
   append(flights_, "flights.csv", flight_row(f));
 }
@@ -205,6 +209,17 @@ std::string flight_row(const runtime::ScoredFlight& f) {
   }
   return line + csv_field(f.engine.takeoff_health) + "," + csv_field(f.engine.mission_name) + "," +
          std::to_string(f.engine.mission_version) + "\n";
+}
+
+std::string engine_flight_row(const autonomy::FlightRecord& f) {
+  char line[256];
+  char touchdown[32] = "";
+  if (f.touchdown_s >= 0.0) std::snprintf(touchdown, sizeof touchdown, "%.2f", f.touchdown_s);
+  std::snprintf(line, sizeof line, "%d,%.2f,%s,", f.number, f.takeoff_s, touchdown);
+  char rest[128];
+  std::snprintf(rest, sizeof rest, ",,,,%.2f,%.2f,%.4f,,,", f.mission_s, f.search_s, f.min_soc);
+  return line + csv_field(f.outcome) + rest + csv_field(f.takeoff_health) + "," +
+         csv_field(f.mission_name) + "," + std::to_string(f.mission_version) + "\n";
 }
 
 }  // namespace aerie::cli

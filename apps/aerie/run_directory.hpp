@@ -42,6 +42,9 @@ class RunDirectory {
   void write_scenario(const std::string& effective_yaml);
   void event(const autonomy::EventRecord& e);
   void flight(const runtime::ScoredFlight& f);
+  /// A flight as the engine alone saw it (`aerie vehicle`: no truth, so the
+  /// touchdown position, error, GPS error and distance columns are empty).
+  void engine_flight(const autonomy::FlightRecord& f);
   void resources(double sim_s, double wall_s, int flights);
   void summary(const std::string& json_text);
 
@@ -78,6 +81,7 @@ class RunDirectory {
 
 /// A flights.csv row (with its line end) and the header it goes under.
 [[nodiscard]] std::string flight_row(const runtime::ScoredFlight& f);
+[[nodiscard]] std::string engine_flight_row(const autonomy::FlightRecord& f);
 extern const char* const kFlightsHeader;
 
 }  // namespace aerie::cli

@@ -22,6 +22,7 @@
 #include "run_checkpoint.hpp"
 #include "run_directory.hpp"
 #include "station_commands.hpp"
+#include "stop_signals.hpp"
 
 namespace aerie::cli {
 namespace {
@@ -41,35 +42,6 @@ struct SimOptions {
   std::string station, station_token, station_operator_token;
   std::string autopilot;  // the MAVLink address of the simulated autopilot (none: full stack)
   double realtime = 1.0;
-};
-
-// SIGINT and SIGTERM end a run cleanly: at the next engine tick, with
-// every file written.
-volatile std::sig_atomic_t g_stop_signal = 0;
-
-extern "C" void on_stop_signal(int signo) {
-  g_stop_signal = signo;
-}
-
-// Installs the handlers for the lifetime of a run.
-class StopSignals {
- public:
-  StopSignals() {
-    g_stop_signal = 0;
-    struct sigaction sa {};
-    sa.sa_handler = on_stop_signal;
-    sigemptyset(&sa.sa_mask);
-    for (int i = 0; i < 2; ++i) sigaction(kSignals[i], &sa, &old_[i]);
-  }
-  ~StopSignals() {
-    for (int i = 0; i < 2; ++i) sigaction(kSignals[i], &old_[i], nullptr);
-  }
-  StopSignals(const StopSignals&) = delete;
-  StopSignals& operator=(const StopSignals&) = delete;
-
- private:
-  static constexpr int kSignals[2] = {SIGINT, SIGTERM};
-  struct sigaction old_[2]{};
 };
 
 // `start_s`: where this process's part of the run began (a resumed run's checkpoint).
@@ -209,7 +181,7 @@ void run_autopilot_sim(const SimOptions& o, const sim::Scenario& scenario,
     std::fprintf(stderr, "  %9.2f s  %s\n", e.t.seconds(), e.text.c_str());
   };
   const StopSignals signals;
-  ao.stop_requested = [] { return g_stop_signal != 0; };
+  ao.stop_requested = [] { return stop_signal() != 0; };
   auto report = runtime::run_autopilot_sitl(vehicle, scenario, ao);
   if (!report) throw CommandError(report.error().message);
   const auto& r = *report;
@@ -228,7 +200,7 @@ void run_autopilot_sim(const SimOptions& o, const sim::Scenario& scenario,
                       {"camera_frames", r.camera.frames},
                       {"camera_frames_dropped", r.camera.frames_dropped}};
   if (r.crash_reason) j["crash_reason"] = *r.crash_reason;
-  if (r.interrupted) j["interrupted"] = g_stop_signal == SIGINT ? "SIGINT" : "SIGTERM";
+  if (r.interrupted) j["interrupted"] = stop_signal_name();
   if (out) out->summary(j.dump(2) + "\n");
   if (o.json) {
     std::cout << j.dump() << std::endl;
@@ -248,7 +220,7 @@ void run_autopilot_sim(const SimOptions& o, const sim::Scenario& scenario,
                 static_cast<unsigned long long>(r.camera.frames));
   }
   if (r.crash_reason) throw RunFailed("crashed: " + *r.crash_reason);
-  if (r.interrupted) throw ExitRequest(128 + static_cast<int>(g_stop_signal));
+  if (r.interrupted) throw ExitRequest(128 + stop_signal());
 }
 
 void run_sim(const SimOptions& o) {
@@ -340,7 +312,7 @@ void run_sim(const SimOptions& o) {
   }
   ro.keep_events = false;  // streamed to events.csv; the summary needs only counts
   const StopSignals signals;
-  ro.stop_requested = [] { return g_stop_signal != 0; };
+  ro.stop_requested = [] { return stop_signal() != 0; };
   const bool tty = isatty(STDERR_FILENO) != 0;
   const auto wall_start = std::chrono::steady_clock::now();
   double next_resources_s = start_s;
@@ -370,7 +342,7 @@ void run_sim(const SimOptions& o) {
   if (!report) throw CommandError(scenario_path + ": " + report.error().message);
   const auto& r = *report;
   nlohmann::json summary = summary_json(r, start_s);
-  if (r.interrupted) summary["interrupted"] = g_stop_signal == SIGINT ? "SIGINT" : "SIGTERM";
+  if (r.interrupted) summary["interrupted"] = stop_signal_name();
   if (out) {
     const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - wall_start;
     out->resources(r.sim_s, wall.count(), r.total_flights());
@@ -425,7 +397,7 @@ void run_sim(const SimOptions& o) {
   if (const std::string why = failed_run(r, !scenario->faults.empty()); !why.empty()) {
     throw RunFailed(why);
   }
-  if (r.interrupted) throw ExitRequest(128 + static_cast<int>(g_stop_signal));
+  if (r.interrupted) throw ExitRequest(128 + stop_signal());
 }
 
 }  // namespace

@@ -387,3 +387,23 @@ autonomy:
     min_current_a: 0.5
     max_retries: 3
     hop_height_m: 1.5
+
+# ---------------------------------------------------------------------------
+# Companion mode (docs/companion.md): `aerie vehicle` flies this vehicle from
+# a companion computer beside its autopilot, which keeps its own estimator
+# and position controller. `aerie sim` always flies the full stack.
+companion:
+  autopilot: px4                # px4: OFFBOARD; ardupilot: GUIDED
+  system_id: 1                  # the autopilot's MAV_SYS_ID
+  component_id: 1               # MAV_COMP_ID_AUTOPILOT1
+  own_component_id: 191         # MAV_COMP_ID_ONBOARD_COMPUTER
+  heartbeat_hz: 1.0
+  connect_timeout_s: 60.0       # no autopilot heard at the start this long: give up
+  link_timeout_s: 10.0          # no heartbeat this long later: the autopilot is lost
+  estimate_timeout_s: 0.5       # its estimate this old is invalid (PX4 stops sending it)
+  arm_timeout_s: 20.0           # takeoff: armed under offboard control by then
+  setpoint_rate_hz: 20.0        # PX4 leaves OFFBOARD below 2 Hz
+  stream_before_offboard_s: 1.5 # PX4 wants the stream running for 1 s first
+  retry_after_refusal_s: 2.0
+  confirm_timeout_s: 3.0        # an accepted mode or arming the heartbeat must show
+  commands: {retry_s: 1.0, max_attempts: 3, in_progress_timeout_s: 10.0}

@@ -2,7 +2,7 @@
 # it knows of the autopilot from its telemetry, and the offboard entry
 # sequence with its commands, as pure classes with time passed in.
 aerie_add_library(companion
-  SOURCES src/autopilot_view.cpp src/offboard_session.cpp
+  SOURCES src/autopilot_view.cpp src/offboard_session.cpp src/companion_params.cpp
   DEPS aerie::mavlink aerie::msgs aerie::core)
 
 if(AERIE_BUILD_TESTS)

@@ -22,12 +22,14 @@ aerie_add_library(runtime
     src/station_session.cpp
     src/mission_check.cpp
     src/autopilot_sitl.cpp
-  DEPS aerie::companion aerie::autopilot aerie::station aerie::payload aerie::autonomy aerie::control aerie::estimation aerie::guidance aerie::sim aerie::vision aerie::core)
+    src/companion_run.cpp
+    src/camera_source.cpp
+  DEPS aerie::companion aerie::autopilot aerie::station aerie::payload aerie::autonomy aerie::control aerie::estimation aerie::guidance aerie::sim aerie::vision aerie::core opencv_videoio opencv_imgproc)
 
 if(AERIE_BUILD_TESTS)
   aerie_add_test(runtime_test LABELS runtime
     SOURCES test/vehicle_config_test.cpp test/run_scoring_test.cpp test/run_stop_test.cpp test/station_link_test.cpp
       test/offboard_control_test.cpp test/companion_vehicle_test.cpp
-      test/station_session_test.cpp
+      test/station_session_test.cpp test/camera_source_test.cpp
     DEPS aerie::runtime)
 endif()

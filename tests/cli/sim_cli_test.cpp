@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "flight_states.hpp"
 #include "run_aerie.hpp"
 
 using aerie::testing::run_aerie;
@@ -33,30 +34,12 @@ std::vector<std::vector<std::string>> csv(const std::string& text) {
   return aerie::testing::csv_rows(text);
 }
 
-// Per flight: the master states it went through and the events that moved it.
-struct FlightStates {
-  std::vector<std::string> states, causes;
-};
-
-std::vector<FlightStates> flights_from_events(const std::vector<std::vector<std::string>>& rows) {
-  std::vector<FlightStates> flights;
-  for (size_t i = 1; i < rows.size(); ++i) {
-    const auto& r = rows[i];  // t_s, event, from, to
-    if (r[2] == r[3]) continue;
-    if (r[3] == "takeoff") flights.emplace_back();
-    if (flights.empty()) continue;
-    flights.back().states.push_back(r[3]);
-    flights.back().causes.push_back(r[1]);
-  }
-  return flights;
-}
-
 TEST(SimCli, FourFlightsFollowThePapersSequence) {
   TempDir out;
   const auto r = run_aerie("sim " + source_path("config/scenarios/four-flights.yaml") + " --out " +
                            out.path.string());
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto flights = flights_from_events(csv(slurp(out.path / "events.csv")));
+  const auto flights = aerie::testing::flights_from_events(slurp(out.path / "events.csv"));
   ASSERT_EQ(flights.size(), 4u);
   using V = std::vector<std::string>;
   // (1) nominal
@@ -256,7 +239,7 @@ TEST(SimCli, AGeofenceBreachEndsTheMissionOrLandsInPlace) {
                            " --json --out " + out.path.string());
   // The emergency landing is the safe answer to the injected fault, not a failure.
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  const auto flights = flights_from_events(csv(slurp(out.path / "events.csv")));
+  const auto flights = aerie::testing::flights_from_events(slurp(out.path / "events.csv"));
   ASSERT_EQ(flights.size(), 2u);
   using V = std::vector<std::string>;
   EXPECT_EQ(flights[0].states, (V{"takeoff", "mission", "landing", "charging"}));

@@ -12,7 +12,7 @@ namespace {
 const char* name(int phase) {
   static const char* kNames[] = {
       "motor_spin_up",  "motor_check",     "motor_pause", "motor_settle", "estimator_reinit",
-      "estimator_wait", "estimator_pause", "arm",         "climb"};
+      "estimator_wait", "estimator_pause", "arm",         "wait_armed",   "climb"};
   return kNames[phase];
 }
 }  // namespace
@@ -30,7 +30,9 @@ void TakeoffAutopilot::start(const TakeoffGoal& goal, Timestamp t) {
   estimator_attempts_ = 0;
   lifted_ = false;
   begin("");
-  to(goal.hop ? Phase::kArm : Phase::kSpinUp, t);
+  // Companion mode: the autopilot has the motors and its own estimator.
+  const Phase first = p_.autopilot_arms ? Phase::kWaitEstimator : Phase::kSpinUp;
+  to(goal.hop ? Phase::kArm : first, t);
 }
 
 void TakeoffAutopilot::step(const VehicleInputs& in, VehicleCommands& cmd) {
@@ -100,30 +102,50 @@ void TakeoffAutopilot::step(const VehicleInputs& in, VehicleCommands& cmd) {
     case Phase::kEstimatorPause:
       if (dwell >= p_.estimator_pause_s) to(Phase::kReinit, in.t);
       return;
-    case Phase::kArm: {
+    case Phase::kArm:
       if (!in.state.valid) return;
       cmd.arm(in.t);
-      goal_.yaw = geometry::yaw_of(in.state.q_WB);  // climb with the heading it has
-      const Eigen::Vector3d from = in.state.p_WB;
-      const Eigen::Vector3d top = goal_.home_p_WB + Eigen::Vector3d(0, 0, goal_.altitude_m);
-      auto climb = planner_.line(Eigen::Vector3d(from.x(), from.y(), from.z()),
-                                 Eigen::Vector3d(from.x(), from.y(), top.z()), p_.climb_speed_mps,
-                                 goal_.yaw);
-      if (!climb) {
-        cmd.disarm();
-        fail("the climb cannot be planned within the vehicle limits");
-        return;
+      if (p_.autopilot_arms) {
+        to(Phase::kWaitArmed, in.t);
+      } else {
+        climb(in, cmd);
       }
-      climb_ = cmd.fly(climb, guidance::ElementType::kSingle, "takeoff climb");
-      lifted_ = true;
-      if (!goal_.hop) emit(Event::kLiftoff);
-      to(Phase::kClimb, in.t);
       return;
-    }
+    case Phase::kWaitArmed:
+      // Armed, and flying the stream (not idling on the pad in another mode).
+      if (in.armed && !in.motors_idle && in.state.valid) {
+        climb(in, cmd);
+      } else if (dwell > p_.arm_timeout_s) {
+        cmd.disarm();
+        std::ostringstream why;
+        why << "the autopilot did not arm under offboard control within " << p_.arm_timeout_s
+            << " s";
+        fail(why.str());
+      }
+      return;
     case Phase::kClimb:
       if (finished(in, climb_)) succeed("at " + std::to_string(goal_.altitude_m) + " m");
       return;
   }
+}
+
+// The climb from where the vehicle is to the goal's altitude above home,
+// with the heading it has.
+void TakeoffAutopilot::climb(const VehicleInputs& in, VehicleCommands& cmd) {
+  goal_.yaw = geometry::yaw_of(in.state.q_WB);
+  const Eigen::Vector3d from = in.state.p_WB;
+  const Eigen::Vector3d top = goal_.home_p_WB + Eigen::Vector3d(0, 0, goal_.altitude_m);
+  auto line = planner_.line(from, Eigen::Vector3d(from.x(), from.y(), top.z()), p_.climb_speed_mps,
+                            goal_.yaw);
+  if (!line) {
+    cmd.disarm();
+    fail("the climb cannot be planned within the vehicle limits");
+    return;
+  }
+  climb_ = cmd.fly(line, guidance::ElementType::kSingle, "takeoff climb");
+  lifted_ = true;
+  if (!goal_.hop) emit(Event::kLiftoff);
+  to(Phase::kClimb, in.t);
 }
 
 }  // namespace aerie::autonomy

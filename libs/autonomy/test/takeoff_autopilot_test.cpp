@@ -29,6 +29,10 @@ struct Script final : test_support::AutopilotScript {
   std::array<double, 4> idle_rpm;
   bool estimator_ready = true;
   double ready_after_s = 0.5;
+  // Companion mode: the autopilot reports armed under offboard control this
+  // long after it was asked (never, if negative).
+  double autopilot_arms_after_s = 0.0;
+  double arm_asked_t = -1.0;
   double reinit_t = -1.0;
 
   explicit Script(TakeoffParams p = {}, bool hop = false) : params(p), ap(p, Planner{}) {
@@ -54,6 +58,13 @@ struct Script final : test_support::AutopilotScript {
     const bool ready = estimator_ready && reinit_t >= 0.0 && t - reinit_t >= ready_after_s;
     in.state.valid = ready || vehicle.reinits == 0;
     in.health.valid = in.health.initialised = in.state.valid;
+    if (params.autopilot_arms) {
+      if (vehicle.armed && arm_asked_t < 0.0) arm_asked_t = t;
+      const bool shown = autopilot_arms_after_s >= 0.0 && arm_asked_t >= 0.0 &&
+                         t - arm_asked_t >= autopilot_arms_after_s;
+      in.armed = vehicle.armed && shown;
+      in.motors_idle = false;
+    }
   }
   Autopilot& autopilot() override { return ap; }
 };
@@ -129,6 +140,45 @@ TEST(TakeoffAutopilot, AHopSkipsTheChecksAndClimbsAtOnce) {
   EXPECT_EQ(s.vehicle.spin_ups, 0);
   EXPECT_EQ(s.vehicle.reinits, 0);
   EXPECT_TRUE(s.events.empty());  // a hop is not a liftoff of a new flight
+}
+
+TakeoffParams companion_params() {
+  TakeoffParams p;
+  p.autopilot_arms = true;
+  p.arm_timeout_s = 8.0;
+  return p;
+}
+
+TEST(TakeoffAutopilot, InCompanionModeTheClimbWaitsForTheAutopilotToArm) {
+  Script s(companion_params());
+  s.autopilot_arms_after_s = 3.0;  // the stream, the mode switch, then arming
+  double climb_asked_t = -1.0;
+  s.run(60.0, [&] {
+    if (climb_asked_t < 0.0 && !s.vehicle.flown.empty()) climb_asked_t = s.t;
+    return false;
+  });
+  ASSERT_EQ(s.ap.status(), ActionStatus::kSucceeded) << s.ap.result();
+  EXPECT_EQ(s.phases, (V{"estimator_wait", "arm", "wait_armed", "climb"}));
+  // The autopilot's motors and estimator: no check, no re-initialisation.
+  EXPECT_EQ(s.vehicle.spin_ups, 0);
+  EXPECT_EQ(s.vehicle.reinits, 0);
+  // The climb is planned once armed, not while the autopilot was still on the pad.
+  EXPECT_GE(climb_asked_t - s.arm_asked_t, s.autopilot_arms_after_s - 1e-9);
+  EXPECT_LT(climb_asked_t - s.arm_asked_t, s.autopilot_arms_after_s + 0.11);
+  EXPECT_EQ(s.count(Event::kLiftoff), 1);
+}
+
+TEST(TakeoffAutopilot, InCompanionModeAnAutopilotThatNeverArmsFailsTheTakeoff) {
+  Script s(companion_params());
+  s.autopilot_arms_after_s = -1.0;
+  s.run(60.0);
+  ASSERT_EQ(s.ap.status(), ActionStatus::kFailed);
+  EXPECT_NE(s.ap.result().find("did not arm under offboard control within 8 s"), std::string::npos)
+      << s.ap.result();
+  EXPECT_TRUE(s.vehicle.flown.empty());
+  EXPECT_FALSE(s.vehicle.armed);  // asked to disarm again
+  EXPECT_EQ(s.count(Event::kLiftoff), 0);
+  EXPECT_NEAR(s.t, 8.0, 0.2);
 }
 
 }  // namespace

@@ -55,8 +55,12 @@ void TelemetryReader::on_message(const ml::Message& m, ml::Endpoint from, double
     view_.texts.emplace_back(s->text.begin(), end);
     if (view_.texts.size() > kMaxTexts) view_.texts.erase(view_.texts.begin());
   }
-  if (position_ && attitude_ && view_.clock)
-    view_.estimate = ml::estimate_of(*position_, *attitude_, *view_.clock);
+  // The estimate is as old as the older of its two parts.
+  if (position_ && attitude_ && view_.clock) {
+    const uint32_t ms = std::min(position_->time_boot_ms, attitude_->time_boot_ms);
+    view_.estimate =
+        ml::estimate_of(*position_, *attitude_, Timestamp::from_ns(int64_t{ms} * 1'000'000));
+  }
 }
 
 bool TelemetryReader::link_lost(double wall_s, double timeout_s) const {

@@ -60,28 +60,6 @@ bool on_the_ground(MasterState s) {
          s == MasterState::kGrounded || s == MasterState::kLandedAway || s == MasterState::kDone;
 }
 
-// The engine's configuration for this vehicle, site and mission.
-autonomy::EngineConfig engine_config(const VehicleConfig& vehicle, const sim::Scenario& scenario,
-                                     const guidance::MissionSpec& mission,
-                                     guidance::Trajectory planned, const estimation::Site& site,
-                                     int max_flights) {
-  autonomy::EngineConfig c;
-  c.params = vehicle.autonomy;
-  c.planner = {vehicle.limits, vehicle.planner};
-  c.mission = std::make_shared<const guidance::Trajectory>(std::move(planned));
-  c.cyclic = mission.repeat == guidance::Repeat::kCyclic;
-  if (!mission.geofence.empty())
-    c.geofence = std::make_shared<const guidance::Geofence>(mission.geofence);
-  c.mission_name = mission.name;
-  // The station as surveyed: B at rest on the pad centre, the landing point.
-  c.surveyed_home_p_WB = *site.home_p_WB;
-  c.surveyed_pad = {Vector3d(scenario.pad.x_m, scenario.pad.y_m, 0.0), scenario.pad.yaw_rad};
-  c.rest_height_m = site.home_p_WB->z();  // the pad surface is W's z = 0
-  c.q_BC = vehicle.camera.T_BC.q;
-  c.max_flights = max_flights;
-  return c;
-}
-
 // One `aerie sim` run: the world (the simulator, its faults, the operator),
 // the vehicle's onboard software behind the vehicle boundary, and the
 // scoring and stopping rule that read the truth. Built in the order the
@@ -204,11 +182,11 @@ Status SitlRun::add_onboard(const guidance::MissionSpec& mission, guidance::Traj
   if (vehicle_.payload)
     where.payload_quota_bytes =
         scenario_.payload_store_quota_bytes.value_or(vehicle_.payload->store_quota_bytes);
-  auto onboard = Onboard::create(
-      vehicle_, *sim_, scheduler_, estimator_params_for(scenario_, vehicle_.estimator), site_,
-      bundle,
-      engine_config(vehicle_, scenario_, mission, std::move(planned), site_, options_.max_flights),
-      where);
+  auto onboard = Onboard::create(vehicle_, *sim_, scheduler_,
+                                 estimator_params_for(scenario_, vehicle_.estimator), site_, bundle,
+                                 engine_config_for(vehicle_, scenario_, mission, std::move(planned),
+                                                   site_, options_.max_flights),
+                                 where);
   if (!onboard) return onboard.error();
   onboard_ = std::move(onboard).value();
   onboard_->stack().set_pilot([this](Timestamp t) { tick(t); });

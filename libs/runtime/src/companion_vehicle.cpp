@@ -35,7 +35,7 @@ void CompanionVehicle::set_camera(bool on) {
 }
 
 std::vector<msgs::CameraFrame> CompanionVehicle::take_camera(Timestamp now) {
-  std::vector<msgs::CameraFrame> arrived = camera_.take(0);
+  std::vector<msgs::CameraFrame> arrived = camera_.take(now);
   if (!camera_on_) return {};
   for (auto& f : arrived) early_.push_back(std::move(f));
   // Handed on once the companion's clock (the autopilot's) has reached them.

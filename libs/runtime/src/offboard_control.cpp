@@ -1,5 +1,7 @@
 #include "aerie/runtime/offboard_control.hpp"
 
+#include "aerie/geometry/rotation.hpp"
+
 namespace aerie::runtime {
 
 OffboardControl::OffboardControl(companion::OffboardParams p, mavlink::Endpoint self,
@@ -28,7 +30,18 @@ void OffboardControl::engage_emergency_landing(Timestamp t, double) {
 
 void OffboardControl::follow(Timestamp t, const msgs::TrajectoryPoint& reference) {
   now_ = t;
-  if (!emergency_) session_.set_reference(reference);
+  if (emergency_) return;
+  if (session_.phase() == companion::OffboardPhase::kEngaged) {
+    session_.set_reference(reference);
+    return;
+  }
+  // Until the autopilot flies the stream, the stream says "stay where you
+  // are": the first setpoint it flies is where it already is.
+  msgs::TrajectoryPoint here;
+  here.t = t;
+  here.p_WB = view_.estimate.p_WB;
+  here.yaw = geometry::yaw_of(view_.estimate.q_WB);
+  if (view_.estimate.valid) session_.set_reference(here);
 }
 
 ControlStatus OffboardControl::status() const {

@@ -108,6 +108,8 @@ Result<std::unique_ptr<Onboard>> Onboard::create(
     const estimation::EstimatorParams& estimator, const estimation::Site& site,
     const vision::TagBundle& bundle, autonomy::EngineConfig engine, const OnboardStorage& storage,
     CompanionFlight companion) {
+  // Companion mode: the autopilot arms and has the motors (no motor check).
+  if (companion.on()) engine.params.takeoff.autopilot_arms = true;
   std::unique_ptr<Onboard> o(new Onboard(config, vehicle, scheduler, estimator, site, bundle,
                                          std::move(engine), storage, companion));
   auto opened = autonomy::Storage::open(storage.storage_path, config.autonomy.storage_max_events);

@@ -20,4 +20,26 @@ estimation::EstimatorParams estimator_params_for(const sim::Scenario& scenario,
   return p;
 }
 
+autonomy::EngineConfig engine_config_for(const VehicleConfig& vehicle,
+                                         const sim::Scenario& scenario,
+                                         const guidance::MissionSpec& mission,
+                                         guidance::Trajectory planned, const estimation::Site& site,
+                                         int max_flights) {
+  autonomy::EngineConfig c;
+  c.params = vehicle.autonomy;
+  c.planner = {vehicle.limits, vehicle.planner};
+  c.mission = std::make_shared<const guidance::Trajectory>(std::move(planned));
+  c.cyclic = mission.repeat == guidance::Repeat::kCyclic;
+  if (!mission.geofence.empty())
+    c.geofence = std::make_shared<const guidance::Geofence>(mission.geofence);
+  c.mission_name = mission.name;
+  // The station as surveyed: B at rest on the pad centre, the landing point.
+  c.surveyed_home_p_WB = *site.home_p_WB;
+  c.surveyed_pad = {Eigen::Vector3d(scenario.pad.x_m, scenario.pad.y_m, 0.0), scenario.pad.yaw_rad};
+  c.rest_height_m = site.home_p_WB->z();  // the pad surface is W's z = 0
+  c.q_BC = vehicle.camera.T_BC.q;
+  c.max_flights = max_flights;
+  return c;
+}
+
 }  // namespace aerie::runtime

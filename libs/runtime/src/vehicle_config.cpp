@@ -21,6 +21,10 @@ Result<VehicleConfig> load_vehicle_config(const std::string& path) {
     v.autonomy = autonomy::AutonomyParams::read(r);
     v.vision = vision::LandingVisionParams::read(r.section("vision"));
     if (auto p = r.optional_section("payload")) v.payload = PayloadParams::read(*p);
+    if (auto c = r.optional_section("companion")) {
+      v.companion = companion::CompanionParams::read(*c);
+      v.autonomy.takeoff.arm_timeout_s = v.companion->arm_timeout_s;
+    }
     // The spiral search is planned only when the pad is not found, maybe
     // weeks into a deployment: a search that cannot be planned is refused here.
     if (auto s = guidance::build_spiral_search(Eigen::Vector3d::Zero(), 0.0,

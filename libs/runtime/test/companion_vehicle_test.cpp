@@ -36,7 +36,7 @@ TEST(CompanionVehicle, BatteryAndChargerComeFromTheAutopilotsReports) {
   ml::Heartbeat hb;
   hb.autopilot = ml::kAutopilotPx4;
   reader.on_message(hb, kAutopilot, 0.0);
-  ap::CameraChannelReader no_camera("127.0.0.1", 9);  // nobody listens there
+  rt::SitlCameraSource no_camera("127.0.0.1", 9);  // nobody listens there
   rt::CompanionVehicle v(reader.view(), no_camera);
   EXPECT_TRUE(v.take_battery(Timestamp::from_seconds(1)).empty()) << "no report yet";
 
@@ -69,7 +69,7 @@ TEST(CompanionVehicle, BatteryAndChargerComeFromTheAutopilotsReports) {
 TEST(CompanionVehicle, FramesWaitForTheClockAndTheCamera) {
   auto server = ap::CameraChannelServer::listen("127.0.0.1", 0);
   ASSERT_TRUE(server.ok()) << server.error().message;
-  ap::CameraChannelReader reader("127.0.0.1", (*server)->port());
+  rt::SitlCameraSource reader("127.0.0.1", (*server)->port());
   co::TelemetryReader telemetry;
   rt::CompanionVehicle v(telemetry.view(), reader);
   EXPECT_TRUE(v.take_camera(Timestamp::from_seconds(1)).empty());  // connects

@@ -2,6 +2,7 @@
 // commander, over UDP on the loopback, on one simulated clock stepped at
 // 50 Hz: arming is the offboard entry sequence; the pilot is told what the
 // autopilot reports; the emergency landing is the autopilot's AUTO.LAND;
+// until it is engaged the stream holds the vehicle where it is;
 // a disarm the autopilot refuses in the air leaves it armed, and says so.
 
 #include "aerie/runtime/offboard_control.hpp"
@@ -57,6 +58,10 @@ TEST(OffboardControl, ArmingIsTheOffboardEntryAndTheEmergencyIsTheAutopilotsLand
   EXPECT_TRUE(b.control.status().idle);
   EXPECT_FALSE(b.control.status().armed) << "nothing armed before the entry sequence";
   b.control.arm(Timestamp::from_seconds(b.t));
+  b.run(1.5, hover);
+  ASSERT_TRUE(b.fixture.link().setpoint());
+  EXPECT_NEAR(b.fixture.link().setpoint()->p_WB.z(), 0.0, 1e-5)
+      << "until engaged, the stream holds the vehicle where it is";
   b.run(4.0, hover);
   EXPECT_EQ(b.control.session().phase(), co::OffboardPhase::kEngaged) << b.control.session().why();
   EXPECT_TRUE(b.control.status().armed);

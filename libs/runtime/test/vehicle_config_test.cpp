@@ -113,6 +113,11 @@ TEST(VehicleConfig, ThePelicanFileRestatesTheParameterDefaults) {
   EXPECT_TRUE(v->autonomy == au) << differs("autonomy", "AutonomyParams");
   ASSERT_TRUE(v->payload.has_value());
   EXPECT_TRUE(*v->payload == a::runtime::PayloadParams{}) << differs("payload", "PayloadParams");
+  ASSERT_TRUE(v->companion.has_value());
+  EXPECT_TRUE(v->companion->offboard == a::companion::OffboardParams{})
+      << differs("companion", "OffboardParams");
+  EXPECT_TRUE(*v->companion == a::companion::CompanionParams{})
+      << differs("companion", "CompanionParams");
 
   // And the comparison sees a value changed in the file alone (the first
   // `noise_m: 0.15` is the barometer's, sensors.baro).

@@ -30,6 +30,16 @@ struct TakeoffParams {
   double retry_backoff_s = 60.0;
   double retry_backoff_max_s = 1800.0;
   int max_aborted_takeoffs = 6;
+  /// Companion mode (docs/companion.md): an autopilot beside the computer
+  /// has the motors and the estimator, so there is no motor check and no
+  /// re-initialisation here; the autopilot arms under offboard control,
+  /// and the climb is planned once it has (set by the onboard software,
+  /// not read from the vehicle file).
+  bool autopilot_arms = false;
+  /// Companion mode: the takeoff fails when the autopilot has not armed
+  /// under offboard control this long after it was asked (the stream, the
+  /// mode switch and arming with their retries: companion.arm_timeout_s).
+  double arm_timeout_s = 20.0;
 };
 
 struct LandingParams {

@@ -16,6 +16,10 @@
 /// (or saved it there on the very first takeoff) before starting this.
 /// A "hop" (relanding on a pad that gives no charge current) skips the check
 /// and the re-initialisation and climbs to the hop height.
+/// Companion mode (`TakeoffParams::autopilot_arms`): the autopilot's estimate
+/// must be valid, the autopilot is asked to arm, and the climb is planned
+/// from where the vehicle is once it reports armed under offboard control
+/// (within `arm_timeout_s`, else the takeoff fails).
 
 #include "aerie/autonomy/autonomy_params.hpp"
 #include "aerie/autonomy/autopilot.hpp"
@@ -49,9 +53,11 @@ class TakeoffAutopilot final : public Autopilot {
     kWaitEstimator,
     kEstimatorPause,
     kArm,
+    kWaitArmed,
     kClimb
   };
   void to(Phase p, Timestamp t);
+  void climb(const VehicleInputs& in, VehicleCommands& cmd);
 
   TakeoffParams p_;
   Planner planner_;

@@ -27,7 +27,9 @@ struct AutopilotView {
   std::optional<bool> landed;
   /// The autopilot's clock: its latest time_boot_ms.
   std::optional<Timestamp> clock;
-  msgs::StateEstimate estimate;  ///< valid once position and attitude have arrived
+  /// Valid once position and attitude have arrived; stamped with the older
+  /// of the two (an autopilot whose estimate fails stops sending it).
+  msgs::StateEstimate estimate;
   std::optional<double> battery_v, battery_a, battery_remaining;
   bool charging = false;
   std::vector<std::string> texts;  ///< STATUSTEXT since the last `take_texts`

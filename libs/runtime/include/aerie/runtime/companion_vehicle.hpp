@@ -3,8 +3,8 @@
 /// ways to fly"): the autopilot beside it has the motors, the inertial
 /// sensors and the estimator, and reports over MAVLink; the companion has
 /// the navigation camera. So, behind vehicle::Vehicle:
-///   - the camera's frames (the sitl:// channel in SITL), stamped on the
-///     autopilot's clock;
+///   - the camera's frames (runtime::CameraSource: the sitl:// channel in
+///     SITL, a V4L2 device, a video file), stamped on the autopilot's clock;
 ///   - the battery as the autopilot reports it (BATTERY_STATUS), a sample
 ///     each time its report changes, and the charger from its charge state
 ///     and current (a pack being charged: current into it);
@@ -15,8 +15,8 @@
 
 #include <optional>
 
-#include "aerie/autopilot/sitl_camera.hpp"
 #include "aerie/companion/autopilot_view.hpp"
+#include "aerie/runtime/camera_source.hpp"
 #include "aerie/runtime/state_source.hpp"
 #include "aerie/vehicle/vehicle.hpp"
 
@@ -25,7 +25,7 @@ namespace aerie::runtime {
 class CompanionVehicle final : public vehicle::Vehicle {
  public:
   /// `view` and `camera` outlive the vehicle.
-  CompanionVehicle(const companion::AutopilotView& view, autopilot::CameraChannelReader& camera)
+  CompanionVehicle(const companion::AutopilotView& view, CameraSource& camera)
       : view_(view), camera_(camera) {}
 
   [[nodiscard]] std::vector<msgs::ImuSample> take_imu(Timestamp) override { return {}; }
@@ -46,7 +46,7 @@ class CompanionVehicle final : public vehicle::Vehicle {
 
  private:
   const companion::AutopilotView& view_;
-  autopilot::CameraChannelReader& camera_;
+  CameraSource& camera_;
   bool camera_on_ = false;
   std::vector<msgs::CameraFrame> early_;  // arrived before the clock reached them
   std::optional<std::pair<double, double>> last_battery_;
@@ -54,14 +54,18 @@ class CompanionVehicle final : public vehicle::Vehicle {
 };
 
 /// The autopilot's estimate (LOCAL_POSITION_NED and ATTITUDE_QUATERNION) as
-/// the flight stack's state source.
+/// the flight stack's state source. PX4 stops sending its local position
+/// when its estimate fails, so an estimate older than `max_age_s` on the
+/// autopilot's clock is invalid (the engine's state-loss rule follows).
 class AutopilotStateSource final : public StateSource {
  public:
-  explicit AutopilotStateSource(const companion::AutopilotView& view) : view_(view) {
+  AutopilotStateSource(const companion::AutopilotView& view, double max_age_s)
+      : view_(view), max_age_(Duration::seconds(max_age_s)) {
     imu_.f_B = Eigen::Vector3d(0, 0, 9.80665);  // no raw IMU of its own: at rest
   }
   [[nodiscard]] msgs::StateEstimate estimate(Timestamp t) override {
     msgs::StateEstimate e = view_.estimate;
+    e.valid = e.valid && t - e.t <= max_age_;
     e.t = t;
     return e;
   }
@@ -69,6 +73,7 @@ class AutopilotStateSource final : public StateSource {
 
  private:
   const companion::AutopilotView& view_;
+  Duration max_age_;
   msgs::ImuSample imu_;
 };
 

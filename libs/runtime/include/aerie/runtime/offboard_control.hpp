@@ -7,6 +7,9 @@
 /// pilot is told comes from the autopilot's own reports
 /// (companion::AutopilotView). No motor is commanded from here.
 ///
+/// Until the autopilot is engaged (armed in OFFBOARD), the stream holds the
+/// vehicle where it is; from then on it is the flight stack's reference.
+///
 /// A pure class: `take_messages` returns what to send at each step, and
 /// whoever owns the link sends them and feeds the answers back.
 

@@ -1,9 +1,13 @@
 #pragma once
 /// What the onboard software of a simulated vehicle is told, as a real one
 /// is told at its installation: the site it flies from, and estimator
-/// settings that suit the simulated sensors.
+/// settings that suit the simulated sensors; and the autonomy engine's
+/// configuration for the vehicle, the site and the mission.
 
+#include "aerie/autonomy/engine.hpp"
 #include "aerie/estimation/estimator.hpp"
+#include "aerie/guidance/mission.hpp"
+#include "aerie/runtime/vehicle_config.hpp"
 #include "aerie/sim/scenario.hpp"
 #include "aerie/sim/vehicle_model.hpp"
 
@@ -20,5 +24,14 @@ namespace aerie::runtime {
 /// test means nothing, so it is switched off.
 [[nodiscard]] estimation::EstimatorParams estimator_params_for(const sim::Scenario& scenario,
                                                                estimation::EstimatorParams p);
+
+/// The engine's configuration for `vehicle` flying `mission` (planned as
+/// `planned`) from the scenario's site: its surveyed pad and home.
+[[nodiscard]] autonomy::EngineConfig engine_config_for(const VehicleConfig& vehicle,
+                                                       const sim::Scenario& scenario,
+                                                       const guidance::MissionSpec& mission,
+                                                       guidance::Trajectory planned,
+                                                       const estimation::Site& site,
+                                                       int max_flights);
 
 }  // namespace aerie::runtime

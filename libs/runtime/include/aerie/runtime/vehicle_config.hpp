@@ -7,6 +7,7 @@
 #include <string>
 
 #include "aerie/autonomy/autonomy_params.hpp"
+#include "aerie/companion/companion_params.hpp"
 #include "aerie/control/control_params.hpp"
 #include "aerie/core/result.hpp"
 #include "aerie/estimation/estimator.hpp"
@@ -32,6 +33,9 @@ struct VehicleConfig {
   autonomy::AutonomyParams autonomy;
   /// The thermal payload and its onboard store (`payload`; absent: none).
   std::optional<PayloadParams> payload;
+  /// How `aerie vehicle` flies beside an autopilot (`companion`; absent: the
+  /// vehicle flies the full stack only).
+  std::optional<companion::CompanionParams> companion;
 };
 
 [[nodiscard]] Result<VehicleConfig> load_vehicle_config(const std::string& path);

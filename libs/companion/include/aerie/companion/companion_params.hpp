@@ -1,0 +1,40 @@
+#pragma once
+/// The vehicle file's `companion` section (docs/companion.md): how `aerie
+/// vehicle` flies beside an autopilot. Which autopilot (PX4 under OFFBOARD;
+/// ArduPilot under GUIDED), who it is on the link, and the timing of the
+/// offboard entry and of the command protocol.
+
+#include <cstdint>
+
+#include "aerie/companion/offboard_session.hpp"
+#include "aerie/core/params.hpp"
+
+namespace aerie::companion {
+
+enum class AutopilotKind { kPx4, kArduPilot };
+[[nodiscard]] const char* to_string(AutopilotKind k);
+
+struct CompanionParams {
+  friend bool operator==(const CompanionParams&, const CompanionParams&) = default;
+  AutopilotKind autopilot = AutopilotKind::kPx4;
+  uint8_t autopilot_system_id = 1;     ///< MAV_SYS_ID
+  uint8_t autopilot_component_id = 1;  ///< MAV_COMP_ID_AUTOPILOT1
+  uint8_t own_component_id = 191;      ///< MAV_COMP_ID_ONBOARD_COMPUTER
+  double heartbeat_hz = 1.0;           ///< the companion's own HEARTBEAT
+  /// No heartbeat from the autopilot this long [s]: at the start, the
+  /// autopilot was never found; later, it has gone silent. Either ends
+  /// `aerie vehicle` with a failure (its clock has stopped with it).
+  double connect_timeout_s = 60.0;
+  double link_timeout_s = 10.0;
+  /// The autopilot's estimate older than this [s] on its clock is invalid
+  /// (PX4 stops sending LOCAL_POSITION_NED when its estimate fails).
+  double estimate_timeout_s = 0.5;
+  /// The takeoff fails when the autopilot has not armed under offboard
+  /// control this long after it was asked.
+  double arm_timeout_s = 20.0;
+  OffboardParams offboard;
+
+  [[nodiscard]] static CompanionParams read(const params::Reader& section);
+};
+
+}  // namespace aerie::companion

@@ -1,0 +1,74 @@
+#pragma once
+/// `aerie vehicle`: the onboard software on a companion computer beside a
+/// MAVLink autopilot (docs/companion.md). The autopilot keeps its estimator
+/// and its position controller; aerie's autonomy engine, guidance, landing
+/// vision and storage run here and fly it by streaming setpoints under
+/// PX4's offboard rules (runtime::OffboardControl).
+///
+/// The run's loop, on the wall clock:
+///   - read what the autopilot sent (runtime::CompanionVehicle and
+///     AutopilotStateSource see it through companion::TelemetryReader);
+///   - run the onboard scheduler up to the autopilot's clock (its latest
+///     time_boot_ms): the companion's time is the vehicle's own;
+///   - send the setpoints and commands due, and a heartbeat at
+///     `heartbeat_hz`.
+/// No autopilot heard within `connect_timeout_s`, or silent for
+/// `link_timeout_s` later, ends the run with an error.
+
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "aerie/autonomy/engine.hpp"
+#include "aerie/core/result.hpp"
+#include "aerie/guidance/mission.hpp"
+#include "aerie/mavlink/transport.hpp"
+#include "aerie/runtime/camera_source.hpp"
+#include "aerie/runtime/vehicle_config.hpp"
+#include "aerie/sim/scenario.hpp"
+
+namespace aerie::runtime {
+
+struct CompanionRunOptions {
+  mavlink::LinkAddress autopilot;  ///< where the autopilot is (udp://, udpin://, serial)
+  /// How long to fly, on the autopilot's clock, from the first heartbeat.
+  double duration_s = 3600.0;
+  double finish_flight_s = 900.0;
+  int max_flights = 0;       ///< stop after this many flights (0: the duration)
+  std::string storage_path;  ///< the engine's storage (empty: a fresh temporary file)
+  std::function<void(const autonomy::EventRecord&)> on_event;
+  /// What the autopilot says (STATUSTEXT), at the companion's time (the
+  /// autopilot's clock, as the engine's events are) [s].
+  std::function<void(double t_s, const std::string&)> on_autopilot_text;
+  /// Polled in the loop: true ends the run there (a signal).
+  std::function<bool()> stop_requested;
+};
+
+struct CompanionRunReport {
+  double flown_s = 0.0, wall_s = 0.0;  ///< on the autopilot's clock, and the wall's
+  std::vector<autonomy::FlightRecord> flights;
+  std::vector<autonomy::EventRecord> events;
+  std::string final_state;
+  std::optional<std::string> grounded_reason;
+  /// What the autopilot said, in order (STATUSTEXT).
+  std::vector<std::string> autopilot_texts;
+  uint64_t setpoints_sent = 0, commands_sent = 0, heartbeats_heard = 0, camera_frames = 0;
+  /// Why the camera last dropped its stream or gave up ("" if it did not).
+  std::string camera_error;
+  bool interrupted = false;
+};
+
+/// Whether `vehicle` can be flown from a companion computer: its file's
+/// `companion` section names an autopilot this program flies.
+[[nodiscard]] Status check_companion_vehicle(const VehicleConfig& vehicle);
+
+/// Flies `vehicle` from `site` with its navigation camera `camera`
+/// (runtime::open_camera_source).
+[[nodiscard]] Result<CompanionRunReport> run_companion(const VehicleConfig& vehicle,
+                                                       const sim::Scenario& site,
+                                                       const guidance::MissionSpec& mission,
+                                                       std::unique_ptr<CameraSource> camera,
+                                                       const CompanionRunOptions& options);
+
+}  // namespace aerie::runtime

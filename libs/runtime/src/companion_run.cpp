@@ -1,0 +1,278 @@
+#include "aerie/runtime/companion_run.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <variant>
+
+#include "aerie/companion/autopilot_view.hpp"
+#include "aerie/runtime/companion_vehicle.hpp"
+#include "aerie/runtime/offboard_control.hpp"
+#include "aerie/runtime/onboard.hpp"
+#include "aerie/runtime/run_stop.hpp"
+#include "aerie/runtime/sitl_site.hpp"
+
+namespace aerie::runtime {
+
+namespace ml = mavlink;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+// How long one pass of the loop waits for the autopilot's next message [ms]:
+// its state arrives at 50 Hz, the guidance runs at 20 Hz.
+constexpr int kPollMs = 5;
+
+constexpr uint8_t kMavTypeOnboardController = 18;  // MAV_TYPE_ONBOARD_CONTROLLER
+constexpr uint8_t kMavStateActive = 4;             // MAV_STATE_ACTIVE
+
+std::string address_text(const ml::LinkAddress& a) {
+  if (a.kind == ml::LinkAddress::Kind::kSerial) return a.device;
+  return a.host + ":" + std::to_string(a.port);
+}
+
+class CompanionRun {
+ public:
+  CompanionRun(const VehicleConfig& vehicle, const sim::Scenario& site,
+               const guidance::MissionSpec& mission, guidance::Trajectory planned,
+               const vision::TagBundle& bundle, const CompanionRunOptions& options,
+               std::unique_ptr<ml::Transport> transport, std::unique_ptr<CameraSource> camera)
+      : options_(options),
+        config_(vehicle),
+        scenario_(site),
+        mission_(mission),
+        planned_(std::move(planned)),
+        bundle_(bundle),
+        params_(*vehicle.companion),
+        self_{params_.autopilot_system_id, params_.own_component_id},
+        autopilot_{params_.autopilot_system_id, params_.autopilot_component_id},
+        transport_(std::move(transport)),
+        camera_(std::move(camera)),
+        vehicle_(reader_.view(), *camera_),
+        state_(reader_.view(), params_.estimate_timeout_s),
+        control_(params_.offboard, self_, autopilot_, reader_.view()),
+        stop_({options.duration_s, options.finish_flight_s}) {
+    // The payload camera is not on the companion's side in this program.
+    config_.payload.reset();
+  }
+  ~CompanionRun() { remove_storage(); }
+  CompanionRun(const CompanionRun&) = delete;
+  CompanionRun& operator=(const CompanionRun&) = delete;
+
+  [[nodiscard]] Result<CompanionRunReport> run();
+
+ private:
+  [[nodiscard]] double wall_s() const {
+    return std::chrono::duration<double>(Clock::now() - wall_start_).count();
+  }
+  void receive();
+  [[nodiscard]] Status check_link();
+  [[nodiscard]] Status build(Timestamp t0);
+  void tick(Timestamp t);
+  void send(const ml::Message& m);
+  void send_heartbeat_if_due();
+  void remove_storage();
+
+  const CompanionRunOptions& options_;
+  VehicleConfig config_;
+  const sim::Scenario& scenario_;
+  const guidance::MissionSpec& mission_;
+  guidance::Trajectory planned_;
+  const vision::TagBundle& bundle_;
+  companion::CompanionParams params_;
+  ml::Endpoint self_, autopilot_;
+  std::unique_ptr<ml::Transport> transport_;
+  ml::Parser parser_;
+  companion::TelemetryReader reader_;
+  std::unique_ptr<CameraSource> camera_;
+  CompanionVehicle vehicle_;
+  AutopilotStateSource state_;
+  OffboardControl control_;
+  std::unique_ptr<Scheduler> scheduler_;
+  std::unique_ptr<Onboard> onboard_;
+  RunStopRule stop_;
+  Timestamp t0_;
+  std::string storage_path_;
+  const Clock::time_point wall_start_ = Clock::now();
+  double next_heartbeat_s_ = 0.0;
+  uint8_t sequence_ = 0;
+  bool done_ = false;
+  CompanionRunReport report_;
+};
+
+void CompanionRun::send(const ml::Message& m) {
+  if (auto bytes = ml::encode(m, self_, sequence_++)) (void)transport_->send(*bytes);
+}
+
+// The companion's heartbeat (an onboard controller, no autopilot of its own).
+void CompanionRun::send_heartbeat_if_due() {
+  const double now = wall_s();
+  if (now < next_heartbeat_s_) return;
+  ml::Heartbeat h;
+  h.type = kMavTypeOnboardController;
+  h.autopilot = ml::kAutopilotInvalid;
+  h.system_status = kMavStateActive;
+  send(h);
+  next_heartbeat_s_ = now + 1.0 / params_.heartbeat_hz;
+}
+
+void CompanionRun::receive() {
+  std::vector<ml::Frame> frames;
+  (void)transport_->poll(parser_, frames, kPollMs);  // a failed read is counted there
+  const double wall = wall_s();
+  for (const ml::Frame& f : frames) {
+    const auto m = ml::decode(f);
+    if (!m) continue;
+    reader_.on_message(*m, f.from, wall);
+    const auto* ack = std::get_if<ml::CommandAck>(&*m);
+    if (ack && reader_.view().clock) control_.session().on_ack(*reader_.view().clock, *ack, f.from);
+  }
+  const double t_s = reader_.view().clock ? reader_.view().clock->seconds() : 0.0;
+  for (std::string& text : reader_.take_texts()) {
+    if (options_.on_autopilot_text) options_.on_autopilot_text(t_s, text);
+    report_.autopilot_texts.push_back(std::move(text));
+  }
+}
+
+// The autopilot heard, the one the vehicle file names, and not silent.
+Status CompanionRun::check_link() {
+  const companion::AutopilotView& v = reader_.view();
+  const std::string where = address_text(options_.autopilot);
+  if (!v.autopilot) {
+    if (wall_s() > params_.connect_timeout_s)
+      return Error{"no autopilot heard at " + where + " in " +
+                   std::to_string(static_cast<int>(params_.connect_timeout_s)) +
+                   " s (companion.connect_timeout_s): is it running, at that address?"};
+    return {};
+  }
+  if (*v.autopilot != autopilot_)
+    return Error{
+        "the autopilot at " + where + " is system " + std::to_string(v.autopilot->system_id) +
+        " component " + std::to_string(v.autopilot->component_id) +
+        ", but the vehicle file's companion.system_id and component_id say " +
+        std::to_string(autopilot_.system_id) + " and " + std::to_string(autopilot_.component_id)};
+  if (reader_.link_lost(wall_s(), params_.link_timeout_s))
+    return Error{"the autopilot at " + where + " has been silent for more than " +
+                 std::to_string(static_cast<int>(params_.link_timeout_s)) +
+                 " s (companion.link_timeout_s)"};
+  return {};
+}
+
+// The onboard software, once the autopilot's clock is known: it starts there.
+Status CompanionRun::build(Timestamp t0) {
+  t0_ = t0;
+  scheduler_ = std::make_unique<Scheduler>(t0);
+  storage_path_ = options_.storage_path;
+  if (storage_path_.empty()) {
+    storage_path_ = (std::filesystem::temp_directory_path() /
+                     ("aerie_vehicle_" + std::to_string(::getpid()) + ".sqlite"))
+                        .string();
+    for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(storage_path_ + suffix);
+  }
+  const estimation::Site site = site_of(scenario_, config_.sim.model);
+  auto onboard = Onboard::create(
+      config_, vehicle_, *scheduler_, config_.estimator, site, bundle_,
+      engine_config_for(config_, scenario_, mission_, planned_, site, options_.max_flights),
+      {storage_path_, "", 0}, CompanionFlight{&state_, &control_});
+  if (!onboard) return onboard.error();
+  onboard_ = std::move(onboard).value();
+  onboard_->start(*scheduler_);
+  onboard_->stack().set_pilot([this](Timestamp t) { tick(t); });
+  return {};
+}
+
+// The engine's tick (the flight stack's guidance group), then the stopping rule.
+void CompanionRun::tick(Timestamp t) {
+  onboard_->read_inputs(t);
+  onboard_->step_engine();
+  for (autonomy::EventRecord& e : onboard_->take_events()) {
+    if (options_.on_event) options_.on_event(e);
+    report_.events.push_back(std::move(e));
+  }
+  const companion::AutopilotView& v = reader_.view();
+  const bool resting = v.landed.value_or(true) && !v.armed;
+  const autonomy::MasterState s = onboard_->engine().state();
+  if (stop_.update(Timestamp::from_ns((t - t0_).ns()), s, resting, false) != RunStop::kGoOn) {
+    done_ = true;
+    scheduler_->request_stop();
+  }
+}
+
+Result<CompanionRunReport> CompanionRun::run() {
+  while (!done_) {
+    receive();
+    if (Status st = check_link(); !st) return st.error();
+    send_heartbeat_if_due();
+    if (options_.stop_requested && options_.stop_requested()) {
+      report_.interrupted = true;
+      break;
+    }
+    const std::optional<Timestamp> clock = reader_.view().clock;
+    if (!clock || !reader_.view().autopilot) continue;
+    if (!onboard_) {
+      if (Status st = build(*clock); !st) return st.error();
+    }
+    scheduler_->run_until(*clock);
+    for (const ml::Message& m : control_.take_messages(*clock)) {
+      if (std::holds_alternative<ml::SetPositionTargetLocalNed>(m)) ++report_.setpoints_sent;
+      if (std::holds_alternative<ml::CommandLong>(m)) ++report_.commands_sent;
+      send(m);
+    }
+  }
+  report_.wall_s = wall_s();
+  if (onboard_) {
+    report_.flown_s = (scheduler_->now() - t0_).seconds();
+    const autonomy::Engine& engine = onboard_->engine();
+    report_.flights = engine.flights();
+    report_.final_state = std::string(autonomy::to_string(engine.state()));
+    if (engine.state() == autonomy::MasterState::kGrounded)
+      report_.grounded_reason = onboard_->grounded_reason();
+  }
+  report_.heartbeats_heard = reader_.view().heartbeats;
+  report_.camera_frames = camera_->frames();
+  report_.camera_error = camera_->last_error();
+  return std::move(report_);
+}
+
+// A run that keeps no storage leaves none behind.
+void CompanionRun::remove_storage() {
+  if (!options_.storage_path.empty() || storage_path_.empty()) return;
+  onboard_.reset();
+  for (const char* suffix : {"", "-wal", "-shm"}) std::filesystem::remove(storage_path_ + suffix);
+}
+
+}  // namespace
+
+Status check_companion_vehicle(const VehicleConfig& vehicle) {
+  if (!vehicle.companion)
+    return Error{"vehicle " + vehicle.name +
+                 ": its file has no companion: section, which aerie vehicle needs (the "
+                 "autopilot it flies beside, docs/companion.md)"};
+  if (vehicle.companion->autopilot != companion::AutopilotKind::kPx4)
+    return Error{"vehicle " + vehicle.name +
+                 ": companion.autopilot: ardupilot (GUIDED) is not flown yet; px4 is"};
+  return {};
+}
+
+Result<CompanionRunReport> run_companion(const VehicleConfig& vehicle, const sim::Scenario& site,
+                                         const guidance::MissionSpec& mission,
+                                         std::unique_ptr<CameraSource> camera,
+                                         const CompanionRunOptions& options) {
+  if (Status st = check_companion_vehicle(vehicle); !st) return st.error();
+  auto planned = guidance::build_mission_trajectory(mission, vehicle.limits, vehicle.planner);
+  if (!planned)
+    return mission.source.empty()
+               ? Error{"mission " + mission.name + ": " + planned.error().message}
+               : planned.error();
+  auto bundle = vision::load_bundle_file(site.bundle_path);
+  if (!bundle) return bundle.error();
+  if (!camera) return Error{"aerie vehicle needs its navigation camera"};
+  auto transport = ml::open_transport(options.autopilot);
+  if (!transport) return transport.error();
+  CompanionRun run(vehicle, site, mission, std::move(planned).value(), *bundle, options,
+                   std::move(transport).value(), std::move(camera));
+  return run.run();
+}
+
+}  // namespace aerie::runtime

@@ -1,0 +1,170 @@
+// `aerie vehicle` beside `aerie sim --autopilot`: two processes, MAVLink
+// over real UDP and the camera over TCP on the loopback, the simulation
+// paced against the wall clock (docs/companion.md). The companion computer
+// flies the autonomy engine on the autopilot's estimate, streaming
+// setpoints under PX4's offboard rules; the simulated autopilot scores its
+// touchdowns against the truth. Ports 24551-24559 are this file's.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <regex>
+
+#include "aerie_process.hpp"
+#include "flight_states.hpp"
+#include "run_aerie.hpp"
+
+namespace fs = std::filesystem;
+using aerie::testing::AerieProcess;
+using aerie::testing::flights_from_events;
+using aerie::testing::run_aerie;
+using aerie::testing::slurp;
+using aerie::testing::source_path;
+using aerie::testing::wait_for;
+
+namespace {
+
+struct TempDir {
+  fs::path path =
+      fs::temp_directory_path() / ("aerie_vehicle_" + std::to_string(::getpid()) + "_" +
+                                   ::testing::UnitTest::GetInstance()->current_test_info()->name());
+  TempDir() {
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() { fs::remove_all(path); }
+};
+
+// pelican.yaml with `from` replaced by `to`, written beside the test (its
+// camera file named by its absolute path).
+fs::path pelican_with(const fs::path& dir, const std::string& from, const std::string& to) {
+  std::string text = slurp(source_path("config/vehicles/pelican.yaml"));
+  text = std::regex_replace(text, std::regex(R"(\.\./cameras/downward\.yaml)"),
+                            source_path("config/cameras/downward.yaml"));
+  const auto at = text.find(from);
+  if (at == std::string::npos) return {};
+  text.replace(at, from.size(), to);
+  const fs::path p = dir / "vehicle.yaml";
+  std::ofstream(p) << text;
+  return p;
+}
+
+const std::string kFourFlights = source_path("config/scenarios/four-flights.yaml");
+
+}  // namespace
+
+TEST(VehicleCli, BadInputIsOneSentenceAndAMissingAutopilotIsAFailure) {
+  TempDir dir;
+  const std::string site = kFourFlights + " --mavlink udp://127.0.0.1:24551";
+  auto r = run_aerie("vehicle " + site + " --camera tcp://127.0.0.1:24551");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err,
+            "aerie: --camera tcp://127.0.0.1:24551: expected sitl://HOST:PORT, /dev/videoN, a "
+            "video file or an image sequence\n");
+  r = run_aerie("vehicle " + site + " --camera " + (dir.path / "none.mp4").string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("none.mp4: no such file or device"), std::string::npos) << r.err;
+  r = run_aerie("vehicle " + kFourFlights + " --mavlink tcp://127.0.0.1:24551");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("--mavlink: MAVLink address 'tcp://127.0.0.1:24551'"), std::string::npos)
+      << r.err;
+  r = run_aerie("vehicle " + site + " --flights -1");
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("--flights: expected a number of flights >= 1"), std::string::npos) << r.err;
+
+  // A vehicle file without a companion section, and one with ArduPilot.
+  const std::string section = "\ncompanion:\n";
+  fs::path v = pelican_with(dir.path, section, "\nnot_a_companion:\n");
+  ASSERT_FALSE(v.empty());
+  r = run_aerie("vehicle " + site + " --vehicle " + v.string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("not_a_companion"), std::string::npos) << "an unknown key: " << r.err;
+  v = pelican_with(dir.path, "autopilot: px4", "autopilot: ardupilot");
+  r = run_aerie("vehicle " + site + " --vehicle " + v.string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(r.err,
+            "aerie: vehicle pelican: companion.autopilot: ardupilot (GUIDED) is not flown yet; "
+            "px4 is\n");
+  v = pelican_with(dir.path, "autopilot: px4", "autopilot: inav");
+  r = run_aerie("vehicle " + site + " --vehicle " + v.string());
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_NE(r.err.find("companion.autopilot"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("vehicle.yaml:"), std::string::npos) << "file and line: " << r.err;
+
+  // Nobody at the address: a failure once the connect time-out has passed.
+  v = pelican_with(dir.path, "connect_timeout_s: 60.0", "connect_timeout_s: 1.0");
+  r = run_aerie("vehicle " + site + " --vehicle " + v.string());
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("aerie: no autopilot heard at 127.0.0.1:24551 in 1 s "
+                       "(companion.connect_timeout_s)"),
+            std::string::npos)
+      << r.err;
+}
+
+// PX4's offboard-loss failsafe (COM_OF_LOSS_T, then COM_OBL_RC_ACT's land):
+// the companion computer killed in the air, the autopilot lands where it is
+// and disarms, and nothing crashes.
+TEST(VehicleCli, KillingTheCompanionInTheAirLandsTheVehicleWithTheAutopilotsFailsafe) {
+  TempDir dir;
+  AerieProcess sim("sim " + kFourFlights +
+                       " --autopilot udp://127.0.0.1:24552 --realtime 5 --duration 75s --json",
+                   dir.path, "sim");
+  ASSERT_TRUE(wait_for([&] { return sim.err().find("listening") != std::string::npos; }, 30.0))
+      << sim.err();
+  AerieProcess vehicle("vehicle " + kFourFlights + " --mavlink udp://127.0.0.1:24552 --out " +
+                           (dir.path / "vehicle").string(),
+                       dir.path, "vehicle");
+  const fs::path events = dir.path / "vehicle" / "events.csv";
+  ASSERT_TRUE(
+      wait_for([&] { return slurp(events).find("takeoff_done") != std::string::npos; }, 60.0))
+      << vehicle.err() << sim.err();
+  std::this_thread::sleep_for(std::chrono::seconds(2));  // 10 s into the mission
+  vehicle.kill(SIGKILL);
+  EXPECT_EQ(vehicle.wait(), 128 + SIGKILL);
+  ASSERT_EQ(sim.wait(), 0) << sim.err();
+  const auto j = nlohmann::json::parse(sim.out());
+  EXPECT_EQ(j["liftoffs"], 1);
+  EXPECT_EQ(j["touchdowns"], 1);
+  EXPECT_EQ(j["crashes"], 0);
+  const std::string said = sim.err();
+  const auto lost = said.find("offboard lost: failsafe AUTO.LAND");
+  ASSERT_NE(lost, std::string::npos) << said;
+  EXPECT_NE(said.find("disarmed", lost), std::string::npos) << said;
+}
+
+// One flight of the four-flight demonstration from the companion computer:
+// takeoff under OFFBOARD, the mission, the landing on the vision's pad
+// estimate, and charging; the autopilot's truth puts it on the pad.
+TEST(VehicleCli, AFlightBesideTheAutopilotLandsOnThePad) {
+  TempDir dir;
+  AerieProcess sim("sim " + kFourFlights +
+                       " --autopilot udp://127.0.0.1:24553 --realtime 5 --duration 7m --json",
+                   dir.path, "sim");
+  ASSERT_TRUE(wait_for([&] { return sim.err().find("listening") != std::string::npos; }, 30.0))
+      << sim.err();
+  const fs::path out = dir.path / "vehicle";
+  auto vehicle = run_aerie("vehicle " + kFourFlights +
+                           " --mavlink udp://127.0.0.1:24553 --duration 6m --out " + out.string());
+  ASSERT_EQ(vehicle.exit_code, 0) << vehicle.err;
+  const auto flights = flights_from_events(slurp(out / "events.csv"));
+  ASSERT_EQ(flights.size(), 1u) << vehicle.err;
+  using V = std::vector<std::string>;
+  EXPECT_EQ(flights[0].states, (V{"takeoff", "mission", "landing", "charging"}));
+  EXPECT_EQ(flights[0].causes, (V{"start", "takeoff_done", "mission_done", "touchdown"}));
+  const auto rows = aerie::testing::csv_rows(slurp(out / "flights.csv"));
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[1][3], "pad");
+  EXPECT_EQ(rows[1][4], "") << "no truth on the companion's side";
+  const auto v = nlohmann::json::parse(slurp(out / "summary.json"));
+  EXPECT_EQ(v["final_state"], "charging");
+  EXPECT_GT(v["camera_frames"].get<int>(), 100);
+
+  ASSERT_EQ(sim.wait(), 0) << sim.err();
+  const auto j = nlohmann::json::parse(sim.out());
+  EXPECT_EQ(j["liftoffs"], 1);
+  EXPECT_EQ(j["touchdowns_on_pad"], 1);
+  EXPECT_EQ(j["crashes"], 0);
+  EXPECT_LT(j["max_lag_s"].get<double>(), 0.5);
+}
