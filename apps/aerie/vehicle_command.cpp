@@ -55,6 +55,7 @@ nlohmann::json summary_of(const runtime::CompanionRunReport& r) {
                       {"final_state", r.final_state},
                       {"setpoints_sent", r.setpoints_sent},
                       {"commands_sent", r.commands_sent},
+                      {"landing_targets_sent", r.landing_targets_sent},
                       {"heartbeats_heard", r.heartbeats_heard},
                       {"camera_frames", r.camera_frames},
                       {"camera_error", r.camera_error},

@@ -401,6 +401,7 @@ companion:
   connect_timeout_s: 60.0       # no autopilot heard at the start this long: give up
   link_timeout_s: 10.0          # no heartbeat this long later: the autopilot is lost
   estimate_timeout_s: 0.5       # its estimate this old is invalid (PX4 stops sending it)
+  camera_timeout_s: 2.0         # pre-arm: no camera frame this long keeps it on the ground
   arm_timeout_s: 20.0           # takeoff: armed under offboard control by then
   setpoint_rate_hz: 20.0        # PX4 leaves OFFBOARD below 2 Hz
   stream_before_offboard_s: 1.5 # PX4 wants the stream running for 1 s first

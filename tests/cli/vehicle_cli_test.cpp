@@ -134,6 +134,43 @@ TEST(VehicleCli, KillingTheCompanionInTheAirLandsTheVehicleWithTheAutopilotsFail
   EXPECT_NE(said.find("disarmed", lost), std::string::npos) << said;
 }
 
+// The companion's own pre-arm check: a camera whose frames are not the
+// camera file's size stops at once, the takeoff waits for it up to the
+// arming time-out and then fails with the reason; the autopilot is never
+// asked to arm, and nothing lifts off.
+TEST(VehicleCli, ACameraThatStoppedKeepsTheVehicleOnTheGroundAndSaysWhy) {
+  TempDir dir;
+  fs::create_directories(dir.path / "frames");
+  // A pad's picture (not 752 x 480) as the one frame of an image sequence.
+  ASSERT_EQ(run_aerie("pad render " + source_path("config/bundles/flight.yaml") +
+                      " --dpi 20 --out " + (dir.path / "frames" / "00.png").string())
+                .exit_code,
+            0);
+  AerieProcess sim("sim " + kFourFlights +
+                       " --autopilot udp://127.0.0.1:24554 --realtime 5 --duration 45s --json",
+                   dir.path, "sim");
+  ASSERT_TRUE(wait_for([&] { return sim.err().find("listening") != std::string::npos; }, 30.0))
+      << sim.err();
+  const fs::path out = dir.path / "vehicle";
+  const auto vehicle = run_aerie(
+      "vehicle " + kFourFlights + " --mavlink udp://127.0.0.1:24554 --camera " +
+      (dir.path / "frames" / "%02d.png").string() + " --duration 30s --out " + out.string());
+  ASSERT_EQ(vehicle.exit_code, 0) << vehicle.err;
+  const std::string events = slurp(out / "events.csv");
+  const auto at = events.find("takeoff_aborted");
+  ASSERT_NE(at, std::string::npos) << events;
+  EXPECT_NE(events.find("the companion computer's pre-arm check failed: the navigation camera "
+                        "has stopped",
+                        at),
+            std::string::npos)
+      << events;
+  EXPECT_NE(events.find("but the camera file says 752x480", at), std::string::npos) << events;
+  ASSERT_EQ(sim.wait(), 0) << sim.err();
+  const auto j = nlohmann::json::parse(sim.out());
+  EXPECT_EQ(j["liftoffs"], 0);
+  EXPECT_EQ(j["commands"], 0) << "the autopilot was never asked to arm";
+}
+
 // One flight of the four-flight demonstration from the companion computer:
 // takeoff under OFFBOARD, the mission, the landing on the vision's pad
 // estimate, and charging; the autopilot's truth puts it on the pad.
@@ -160,6 +197,7 @@ TEST(VehicleCli, AFlightBesideTheAutopilotLandsOnThePad) {
   const auto v = nlohmann::json::parse(slurp(out / "summary.json"));
   EXPECT_EQ(v["final_state"], "charging");
   EXPECT_GT(v["camera_frames"].get<int>(), 100);
+  EXPECT_GT(v["landing_targets_sent"].get<int>(), 20) << "the pad, for PX4's precision landing";
 
   ASSERT_EQ(sim.wait(), 0) << sim.err();
   const auto j = nlohmann::json::parse(sim.out());
@@ -167,4 +205,5 @@ TEST(VehicleCli, AFlightBesideTheAutopilotLandsOnThePad) {
   EXPECT_EQ(j["touchdowns_on_pad"], 1);
   EXPECT_EQ(j["crashes"], 0);
   EXPECT_LT(j["max_lag_s"].get<double>(), 0.5);
+  EXPECT_EQ(j["landing_targets"], v["landing_targets_sent"]) << "every one heard";
 }

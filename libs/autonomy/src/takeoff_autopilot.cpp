@@ -104,6 +104,14 @@ void TakeoffAutopilot::step(const VehicleInputs& in, VehicleCommands& cmd) {
       return;
     case Phase::kArm:
       if (!in.state.valid) return;
+      // The companion's own checks pass before the autopilot is asked to
+      // arm; they are waited for (a camera just connecting) up to the
+      // arming time-out.
+      if (p_.autopilot_arms && !in.companion_checks.empty()) {
+        if (dwell > p_.arm_timeout_s)
+          fail("the companion computer's pre-arm check failed: " + in.companion_checks);
+        return;
+      }
       cmd.arm(in.t);
       if (p_.autopilot_arms) {
         to(Phase::kWaitArmed, in.t);

@@ -181,4 +181,27 @@ TEST(TakeoffAutopilot, InCompanionModeAnAutopilotThatNeverArmsFailsTheTakeoff) {
   EXPECT_NEAR(s.t, 8.0, 0.2);
 }
 
+TEST(TakeoffAutopilot, InCompanionModeTheCompanionsOwnChecksRefuseToArmAndSayWhy) {
+  Script s(companion_params());
+  s.in.companion_checks = "the navigation camera has delivered no frame for 5 s";
+  s.run(60.0);
+  ASSERT_EQ(s.ap.status(), ActionStatus::kFailed);
+  EXPECT_EQ(s.ap.result(),
+            "the companion computer's pre-arm check failed: the navigation camera has delivered "
+            "no frame for 5 s");
+  EXPECT_FALSE(s.vehicle.armed) << "the autopilot was never asked";
+  EXPECT_NEAR(s.t, s.params.arm_timeout_s, 0.2) << "waited for, up to the arming time-out";
+}
+
+TEST(TakeoffAutopilot, InCompanionModeACameraThatComesUpInTimeIsWaitedFor) {
+  Script s(companion_params());
+  s.in.companion_checks = "the navigation camera has delivered no frame yet";
+  s.run(60.0, [&] { return s.t >= 1.0; });
+  EXPECT_FALSE(s.vehicle.armed);
+  s.in.companion_checks.clear();
+  s.run(60.0);
+  ASSERT_EQ(s.ap.status(), ActionStatus::kSucceeded) << s.ap.result();
+  EXPECT_EQ(s.count(Event::kLiftoff), 1);
+}
+
 }  // namespace

@@ -28,6 +28,8 @@ void AutopilotLink::handle(Timestamp now, const ml::Frame& f, const Preflight& p
   if (!m) return;
   if (std::holds_alternative<ml::Heartbeat>(*m)) {
     ++stats_.heartbeats_in;
+  } else if (std::holds_alternative<ml::LandingTarget>(*m)) {
+    ++stats_.landing_targets;
   } else if (const auto* s = std::get_if<ml::SetPositionTargetLocalNed>(&*m)) {
     const bool for_us = s->target_system == 0 || s->target_system == p_.self.system_id;
     if (!for_us) return;

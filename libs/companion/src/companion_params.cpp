@@ -20,6 +20,7 @@ CompanionParams CompanionParams::read(const params::Reader& s) {
   p.connect_timeout_s = s.number("connect_timeout_s", Bounds::closed(1.0, 86400.0));
   p.link_timeout_s = s.number("link_timeout_s", Bounds::closed(1.0, 3600.0));
   p.estimate_timeout_s = s.number("estimate_timeout_s", Bounds::closed(0.05, 10.0));
+  p.camera_timeout_s = s.number("camera_timeout_s", Bounds::closed(0.1, 600.0));
   p.arm_timeout_s = s.number("arm_timeout_s", Bounds::closed(1.0, 600.0));
   OffboardParams& o = p.offboard;
   // PX4 leaves OFFBOARD below 2 Hz of setpoints (COM_OF_LOSS_T 1 s by default).

@@ -104,4 +104,18 @@ msgs::StateEstimate estimate_of(const LocalPositionNed& p, const AttitudeQuatern
   return e;
 }
 
+LandingTarget landing_target_of(const Eigen::Vector3d& p_WP, Timestamp t) {
+  constexpr uint8_t kTypeVisionFiducial = 3;  // LANDING_TARGET_TYPE_VISION_FIDUCIAL
+  LandingTarget m;
+  m.time_usec = static_cast<uint64_t>(std::max<int64_t>(0, t.ns() / 1000));
+  m.frame = kFrameLocalNed;
+  const Eigen::Vector3d p = g::enu_to_ned(p_WP);
+  m.x = static_cast<float>(p.x());
+  m.y = static_cast<float>(p.y());
+  m.z = static_cast<float>(p.z());
+  m.type = kTypeVisionFiducial;
+  m.position_valid = 1;
+  return m;
+}
+
 }  // namespace aerie::mavlink

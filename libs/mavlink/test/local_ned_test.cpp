@@ -119,3 +119,17 @@ TEST(LocalNed, TheEstimateTravelsAsLocalPositionAndAttitudeAndComesBack) {
   zero.q1 = zero.q2 = zero.q3 = zero.q4 = 0.0f;
   EXPECT_FALSE(ml::estimate_of(lp, zero, e.t).valid);
 }
+
+// LANDING_TARGET as PX4's precision landing takes it: local NED, position
+// valid, a fiducial, the time in microseconds of the autopilot's clock.
+TEST(LocalNed, ThePadIsALandingTargetInLocalNed) {
+  const auto m =
+      ml::landing_target_of(Vector3d(1.0, 2.0, -0.1), aerie::Timestamp::from_seconds(12.5));
+  EXPECT_EQ(m.time_usec, 12'500'000u);
+  EXPECT_EQ(m.frame, 1) << "MAV_FRAME_LOCAL_NED";
+  EXPECT_FLOAT_EQ(m.x, 2.0f) << "north is ENU's y";
+  EXPECT_FLOAT_EQ(m.y, 1.0f) << "east is ENU's x";
+  EXPECT_FLOAT_EQ(m.z, 0.1f) << "down";
+  EXPECT_EQ(m.position_valid, 1);
+  EXPECT_EQ(m.type, 3) << "LANDING_TARGET_TYPE_VISION_FIDUCIAL";
+}

@@ -7,6 +7,7 @@
 #include <variant>
 
 #include "aerie/companion/autopilot_view.hpp"
+#include "aerie/mavlink/local_ned.hpp"
 #include "aerie/runtime/companion_vehicle.hpp"
 #include "aerie/runtime/offboard_control.hpp"
 #include "aerie/runtime/onboard.hpp"
@@ -69,6 +70,7 @@ class CompanionRun {
   void receive();
   [[nodiscard]] Status check_link();
   [[nodiscard]] Status build(Timestamp t0);
+  [[nodiscard]] CompanionFlight companion_flight();
   void tick(Timestamp t);
   void send(const ml::Message& m);
   void send_heartbeat_if_due();
@@ -91,6 +93,7 @@ class CompanionRun {
   OffboardControl control_;
   std::unique_ptr<Scheduler> scheduler_;
   std::unique_ptr<Onboard> onboard_;
+  std::vector<ml::Message> outbox_;  // from the onboard tasks (LANDING_TARGET)
   RunStopRule stop_;
   Timestamp t0_;
   std::string storage_path_;
@@ -174,12 +177,26 @@ Status CompanionRun::build(Timestamp t0) {
   auto onboard = Onboard::create(
       config_, vehicle_, *scheduler_, config_.estimator, site, bundle_,
       engine_config_for(config_, scenario_, mission_, planned_, site, options_.max_flights),
-      {storage_path_, "", 0}, CompanionFlight{&state_, &control_});
+      {storage_path_, "", 0}, companion_flight());
   if (!onboard) return onboard.error();
   onboard_ = std::move(onboard).value();
   onboard_->start(*scheduler_);
   onboard_->stack().set_pilot([this](Timestamp t) { tick(t); });
   return {};
+}
+
+// What the onboard software flies on in companion mode: the autopilot's
+// estimate and flight control; the pad, told to the autopilot as a landing
+// target; and the companion's own pre-arm check, its camera.
+CompanionFlight CompanionRun::companion_flight() {
+  CompanionFlight c;
+  c.state = &state_;
+  c.control = &control_;
+  c.pad_seen = [this](Timestamp t, const Eigen::Vector3d& p_WP) {
+    outbox_.emplace_back(ml::landing_target_of(p_WP, t));
+  };
+  c.checks = [this](Timestamp t) { return vehicle_.camera_problem(t, params_.camera_timeout_s); };
+  return c;
 }
 
 // The engine's tick (the flight stack's guidance group), then the stopping rule.
@@ -214,11 +231,14 @@ Result<CompanionRunReport> CompanionRun::run() {
       if (Status st = build(*clock); !st) return st.error();
     }
     scheduler_->run_until(*clock);
-    for (const ml::Message& m : control_.take_messages(*clock)) {
+    for (ml::Message& m : control_.take_messages(*clock)) outbox_.push_back(std::move(m));
+    for (const ml::Message& m : outbox_) {
       if (std::holds_alternative<ml::SetPositionTargetLocalNed>(m)) ++report_.setpoints_sent;
       if (std::holds_alternative<ml::CommandLong>(m)) ++report_.commands_sent;
+      if (std::holds_alternative<ml::LandingTarget>(m)) ++report_.landing_targets_sent;
       send(m);
     }
+    outbox_.clear();
   }
   report_.wall_s = wall_s();
   if (onboard_) {

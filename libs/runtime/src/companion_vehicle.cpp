@@ -1,6 +1,7 @@
 #include "aerie/runtime/companion_vehicle.hpp"
 
 #include <algorithm>
+#include <cstdio>
 
 namespace aerie::runtime {
 
@@ -36,6 +37,7 @@ void CompanionVehicle::set_camera(bool on) {
 
 std::vector<msgs::CameraFrame> CompanionVehicle::take_camera(Timestamp now) {
   std::vector<msgs::CameraFrame> arrived = camera_.take(now);
+  if (!arrived.empty()) last_frame_ = now;
   if (!camera_on_) return {};
   for (auto& f : arrived) early_.push_back(std::move(f));
   // Handed on once the companion's clock (the autopilot's) has reached them.
@@ -45,6 +47,24 @@ std::vector<msgs::CameraFrame> CompanionVehicle::take_camera(Timestamp now) {
                                      std::make_move_iterator(later));
   early_.erase(early_.begin(), later);
   return out;
+}
+
+std::string CompanionVehicle::camera_problem(Timestamp now, double timeout_s) const {
+  std::string what;
+  if (camera_.ended()) {
+    what = "the navigation camera has stopped";
+  } else if (!last_frame_) {
+    what = "the navigation camera has delivered no frame yet";
+  } else if (const double silent_s = (now - *last_frame_).seconds(); silent_s > timeout_s) {
+    char text[96];
+    std::snprintf(text, sizeof text, "the navigation camera has delivered no frame for %.1f s",
+                  silent_s);
+    what = text;
+  } else {
+    return "";
+  }
+  const std::string& why = camera_.last_error();
+  return why.empty() ? what : what + " (" + why + ")";
 }
 
 }  // namespace aerie::runtime

@@ -18,6 +18,11 @@ void OffboardControl::arm(Timestamp t) {
 
 void OffboardControl::disarm() {
   idle_ = false;
+  // Disarmed already, and no arming asked for: there is nothing to ask.
+  if (!view_.armed && session_.phase() != companion::OffboardPhase::kArming) {
+    session_.cancel();
+    return;
+  }
   disarm_asked_ = now_;
   session_.disarm(now_);
 }

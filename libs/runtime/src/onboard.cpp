@@ -159,6 +159,9 @@ void Onboard::vision_tick(Timestamp t) {
     if (r.measurement && T_WB && !companion_.on())
       relocalise_on_pad(ekf_.estimator(), vision_.filter(), engine_config_.surveyed_pad.p_WP, *T_WB,
                         *r.measurement);
+    // An autopilot's precision landing hears of it (LANDING_TARGET).
+    if (r.measurement && companion_.pad_seen && vision_.filter().initialised())
+      companion_.pad_seen(frame.t, vision_.filter().estimate().p_WP);
     frame_times_.push_back(frame.t);
     if (!r.detections.empty()) in_.last_tag_seen = frame.t;
   }
@@ -198,6 +201,7 @@ void Onboard::read_inputs(Timestamp t) {
   in_.battery = battery_;
   in_.charger = charger_;
   in_.rpm = rpm_;
+  in_.companion_checks = companion_.checks ? companion_.checks(t) : std::string();
 }
 
 void Onboard::step_engine() {

@@ -17,7 +17,9 @@
 /// A "hop" (relanding on a pad that gives no charge current) skips the check
 /// and the re-initialisation and climbs to the hop height.
 /// Companion mode (`TakeoffParams::autopilot_arms`): the autopilot's estimate
-/// must be valid, the autopilot is asked to arm, and the climb is planned
+/// must be valid and the companion's own checks pass (waited for up to
+/// `arm_timeout_s`, then the takeoff fails with their reason, nothing asked
+/// of the autopilot), the autopilot is asked to arm, and the climb is planned
 /// from where the vehicle is once it reports armed under offboard control
 /// (within `arm_timeout_s`, else the takeoff fails).
 

@@ -39,6 +39,9 @@ struct VehicleInputs {
   std::optional<msgs::BatteryStatus> battery;
   std::optional<msgs::ChargerStatus> charger;
   std::optional<msgs::RpmSample> rpm;  ///< latest
+  /// Companion mode: why the companion computer's own pre-arm checks fail
+  /// (its navigation camera silent, ...); "" when they pass.
+  std::string companion_checks;
 };
 
 class VehicleCommands {

@@ -39,6 +39,8 @@ struct AutopilotLinkStats {
   uint64_t setpoints_refused = 0;  ///< frames or combinations the fixture does not follow
   uint64_t commands = 0;
   uint64_t heartbeats_in = 0;
+  uint64_t landing_targets =
+      0;  ///< LANDING_TARGET heard (not flown: the fixture has no precision landing)
 };
 
 class AutopilotLink {

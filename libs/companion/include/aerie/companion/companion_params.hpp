@@ -29,6 +29,9 @@ struct CompanionParams {
   /// The autopilot's estimate older than this [s] on its clock is invalid
   /// (PX4 stops sending LOCAL_POSITION_NED when its estimate fails).
   double estimate_timeout_s = 0.5;
+  /// The companion's own pre-arm check: a navigation camera that has
+  /// delivered no frame this long [s] keeps the vehicle on the ground.
+  double camera_timeout_s = 2.0;
   /// The takeoff fails when the autopilot has not armed under offboard
   /// control this long after it was asked.
   double arm_timeout_s = 20.0;

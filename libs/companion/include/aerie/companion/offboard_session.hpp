@@ -57,6 +57,10 @@ class OffboardSession {
   void land(Timestamp now);
   /// Asks to disarm; `force` also in the air (PX4's 21196).
   void disarm(Timestamp now, bool force = false);
+  /// Stops the entry sequence where it is, asking nothing of the autopilot.
+  void cancel() {
+    if (phase_ != OffboardPhase::kEnded) phase_ = OffboardPhase::kIdle;
+  }
   /// Stops streaming setpoints (the autopilot's offboard-loss failsafe follows).
   void stop_streaming() { reference_.reset(); }
 

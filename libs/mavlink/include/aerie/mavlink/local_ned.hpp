@@ -51,4 +51,10 @@ inline constexpr uint16_t kPosition = kX | kY | kZ, kVelocity = kVx | kVy | kVz,
 [[nodiscard]] msgs::StateEstimate estimate_of(const LocalPositionNed& p,
                                               const AttitudeQuaternion& q, Timestamp t);
 
+/// The landing pad seen by the companion's vision at `t`, its centre `p_WP`
+/// in W (ENU), as LANDING_TARGET for PX4's precision landing: MAV_FRAME_LOCAL_NED,
+/// position_valid, LANDING_TARGET_TYPE_VISION_FIDUCIAL, `time_usec` on the
+/// autopilot's clock (common.xml; PX4 takes only this frame).
+[[nodiscard]] LandingTarget landing_target_of(const Eigen::Vector3d& p_WP, Timestamp t);
+
 }  // namespace aerie::mavlink

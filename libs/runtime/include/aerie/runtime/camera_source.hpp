@@ -32,6 +32,8 @@ class CameraSource {
   [[nodiscard]] virtual uint64_t frames() const = 0;
   /// Why the source gave up or dropped a frame, if it did ("" if not).
   [[nodiscard]] virtual const std::string& last_error() const = 0;
+  /// True once it will deliver no more (a file at its end, a refused frame).
+  [[nodiscard]] virtual bool ended() const = 0;
 };
 
 /// The sitl:// channel.
@@ -41,6 +43,7 @@ class SitlCameraSource final : public CameraSource {
   [[nodiscard]] std::vector<msgs::CameraFrame> take(Timestamp) override { return reader_.take(0); }
   [[nodiscard]] uint64_t frames() const override { return reader_.stats().frames; }
   [[nodiscard]] const std::string& last_error() const override { return reader_.last_error(); }
+  [[nodiscard]] bool ended() const override { return false; }  // it reconnects
 
  private:
   autopilot::CameraChannelReader reader_;
@@ -56,6 +59,7 @@ class CaptureCameraSource final : public CameraSource {
   [[nodiscard]] std::vector<msgs::CameraFrame> take(Timestamp now) override;
   [[nodiscard]] uint64_t frames() const override { return frames_; }
   [[nodiscard]] const std::string& last_error() const override { return error_; }
+  [[nodiscard]] bool ended() const override { return ended_; }
 
  private:
   struct Capture;

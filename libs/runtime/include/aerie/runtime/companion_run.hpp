@@ -10,8 +10,9 @@
 ///     AutopilotStateSource see it through companion::TelemetryReader);
 ///   - run the onboard scheduler up to the autopilot's clock (its latest
 ///     time_boot_ms): the companion's time is the vehicle's own;
-///   - send the setpoints and commands due, and a heartbeat at
-///     `heartbeat_hz`.
+///   - send the setpoints and commands due, a LANDING_TARGET for each frame
+///     in which the vision saw the pad (PX4's precision landing can use
+///     it), and a heartbeat at `heartbeat_hz`.
 /// No autopilot heard within `connect_timeout_s`, or silent for
 /// `link_timeout_s` later, ends the run with an error.
 
@@ -54,6 +55,7 @@ struct CompanionRunReport {
   /// What the autopilot said, in order (STATUSTEXT).
   std::vector<std::string> autopilot_texts;
   uint64_t setpoints_sent = 0, commands_sent = 0, heartbeats_heard = 0, camera_frames = 0;
+  uint64_t landing_targets_sent = 0;  ///< LANDING_TARGET, one per frame that saw the pad
   /// Why the camera last dropped its stream or gave up ("" if it did not).
   std::string camera_error;
   bool interrupted = false;

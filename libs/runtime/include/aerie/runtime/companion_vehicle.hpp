@@ -39,6 +39,11 @@ class CompanionVehicle final : public vehicle::Vehicle {
   /// The frames taken by `now`, oldest first, while the camera is on.
   [[nodiscard]] std::vector<msgs::CameraFrame> take_camera(Timestamp now) override;
 
+  /// Why the camera cannot be flown on at `now`: no frame yet, none for
+  /// more than `timeout_s`, or a camera that has stopped, with its own
+  /// reason if it gave one; "" when frames come.
+  [[nodiscard]] std::string camera_problem(Timestamp now, double timeout_s) const;
+
   void command(const msgs::MotorCommand&) override {}  // the autopilot's motors
   void set_navigation_sensors(bool) override {}        // the autopilot's sensors
   void set_camera(bool on) override;
@@ -49,6 +54,7 @@ class CompanionVehicle final : public vehicle::Vehicle {
   CameraSource& camera_;
   bool camera_on_ = false;
   std::vector<msgs::CameraFrame> early_;  // arrived before the clock reached them
+  std::optional<Timestamp> last_frame_;   // on the companion's clock
   std::optional<std::pair<double, double>> last_battery_;
   std::optional<bool> last_charging_;
 };

@@ -47,6 +47,11 @@ inline constexpr double kStationCheckInPeriod_s = 30.0;
 struct CompanionFlight {
   StateSource* state = nullptr;      ///< the autopilot's estimate (AutopilotStateSource)
   FlightControl* control = nullptr;  ///< its flight control (OffboardControl)
+  /// Told of the pad each time the vision sees it: the frame's time and the
+  /// pad filter's centre in W (for the autopilot's precision landing).
+  std::function<void(Timestamp, const Eigen::Vector3d& p_WP)> pad_seen;
+  /// The companion's own pre-arm checks at a time: why they fail, or "".
+  std::function<std::string(Timestamp)> checks;
   [[nodiscard]] bool on() const { return state != nullptr && control != nullptr; }
 };
 
