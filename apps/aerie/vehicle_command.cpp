@@ -9,6 +9,7 @@
 #include "aerie/guidance/mission_file.hpp"
 #include "aerie/runtime/companion_run.hpp"
 #include "aerie/sim/scenario.hpp"
+#include "aerie/station/tokens.hpp"
 #include "cli_support.hpp"
 #include "run_directory.hpp"
 #include "stop_signals.hpp"
@@ -24,6 +25,7 @@ struct VehicleOptions {
   int flights = 0;
   std::vector<std::string> overrides;
   std::string out;
+  std::string station, station_token;
   bool force = false;
   bool json = false;
 };
@@ -95,6 +97,16 @@ void run_vehicle(const VehicleOptions& o) {
   }
   if (o.flights < 0) throw CommandError("--flights: expected a number of flights >= 1");
   ro.max_flights = o.flights;
+  if (!o.station.empty()) {
+    if (o.station_token.empty())
+      throw CommandError("--station: give the vehicle's token file with --station-token");
+    auto token = station::Tokens::read_file(o.station_token);
+    if (!token) throw CommandError(token.error().message);
+    ro.station_url = o.station;
+    ro.station_token = *token;
+  } else if (!o.station_token.empty()) {
+    throw CommandError("--station-token: give the station's URL with --station");
+  }
   std::unique_ptr<RunDirectory> out;
   if (!o.out.empty()) {
     out = std::make_unique<RunDirectory>(o.out, o.force);
@@ -179,6 +191,11 @@ void add_vehicle_command(CLI::App& app) {
   s->add_option("--out", o->out,
                 "Directory for summary.json, events.csv, flights.csv (the engine's view), "
                 "scenario.yaml and engine.sqlite (refused when it holds files)");
+  s->add_option("--station", o->station,
+                "A landing station to check in with while on the pad, e.g. "
+                "http://127.0.0.1:8620 (default: none)");
+  s->add_option("--station-token", o->station_token,
+                "The vehicle's token file of --station (its DATA/tokens/vehicle.token)");
   s->add_flag("--force", o->force, "Replace the run files a previous run left in --out");
   s->add_flag("--json", o->json, "Print the summary as one JSON object");
   s->callback([o] { run_vehicle(*o); });

@@ -173,9 +173,28 @@ TEST(VehicleCli, ACameraThatStoppedKeepsTheVehicleOnTheGroundAndSaysWhy) {
 
 // One flight of the four-flight demonstration from the companion computer:
 // takeoff under OFFBOARD, the mission, the landing on the vision's pad
-// estimate, and charging; the autopilot's truth puts it on the pad.
+// estimate, and charging; the autopilot's truth puts it on the pad. The
+// landing station (its own process) gates the takeoff with its campaign
+// and hears the flight and the vehicle's check-ins.
 TEST(VehicleCli, AFlightBesideTheAutopilotLandsOnThePad) {
   TempDir dir;
+  const fs::path data = dir.path / "station";
+  AerieProcess station("station serve --data " + data.string() + " --listen 127.0.0.1:0", dir.path,
+                       "station");
+  std::string url;
+  ASSERT_TRUE(wait_for(
+      [&] {
+        const std::string text = station.out() + station.err();
+        const auto at = text.find("http://");
+        const auto end = text.find('\n', at);
+        if (at == std::string::npos || end == std::string::npos) return false;
+        url = text.substr(at, end - at);
+        return true;
+      },
+      30.0));
+  const std::string op = " --token " + (data / "tokens" / "operator.token").string();
+  ASSERT_EQ(run_aerie("station command " + url + op + " start").exit_code, 0);
+
   AerieProcess sim("sim " + kFourFlights +
                        " --autopilot udp://127.0.0.1:24553 --realtime 5 --duration 7m --json",
                    dir.path, "sim");
@@ -183,7 +202,9 @@ TEST(VehicleCli, AFlightBesideTheAutopilotLandsOnThePad) {
       << sim.err();
   const fs::path out = dir.path / "vehicle";
   auto vehicle = run_aerie("vehicle " + kFourFlights +
-                           " --mavlink udp://127.0.0.1:24553 --duration 6m --out " + out.string());
+                           " --mavlink udp://127.0.0.1:24553 --duration 6m --out " + out.string() +
+                           " --station " + url + " --station-token " +
+                           (data / "tokens" / "vehicle.token").string());
   ASSERT_EQ(vehicle.exit_code, 0) << vehicle.err;
   const auto flights = flights_from_events(slurp(out / "events.csv"));
   ASSERT_EQ(flights.size(), 1u) << vehicle.err;
@@ -206,4 +227,12 @@ TEST(VehicleCli, AFlightBesideTheAutopilotLandsOnThePad) {
   EXPECT_EQ(j["crashes"], 0);
   EXPECT_LT(j["max_lag_s"].get<double>(), 0.5);
   EXPECT_EQ(j["landing_targets"], v["landing_targets_sent"]) << "every one heard";
+
+  const auto status = run_aerie("station status " + url + op);
+  ASSERT_EQ(status.exit_code, 0) << status.err;
+  const auto st = nlohmann::json::parse(status.out);
+  EXPECT_EQ(st["flights"], 1);
+  ASSERT_TRUE(st["vehicle"].is_object()) << status.out;
+  EXPECT_EQ(st["vehicle"]["state"], "charging");
+  EXPECT_EQ(st["vehicle"]["flights"], 1);
 }

@@ -72,6 +72,7 @@ class CompanionRun {
   [[nodiscard]] Status build(Timestamp t0);
   [[nodiscard]] CompanionFlight companion_flight();
   void tick(Timestamp t);
+  void report_flights();
   void send(const ml::Message& m);
   void send_heartbeat_if_due();
   void remove_storage();
@@ -99,6 +100,7 @@ class CompanionRun {
   std::string storage_path_;
   const Clock::time_point wall_start_ = Clock::now();
   double next_heartbeat_s_ = 0.0;
+  int reported_ = 0;  // the last flight reported to the station
   uint8_t sequence_ = 0;
   bool done_ = false;
   CompanionRunReport report_;
@@ -182,6 +184,14 @@ Status CompanionRun::build(Timestamp t0) {
   onboard_ = std::move(onboard).value();
   onboard_->start(*scheduler_);
   onboard_->stack().set_pilot([this](Timestamp t) { tick(t); });
+  if (!options_.station_url.empty()) {
+    auto client = station::StationClient::create(options_.station_url, options_.station_token, 2.0);
+    if (!client) return client.error();
+    onboard_->attach_station(std::make_unique<StationSession>(
+        std::make_unique<StationLink>(std::move(client).value(), scenario_.link_mbps,
+                                      1.0 / kGuidanceRateHz),
+        config_, kStationCheckInPeriod_s, 0, mission_context(scenario_, config_)));
+  }
   return {};
 }
 
@@ -199,6 +209,31 @@ CompanionFlight CompanionRun::companion_flight() {
   return c;
 }
 
+// Each flight, once it has touched down, reported to the station (the
+// engine's view: where it thinks it landed, in the pad frame).
+void CompanionRun::report_flights() {
+  StationSession* station = onboard_->station();
+  const auto& flights = onboard_->engine().flights();
+  if (flights.empty() || flights.back().number <= reported_ || flights.back().touchdown_s < 0.0)
+    return;
+  const autonomy::FlightRecord& f = flights.back();
+  reported_ = f.number;
+  if (!station) return;
+  const auto& pad = onboard_->engine_config().surveyed_pad;
+  const Eigen::Vector2d p_P =
+      Eigen::Rotation2Dd(-pad.yaw) * (onboard_->inputs().state.p_WB.head<2>() - pad.p_WP.head<2>());
+  station::FlightReport r;
+  r.number = f.number;
+  r.takeoff_s = f.takeoff_s;
+  r.touchdown_s = f.touchdown_s;
+  r.outcome = f.outcome;
+  r.x_m = p_P.x();
+  r.y_m = p_P.y();
+  r.mission_name = f.mission_name;
+  r.mission_version = f.mission_version;
+  station->report_flight(r);
+}
+
 // The engine's tick (the flight stack's guidance group), then the stopping rule.
 void CompanionRun::tick(Timestamp t) {
   onboard_->read_inputs(t);
@@ -210,6 +245,17 @@ void CompanionRun::tick(Timestamp t) {
   const companion::AutopilotView& v = reader_.view();
   const bool resting = v.landed.value_or(true) && !v.armed;
   const autonomy::MasterState s = onboard_->engine().state();
+  report_flights();
+  // The station's link: up while the vehicle rests on the pad.
+  const bool on_pad =
+      resting && (s == autonomy::MasterState::kCharging || s == autonomy::MasterState::kStandby ||
+                  s == autonomy::MasterState::kIdle);
+  onboard_->station_step(t, on_pad, [this](const StationNote& n) {
+    const std::string st(autonomy::to_string(onboard_->engine().state()));
+    autonomy::EventRecord e{n.t_s, n.event, st, st, n.detail};
+    if (options_.on_event) options_.on_event(e);
+    report_.events.push_back(std::move(e));
+  });
   if (stop_.update(Timestamp::from_ns((t - t0_).ns()), s, resting, false) != RunStop::kGoOn) {
     done_ = true;
     scheduler_->request_stop();

@@ -10,6 +10,8 @@
 ///     AutopilotStateSource see it through companion::TelemetryReader);
 ///   - run the onboard scheduler up to the autopilot's clock (its latest
 ///     time_boot_ms): the companion's time is the vehicle's own;
+///   - the station link, while the vehicle rests on the pad (a check-in,
+///     each flight's report, the campaign's gate and mission updates);
 ///   - send the setpoints and commands due, a LANDING_TARGET for each frame
 ///     in which the vision saw the pad (PX4's precision landing can use
 ///     it), and a heartbeat at `heartbeat_hz`.
@@ -38,6 +40,9 @@ struct CompanionRunOptions {
   double finish_flight_s = 900.0;
   int max_flights = 0;       ///< stop after this many flights (0: the duration)
   std::string storage_path;  ///< the engine's storage (empty: a fresh temporary file)
+  /// The landing station the vehicle checks in with while it rests on the
+  /// pad (empty: none), and the vehicle's bearer token.
+  std::string station_url, station_token;
   std::function<void(const autonomy::EventRecord&)> on_event;
   /// What the autopilot says (STATUSTEXT), at the companion's time (the
   /// autopilot's clock, as the engine's events are) [s].
@@ -49,7 +54,7 @@ struct CompanionRunOptions {
 struct CompanionRunReport {
   double flown_s = 0.0, wall_s = 0.0;  ///< on the autopilot's clock, and the wall's
   std::vector<autonomy::FlightRecord> flights;
-  std::vector<autonomy::EventRecord> events;
+  std::vector<autonomy::EventRecord> events;  ///< the engine's and the station link's
   std::string final_state;
   std::optional<std::string> grounded_reason;
   /// What the autopilot said, in order (STATUSTEXT).
