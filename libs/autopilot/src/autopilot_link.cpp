@@ -106,6 +106,7 @@ std::vector<CommanderEvent> AutopilotLink::send_due(Timestamp now, const Autopil
   if (now >= next_state_) {
     send(ml::attitude_of(tm.estimate, ms));
     send(ml::local_position_of(tm.estimate, ms));
+    if (tm.imu) send(ml::highres_imu_of(*tm.imu));
     next_state_ = now + Duration::period_of(p_.state_hz);
   }
   if (now >= next_status_) {

@@ -42,6 +42,18 @@ void TelemetryReader::on_message(const ml::Message& m, ml::Endpoint from, double
   } else if (const auto* q = std::get_if<ml::AttitudeQuaternion>(&m)) {
     attitude_ = *q;
     clock_to(q->time_boot_ms);
+  } else if (const auto* o = std::get_if<ml::Odometry>(&m)) {
+    const Timestamp t = Timestamp::from_ns(static_cast<int64_t>(o->time_usec) * 1000);
+    clock_to(static_cast<uint32_t>(o->time_usec / 1000));
+    odometry_ = true;
+    view_.estimate = ml::estimate_of(*o, t);
+    return;
+  } else if (const auto* i = std::get_if<ml::HighresImu>(&m)) {
+    const Timestamp t = Timestamp::from_ns(static_cast<int64_t>(i->time_usec) * 1000);
+    if (auto imu = ml::imu_of(*i, t)) view_.imu = *imu;
+  } else if (const auto* g = std::get_if<ml::GpsRawInt>(&m)) {
+    view_.gps_fix_type = g->fix_type;
+    if (g->satellites_visible != UINT8_MAX) view_.gps_satellites = g->satellites_visible;
   } else if (const auto* x = std::get_if<ml::ExtendedSysState>(&m)) {
     if (x->landed_state == kLandedOnGround) view_.landed = true;
     if (x->landed_state == kLandedInAir) view_.landed = false;
@@ -56,7 +68,7 @@ void TelemetryReader::on_message(const ml::Message& m, ml::Endpoint from, double
     if (view_.texts.size() > kMaxTexts) view_.texts.erase(view_.texts.begin());
   }
   // The estimate is as old as the older of its two parts.
-  if (position_ && attitude_ && view_.clock) {
+  if (!odometry_ && position_ && attitude_ && view_.clock) {
     const uint32_t ms = std::min(position_->time_boot_ms, attitude_->time_boot_ms);
     view_.estimate =
         ml::estimate_of(*position_, *attitude_, Timestamp::from_ns(int64_t{ms} * 1'000'000));

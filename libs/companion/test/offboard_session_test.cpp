@@ -10,10 +10,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <set>
 #include <variant>
 
 #include "aerie/autopilot/loopback_fixture.hpp"
+#include "aerie/mavlink/local_ned.hpp"
 
 namespace ap = aerie::autopilot;
 namespace co = aerie::companion;
@@ -159,6 +161,64 @@ TEST(TelemetryReader, FollowsTheFirstAutopilotHeardAndNoOneElse) {
   r.on_message(s, kAutopilot, 1.4);
   EXPECT_EQ(r.take_texts(), std::vector<std::string>{words});
   EXPECT_TRUE(r.take_texts().empty());
+}
+
+// ODOMETRY, once it comes, is the estimate (one message, one time); the raw
+// IMU and the GPS fix are read too; an ODOMETRY of invalid quality makes the
+// estimate invalid.
+TEST(TelemetryReader, OdometryIsTheEstimateAndTheImuAndGpsAreRead) {
+  co::TelemetryReader r;
+  ml::Heartbeat px4;
+  px4.autopilot = ml::kAutopilotPx4;
+  r.on_message(px4, kAutopilot, 0.0);
+  aerie::msgs::StateEstimate e;
+  e.p_WB = Eigen::Vector3d(1, 2, 3);
+  e.v_WB = Eigen::Vector3d(0.5, -0.2, 0.1);
+  e.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(0.7, Eigen::Vector3d::UnitZ()));
+  e.valid = true;
+  r.on_message(ml::odometry_of(e, 7'000'000), kAutopilot, 0.1);
+  ASSERT_TRUE(r.view().estimate.valid);
+  EXPECT_LT((r.view().estimate.p_WB - e.p_WB).norm(), 1e-5);
+  EXPECT_LT((r.view().estimate.v_WB - e.v_WB).norm(), 1e-5) << "the body velocity, rotated back";
+  EXPECT_LT(r.view().estimate.q_WB.angularDistance(e.q_WB), 1e-5);
+  EXPECT_EQ(r.view().estimate.t.ns(), 7'000'000'000);
+  EXPECT_EQ(r.view().clock->ns(), 7'000'000'000);
+  ml::LocalPositionNed p;
+  p.time_boot_ms = 7'100;
+  p.x = 50.0f;
+  ml::AttitudeQuaternion q;
+  q.time_boot_ms = 7'100;
+  r.on_message(p, kAutopilot, 0.2);
+  r.on_message(q, kAutopilot, 0.2);
+  EXPECT_LT((r.view().estimate.p_WB - e.p_WB).norm(), 1e-5) << "ODOMETRY stays the estimate";
+
+  ml::HighresImu imu;
+  imu.time_usec = 7'050'000;
+  imu.zacc = -9.8f;  // FRD at rest
+  imu.xgyro = 0.1f;
+  r.on_message(imu, kAutopilot, 0.3);
+  ASSERT_TRUE(r.view().imu);
+  EXPECT_NEAR(r.view().imu->f_B.z(), 9.8, 1e-5) << "+g up in FLU";
+  EXPECT_NEAR(r.view().imu->w_B.x(), 0.1, 1e-6);
+  imu.xacc = std::numeric_limits<float>::quiet_NaN();
+  imu.zacc = 0.0f;
+  r.on_message(imu, kAutopilot, 0.35);
+  EXPECT_NEAR(r.view().imu->f_B.z(), 9.8, 1e-5) << "a sample that is not finite is dropped";
+  ml::GpsRawInt g;
+  g.fix_type = 3;
+  g.satellites_visible = 14;
+  r.on_message(g, kAutopilot, 0.4);
+  EXPECT_EQ(r.view().gps_fix_type, 3);
+  EXPECT_EQ(r.view().gps_satellites, 14);
+
+  auto bad = ml::odometry_of(e, 7'200'000);
+  bad.quality = -1;
+  r.on_message(bad, kAutopilot, 0.5);
+  EXPECT_FALSE(r.view().estimate.valid);
+  auto other_frame = ml::odometry_of(e, 7'300'000);
+  other_frame.frame_id = 8;  // MAV_FRAME_BODY_NED
+  r.on_message(other_frame, kAutopilot, 0.6);
+  EXPECT_FALSE(r.view().estimate.valid) << "a frame it does not read";
 }
 
 TEST(OffboardSession, AnAcceptedSwitchTheHeartbeatNeverShowsIsNotTakenForOne) {

@@ -118,4 +118,68 @@ LandingTarget landing_target_of(const Eigen::Vector3d& p_WP, Timestamp t) {
   return m;
 }
 
+namespace {
+constexpr uint8_t kFrameBodyFrd = 12;  // MAV_FRAME_BODY_FRD
+}  // namespace
+
+msgs::StateEstimate estimate_of(const Odometry& o, Timestamp t) {
+  msgs::StateEstimate e;
+  e.t = t;
+  const Eigen::Quaterniond q_NED_FRD(o.q[0], o.q[1], o.q[2], o.q[3]);
+  const bool finite_q = q_NED_FRD.coeffs().allFinite() && q_NED_FRD.norm() > 0.5;
+  const bool frames = o.frame_id == kFrameLocalNed &&
+                      (o.child_frame_id == kFrameBodyFrd || o.child_frame_id == kFrameLocalNed);
+  if (!finite_q || !frames || o.quality == -1) return e;
+  const Eigen::Quaterniond q = q_NED_FRD.normalized();
+  e.p_WB = g::ned_to_enu(vec(o.x, o.y, o.z));
+  const Eigen::Vector3d v = vec(o.vx, o.vy, o.vz);
+  e.v_WB = g::ned_to_enu(o.child_frame_id == kFrameBodyFrd ? Eigen::Vector3d(q * v) : v);
+  e.q_WB = g::ned_frd_to_enu_flu(q);
+  e.w_WB_B = g::frd_to_flu(vec(o.rollspeed, o.pitchspeed, o.yawspeed));
+  e.valid = e.p_WB.allFinite() && e.v_WB.allFinite() && e.w_WB_B.allFinite();
+  return e;
+}
+
+Odometry odometry_of(const msgs::StateEstimate& e, uint64_t time_usec) {
+  Odometry o;
+  o.time_usec = time_usec;
+  o.frame_id = kFrameLocalNed;
+  o.child_frame_id = kFrameBodyFrd;
+  const Eigen::Vector3d p = g::enu_to_ned(e.p_WB);
+  const Eigen::Quaterniond q = g::enu_flu_to_ned_frd(e.q_WB);
+  const Eigen::Vector3d v_FRD = q.conjugate() * g::enu_to_ned(e.v_WB);
+  const Eigen::Vector3d w = g::flu_to_frd(e.w_WB_B);
+  o.x = static_cast<float>(p.x()), o.y = static_cast<float>(p.y()), o.z = static_cast<float>(p.z());
+  o.q = {static_cast<float>(q.w()), static_cast<float>(q.x()), static_cast<float>(q.y()),
+         static_cast<float>(q.z())};
+  o.vx = static_cast<float>(v_FRD.x()), o.vy = static_cast<float>(v_FRD.y());
+  o.vz = static_cast<float>(v_FRD.z());
+  o.rollspeed = static_cast<float>(w.x()), o.pitchspeed = static_cast<float>(w.y());
+  o.yawspeed = static_cast<float>(w.z());
+  o.quality = e.valid ? 100 : -1;
+  return o;
+}
+
+std::optional<msgs::ImuSample> imu_of(const HighresImu& m, Timestamp t) {
+  msgs::ImuSample s;
+  s.t = t;
+  s.f_B = g::frd_to_flu(vec(m.xacc, m.yacc, m.zacc));
+  s.w_B = g::frd_to_flu(vec(m.xgyro, m.ygyro, m.zgyro));
+  if (!s.f_B.allFinite() || !s.w_B.allFinite()) return std::nullopt;
+  return s;
+}
+
+HighresImu highres_imu_of(const msgs::ImuSample& s) {
+  constexpr uint16_t kAccelAndGyro = 0x3F;  // HIGHRES_IMU_UPDATED_XACC .. _ZGYRO
+  HighresImu m;
+  m.time_usec = static_cast<uint64_t>(std::max<int64_t>(0, s.t.ns() / 1000));
+  const Eigen::Vector3d f = g::flu_to_frd(s.f_B), w = g::flu_to_frd(s.w_B);
+  m.xacc = static_cast<float>(f.x()), m.yacc = static_cast<float>(f.y());
+  m.zacc = static_cast<float>(f.z());
+  m.xgyro = static_cast<float>(w.x()), m.ygyro = static_cast<float>(w.y());
+  m.zgyro = static_cast<float>(w.z());
+  m.fields_updated = kAccelAndGyro;
+  return m;
+}
+
 }  // namespace aerie::mavlink

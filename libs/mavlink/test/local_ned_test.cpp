@@ -133,3 +133,35 @@ TEST(LocalNed, ThePadIsALandingTargetInLocalNed) {
   EXPECT_EQ(m.position_valid, 1);
   EXPECT_EQ(m.type, 3) << "LANDING_TARGET_TYPE_VISION_FIDUCIAL";
 }
+
+// HIGHRES_IMU and ODOMETRY both ways: FLU/ENU here, FRD/NED on the link.
+TEST(LocalNed, ImuAndOdometryRoundTrip) {
+  aerie::msgs::ImuSample s;
+  s.t = aerie::Timestamp::from_seconds(3.25);
+  s.f_B = Vector3d(0.1, 0.2, 9.8);
+  s.w_B = Vector3d(0.01, -0.02, 0.3);
+  const auto m = ml::highres_imu_of(s);
+  EXPECT_EQ(m.time_usec, 3'250'000u);
+  EXPECT_FLOAT_EQ(m.zacc, -9.8f) << "at rest, FRD's z reads -g";
+  EXPECT_FLOAT_EQ(m.zgyro, -0.3f);
+  const auto back = ml::imu_of(m, s.t);
+  ASSERT_TRUE(back);
+  EXPECT_LT((back->f_B - s.f_B).norm(), 1e-5);
+  EXPECT_LT((back->w_B - s.w_B).norm(), 1e-6);
+
+  aerie::msgs::StateEstimate e;
+  e.p_WB = Vector3d(4, -5, 6);
+  e.v_WB = Vector3d(1, 2, -0.5);
+  e.q_WB = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Vector3d(1, 2, 3).normalized()));
+  e.w_WB_B = Vector3d(0.1, 0.2, 0.3);
+  e.valid = true;
+  const auto o = ml::odometry_of(e, 9'000'000);
+  EXPECT_FLOAT_EQ(o.x, -5.0f) << "north";
+  EXPECT_FLOAT_EQ(o.z, -6.0f) << "down";
+  const auto r = ml::estimate_of(o, aerie::Timestamp::from_seconds(9.0));
+  ASSERT_TRUE(r.valid);
+  EXPECT_LT((r.p_WB - e.p_WB).norm(), 1e-5);
+  EXPECT_LT((r.v_WB - e.v_WB).norm(), 1e-5);
+  EXPECT_LT(r.q_WB.angularDistance(e.q_WB), 1e-5);
+  EXPECT_LT((r.w_WB_B - e.w_WB_B).norm(), 1e-6);
+}

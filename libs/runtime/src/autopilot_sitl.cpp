@@ -211,6 +211,7 @@ class AutopilotSitl {
     autopilot::AutopilotTelemetry tm;
     tm.estimate = stack_.state();
     tm.landed = landed_;
+    tm.imu = stack_.state_source().latest_imu();
     for (const msgs::BatteryStatus& b : sim_.take_battery(t)) battery_ = b;
     for (const msgs::ChargerStatus& c : sim_.take_charger(t)) charger_ = c;
     if (battery_) {

@@ -30,8 +30,9 @@ struct AutopilotTelemetry {
   bool landed = true;
   double battery_v = 0.0;
   double battery_a = 0.0;
-  double battery_remaining = -1.0;  ///< fraction, -1: unknown
-  bool charging = false;            ///< on the charger, being charged
+  double battery_remaining = -1.0;     ///< fraction, -1: unknown
+  bool charging = false;               ///< on the charger, being charged
+  std::optional<msgs::ImuSample> imu;  ///< the latest raw IMU sample (HIGHRES_IMU)
 };
 
 struct AutopilotLinkStats {

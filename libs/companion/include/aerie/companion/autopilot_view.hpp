@@ -2,9 +2,10 @@
 /// What a companion computer knows of the autopilot beside it, read from its
 /// telemetry (docs/mavlink.md, "Messages"): who it is (the first HEARTBEAT
 /// from an autopilot), its mode and arming (HEARTBEAT), its estimate
-/// (LOCAL_POSITION_NED with ATTITUDE_QUATERNION, back in ENU/FLU), landed or
-/// not (EXTENDED_SYS_STATE), its battery (BATTERY_STATUS) and what it says
-/// (STATUSTEXT). Its clock, the companion's clock, is the latest
+/// (ODOMETRY once it has come, else LOCAL_POSITION_NED with
+/// ATTITUDE_QUATERNION, back in ENU/FLU), its raw IMU (HIGHRES_IMU) and GPS
+/// fix (GPS_RAW_INT), landed or not (EXTENDED_SYS_STATE), its battery
+/// (BATTERY_STATUS) and what it says (STATUSTEXT). Its clock, the companion's clock, is the latest
 /// `time_boot_ms`; the link's health is judged by the wall clock, since a
 /// silent autopilot's clock stops too.
 
@@ -16,6 +17,7 @@
 #include "aerie/mavlink/codec.hpp"
 #include "aerie/mavlink/messages.hpp"
 #include "aerie/mavlink/px4_modes.hpp"
+#include "aerie/msgs/sensors.hpp"
 #include "aerie/msgs/state_estimate.hpp"
 
 namespace aerie::companion {
@@ -30,6 +32,11 @@ struct AutopilotView {
   /// Valid once position and attitude have arrived; stamped with the older
   /// of the two (an autopilot whose estimate fails stops sending it).
   msgs::StateEstimate estimate;
+  /// The latest raw IMU sample (HIGHRES_IMU, in FLU), if the autopilot sends it.
+  std::optional<msgs::ImuSample> imu;
+  /// GPS_RAW_INT's fix type (GPS_FIX_TYPE) and satellites, if it sends them.
+  std::optional<uint8_t> gps_fix_type;
+  std::optional<int> gps_satellites;
   std::optional<double> battery_v, battery_a, battery_remaining;
   bool charging = false;
   std::vector<std::string> texts;  ///< STATUSTEXT since the last `take_texts`
@@ -52,6 +59,7 @@ class TelemetryReader {
   AutopilotView view_;
   std::optional<mavlink::LocalPositionNed> position_;
   std::optional<mavlink::AttitudeQuaternion> attitude_;
+  bool odometry_ = false;  // an ODOMETRY has come: it is the estimate
 };
 
 }  // namespace aerie::companion

@@ -9,11 +9,13 @@
 /// both follow (the velocity and acceleration as feed-forward); yaw rate is
 /// marked ignored.
 
+#include <optional>
 #include <string>
 
 #include "aerie/core/result.hpp"
 #include "aerie/mavlink/codec.hpp"
 #include "aerie/mavlink/messages.hpp"
+#include "aerie/msgs/sensors.hpp"
 #include "aerie/msgs/state_estimate.hpp"
 #include "aerie/msgs/trajectory_point.hpp"
 
@@ -56,5 +58,18 @@ inline constexpr uint16_t kPosition = kX | kY | kZ, kVelocity = kVx | kVy | kVz,
 /// position_valid, LANDING_TARGET_TYPE_VISION_FIDUCIAL, `time_usec` on the
 /// autopilot's clock (common.xml; PX4 takes only this frame).
 [[nodiscard]] LandingTarget landing_target_of(const Eigen::Vector3d& p_WP, Timestamp t);
+
+/// ODOMETRY (pose in MAV_FRAME_LOCAL_NED; velocity in MAV_FRAME_BODY_FRD or
+/// MAV_FRAME_LOCAL_NED, as PX4 sends it) as an estimate in ENU/FLU at `t`;
+/// other frames, a quality of -1 (invalid) or a field that is not finite give
+/// an invalid estimate.
+[[nodiscard]] msgs::StateEstimate estimate_of(const Odometry& o, Timestamp t);
+/// The estimate as ODOMETRY, velocity in the body (MAV_FRAME_BODY_FRD).
+[[nodiscard]] Odometry odometry_of(const msgs::StateEstimate& e, uint64_t time_usec);
+/// HIGHRES_IMU's accelerometer and gyroscope (body FRD) as an IMU sample in
+/// FLU at `t`; none when a value is not finite.
+[[nodiscard]] std::optional<msgs::ImuSample> imu_of(const HighresImu& m, Timestamp t);
+/// The sample as HIGHRES_IMU (accelerometer and gyroscope, FRD), stamped with its time.
+[[nodiscard]] HighresImu highres_imu_of(const msgs::ImuSample& s);
 
 }  // namespace aerie::mavlink

@@ -67,7 +67,7 @@ class AutopilotStateSource final : public StateSource {
  public:
   AutopilotStateSource(const companion::AutopilotView& view, double max_age_s)
       : view_(view), max_age_(Duration::seconds(max_age_s)) {
-    imu_.f_B = Eigen::Vector3d(0, 0, 9.80665);  // no raw IMU of its own: at rest
+    imu_.f_B = Eigen::Vector3d(0, 0, 9.80665);  // no raw IMU heard: at rest
   }
   [[nodiscard]] msgs::StateEstimate estimate(Timestamp t) override {
     msgs::StateEstimate e = view_.estimate;
@@ -75,7 +75,10 @@ class AutopilotStateSource final : public StateSource {
     e.t = t;
     return e;
   }
-  [[nodiscard]] const msgs::ImuSample& latest_imu() const override { return imu_; }
+  /// HIGHRES_IMU's latest, if the autopilot sends it; else a vehicle at rest.
+  [[nodiscard]] const msgs::ImuSample& latest_imu() const override {
+    return view_.imu ? *view_.imu : imu_;
+  }
 
  private:
   const companion::AutopilotView& view_;
