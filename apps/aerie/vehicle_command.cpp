@@ -74,11 +74,11 @@ void run_vehicle(const VehicleOptions& o) {
   if (!site) throw CommandError(site.error().message);
   auto vehicle = runtime::load_vehicle_config(site->vehicle_path);
   if (!vehicle) throw CommandError(vehicle.error().message);
-  if (Status st = runtime::check_companion_vehicle(*vehicle); !st)
-    throw CommandError(st.error().message);
   auto mission =
       guidance::load_mission_file(site->mission_path, runtime::mission_context(*site, *vehicle));
   if (!mission) throw CommandError(mission.error().message);
+  auto setup = runtime::prepare_companion(*vehicle, *site, *mission);
+  if (!setup) throw CommandError(setup.error().message);
   auto address = mavlink::parse_link_address(o.mavlink);
   if (!address) throw CommandError("--mavlink: " + address.error().message);
   runtime::CompanionRunOptions ro;
@@ -119,6 +119,14 @@ void run_vehicle(const VehicleOptions& o) {
       std::fprintf(stderr, "  %9.2f s  %-22s %s -> %s%s%s\n", e.t_s, e.event.c_str(),
                    e.from.c_str(), e.to.c_str(), e.detail.empty() ? "" : ": ", e.detail.c_str());
   };
+  ro.hourly = [&](double flown_s, double wall_s, int flights) {
+    if (out) out->resources(flown_s, wall_s, flights);
+  };
+  int written = 0;  // flights written to flights.csv
+  ro.on_flight = [&](const autonomy::FlightRecord& f) {
+    if (out) out->engine_flight(f);
+    written = f.number;
+  };
   ro.on_autopilot_text = [&](double t_s, const std::string& text) {
     if (!o.json) std::fprintf(stderr, "  %9.2f s  autopilot: %s\n", t_s, text.c_str());
   };
@@ -127,11 +135,12 @@ void run_vehicle(const VehicleOptions& o) {
   if (!o.json)
     std::fprintf(stderr, "vehicle: %s beside the autopilot at %s (camera %s)\n",
                  vehicle->name.c_str(), o.mavlink.c_str(), camera_text.c_str());
-  auto report = runtime::run_companion(*vehicle, *site, *mission, std::move(camera).value(), ro);
+  auto report = runtime::run_companion(std::move(setup).value(), std::move(camera).value(), ro);
   if (!report) throw RunFailed(report.error().message);
   const runtime::CompanionRunReport& r = *report;
   if (out) {
-    for (const auto& f : r.flights) out->engine_flight(f);
+    for (const auto& f : r.flights)
+      if (f.number > written) out->engine_flight(f);  // in the air at the end
     out->summary(summary_of(r).dump(2) + "\n");
   }
   if (o.json) {
@@ -190,7 +199,7 @@ void add_vehicle_command(CLI::App& app) {
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   s->add_option("--out", o->out,
                 "Directory for summary.json, events.csv, flights.csv (the engine's view), "
-                "scenario.yaml and engine.sqlite (refused when it holds files)");
+                "resources.csv, scenario.yaml and engine.sqlite (refused when it holds files)");
   s->add_option("--station", o->station,
                 "A landing station to check in with while on the pad, e.g. "
                 "http://127.0.0.1:8620 (default: none)");

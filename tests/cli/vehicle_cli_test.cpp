@@ -215,6 +215,9 @@ TEST(VehicleCli, AFlightBesideTheAutopilotLandsOnThePad) {
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_EQ(rows[1][3], "pad");
   EXPECT_EQ(rows[1][4], "") << "no truth on the companion's side";
+  const auto resources = aerie::testing::csv_rows(slurp(out / "resources.csv"));
+  ASSERT_EQ(resources.size(), 2u) << "the header and the row at the start";
+  EXPECT_EQ(resources[1][2], "0") << "no flight yet";
   const auto v = nlohmann::json::parse(slurp(out / "summary.json"));
   EXPECT_EQ(v["final_state"], "charging");
   EXPECT_GT(v["camera_frames"].get<int>(), 100);

@@ -14,6 +14,12 @@ constexpr size_t kMaxTexts = 64;             // a reader that never takes them k
 constexpr uint8_t kLandedOnGround = 1;       // MAV_LANDED_STATE_ON_GROUND
 constexpr uint8_t kLandedInAir = 2;          // MAV_LANDED_STATE_IN_AIR
 constexpr uint8_t kChargeStateCharging = 7;  // MAV_BATTERY_CHARGE_STATE_CHARGING
+// A time in microseconds since the autopilot's boot, within time_boot_ms's
+// range (about 49 days): anything larger is no boot time, and is dropped.
+bool boot_time(uint64_t time_usec) {
+  return time_usec / 1000 <= UINT32_MAX;
+}
+
 }  // namespace
 
 void TelemetryReader::clock_to(uint32_t time_boot_ms) {
@@ -43,12 +49,14 @@ void TelemetryReader::on_message(const ml::Message& m, ml::Endpoint from, double
     attitude_ = *q;
     clock_to(q->time_boot_ms);
   } else if (const auto* o = std::get_if<ml::Odometry>(&m)) {
+    if (!boot_time(o->time_usec)) return;
     const Timestamp t = Timestamp::from_ns(static_cast<int64_t>(o->time_usec) * 1000);
     clock_to(static_cast<uint32_t>(o->time_usec / 1000));
     odometry_ = true;
     view_.estimate = ml::estimate_of(*o, t);
     return;
   } else if (const auto* i = std::get_if<ml::HighresImu>(&m)) {
+    if (!boot_time(i->time_usec)) return;
     const Timestamp t = Timestamp::from_ns(static_cast<int64_t>(i->time_usec) * 1000);
     if (auto imu = ml::imu_of(*i, t)) view_.imu = *imu;
   } else if (const auto* g = std::get_if<ml::GpsRawInt>(&m)) {

@@ -211,6 +211,13 @@ TEST(TelemetryReader, OdometryIsTheEstimateAndTheImuAndGpsAreRead) {
   EXPECT_EQ(r.view().gps_fix_type, 3);
   EXPECT_EQ(r.view().gps_satellites, 14);
 
+  auto never = ml::odometry_of(e, UINT64_MAX);  // no boot time: dropped
+  r.on_message(never, kAutopilot, 0.45);
+  EXPECT_EQ(r.view().clock->ns(), 7'100'000'000);
+  imu.time_usec = UINT64_MAX;
+  r.on_message(imu, kAutopilot, 0.45);
+  EXPECT_EQ(r.view().imu->t.ns(), 7'050'000'000);
+
   auto bad = ml::odometry_of(e, 7'200'000);
   bad.quality = -1;
   r.on_message(bad, kAutopilot, 0.5);

@@ -100,7 +100,8 @@ class CompanionRun {
   std::string storage_path_;
   const Clock::time_point wall_start_ = Clock::now();
   double next_heartbeat_s_ = 0.0;
-  int reported_ = 0;  // the last flight reported to the station
+  int reported_ = 0;          // the last flight reported to the station
+  double next_hour_s_ = 0.0;  // flown time of the next resources row
   uint8_t sequence_ = 0;
   bool done_ = false;
   CompanionRunReport report_;
@@ -209,8 +210,8 @@ CompanionFlight CompanionRun::companion_flight() {
   return c;
 }
 
-// Each flight, once it has touched down, reported to the station (the
-// engine's view: where it thinks it landed, in the pad frame).
+// Each flight, once it has touched down, passed on and reported to the
+// station (the engine's view: where it thinks it landed, in the pad frame).
 void CompanionRun::report_flights() {
   StationSession* station = onboard_->station();
   const auto& flights = onboard_->engine().flights();
@@ -218,6 +219,7 @@ void CompanionRun::report_flights() {
     return;
   const autonomy::FlightRecord& f = flights.back();
   reported_ = f.number;
+  if (options_.on_flight) options_.on_flight(f);
   if (!station) return;
   const auto& pad = onboard_->engine_config().surveyed_pad;
   const Eigen::Vector2d p_P =
@@ -246,6 +248,11 @@ void CompanionRun::tick(Timestamp t) {
   const bool resting = v.landed.value_or(true) && !v.armed;
   const autonomy::MasterState s = onboard_->engine().state();
   report_flights();
+  const double flown_s = (t - t0_).seconds();
+  if (options_.hourly && flown_s >= next_hour_s_) {
+    next_hour_s_ += 3600.0;
+    options_.hourly(flown_s, wall_s(), onboard_->engine().flight_count());
+  }
   // The station's link: up while the vehicle rests on the pad.
   const bool on_pad =
       resting && (s == autonomy::MasterState::kCharging || s == autonomy::MasterState::kStandby ||
@@ -310,7 +317,8 @@ void CompanionRun::remove_storage() {
 
 }  // namespace
 
-Status check_companion_vehicle(const VehicleConfig& vehicle) {
+Result<CompanionSetup> prepare_companion(const VehicleConfig& vehicle, const sim::Scenario& site,
+                                         const guidance::MissionSpec& mission) {
   if (!vehicle.companion)
     return Error{"vehicle " + vehicle.name +
                  ": its file has no companion: section, which aerie vehicle needs (the "
@@ -318,14 +326,6 @@ Status check_companion_vehicle(const VehicleConfig& vehicle) {
   if (vehicle.companion->autopilot != companion::AutopilotKind::kPx4)
     return Error{"vehicle " + vehicle.name +
                  ": companion.autopilot: ardupilot (GUIDED) is not flown yet; px4 is"};
-  return {};
-}
-
-Result<CompanionRunReport> run_companion(const VehicleConfig& vehicle, const sim::Scenario& site,
-                                         const guidance::MissionSpec& mission,
-                                         std::unique_ptr<CameraSource> camera,
-                                         const CompanionRunOptions& options) {
-  if (Status st = check_companion_vehicle(vehicle); !st) return st.error();
   auto planned = guidance::build_mission_trajectory(mission, vehicle.limits, vehicle.planner);
   if (!planned)
     return mission.source.empty()
@@ -333,11 +333,17 @@ Result<CompanionRunReport> run_companion(const VehicleConfig& vehicle, const sim
                : planned.error();
   auto bundle = vision::load_bundle_file(site.bundle_path);
   if (!bundle) return bundle.error();
+  return CompanionSetup{&vehicle, &site, &mission, std::move(planned).value(),
+                        std::move(bundle).value()};
+}
+
+Result<CompanionRunReport> run_companion(CompanionSetup setup, std::unique_ptr<CameraSource> camera,
+                                         const CompanionRunOptions& options) {
   if (!camera) return Error{"aerie vehicle needs its navigation camera"};
   auto transport = ml::open_transport(options.autopilot);
   if (!transport) return transport.error();
-  CompanionRun run(vehicle, site, mission, std::move(planned).value(), *bundle, options,
-                   std::move(transport).value(), std::move(camera));
+  CompanionRun run(*setup.vehicle, *setup.site, *setup.mission, std::move(setup.planned),
+                   setup.bundle, options, std::move(transport).value(), std::move(camera));
   return run.run();
 }
 

@@ -5,9 +5,9 @@
 /// (ODOMETRY once it has come, else LOCAL_POSITION_NED with
 /// ATTITUDE_QUATERNION, back in ENU/FLU), its raw IMU (HIGHRES_IMU) and GPS
 /// fix (GPS_RAW_INT), landed or not (EXTENDED_SYS_STATE), its battery
-/// (BATTERY_STATUS) and what it says (STATUSTEXT). Its clock, the companion's clock, is the latest
-/// `time_boot_ms`; the link's health is judged by the wall clock, since a
-/// silent autopilot's clock stops too.
+/// (BATTERY_STATUS) and what it says (STATUSTEXT). Its clock, the companion's
+/// clock, is the latest `time_boot_ms`; the link's health is judged by the
+/// wall clock, since a silent autopilot's clock stops too.
 
 #include <optional>
 #include <string>

@@ -30,6 +30,7 @@
 #include "aerie/runtime/camera_source.hpp"
 #include "aerie/runtime/vehicle_config.hpp"
 #include "aerie/sim/scenario.hpp"
+#include "aerie/vision/tag_bundle.hpp"
 
 namespace aerie::runtime {
 
@@ -44,6 +45,11 @@ struct CompanionRunOptions {
   /// pad (empty: none), and the vehicle's bearer token.
   std::string station_url, station_token;
   std::function<void(const autonomy::EventRecord&)> on_event;
+  /// Called every hour flown on the autopilot's clock, with that time and
+  /// the wall's [s] and the flights so far (resources.csv's rows).
+  std::function<void(double flown_s, double wall_s, int flights)> hourly;
+  /// Called with each flight once it has touched down (the engine's view).
+  std::function<void(const autonomy::FlightRecord&)> on_flight;
   /// What the autopilot says (STATUSTEXT), at the companion's time (the
   /// autopilot's clock, as the engine's events are) [s].
   std::function<void(double t_s, const std::string&)> on_autopilot_text;
@@ -66,15 +72,26 @@ struct CompanionRunReport {
   bool interrupted = false;
 };
 
-/// Whether `vehicle` can be flown from a companion computer: its file's
-/// `companion` section names an autopilot this program flies.
-[[nodiscard]] Status check_companion_vehicle(const VehicleConfig& vehicle);
-
-/// Flies `vehicle` from `site` with its navigation camera `camera`
-/// (runtime::open_camera_source).
-[[nodiscard]] Result<CompanionRunReport> run_companion(const VehicleConfig& vehicle,
+/// What a companion run flies, checked before anything is opened: the
+/// vehicle (its file's `companion` section names an autopilot this program
+/// flies), the mission planned within its limits, and the tag bundle.
+struct CompanionSetup {
+  const VehicleConfig* vehicle = nullptr;
+  const sim::Scenario* site = nullptr;
+  const guidance::MissionSpec* mission = nullptr;
+  guidance::Trajectory planned;
+  vision::TagBundle bundle;
+};
+/// The setup, or the one sentence that says what is wrong with the input.
+/// The three inputs outlive the setup.
+[[nodiscard]] Result<CompanionSetup> prepare_companion(const VehicleConfig& vehicle,
                                                        const sim::Scenario& site,
-                                                       const guidance::MissionSpec& mission,
+                                                       const guidance::MissionSpec& mission);
+
+/// Flies the setup with its navigation camera `camera`
+/// (runtime::open_camera_source); an error is the run's (no autopilot, the
+/// autopilot lost, the storage).
+[[nodiscard]] Result<CompanionRunReport> run_companion(CompanionSetup setup,
                                                        std::unique_ptr<CameraSource> camera,
                                                        const CompanionRunOptions& options);
 
