@@ -10,7 +10,6 @@
 namespace aerie::runtime {
 
 using autonomy::MasterState;
-using Eigen::Vector2d;
 using Eigen::Vector3d;
 
 namespace {
@@ -118,7 +117,7 @@ class SitlRun {
   AutonomyRunReport report_;
 
   MasterState last_state_ = MasterState::kIdle;
-  Vector2d touchdown_est_P_ = Vector2d::Zero();  // the vehicle's own view
+  Vector3d touchdown_p_WB_ = Vector3d::Zero();  // the vehicle's own view
   // Flights end at their touchdown and are scored then; a flight whose
   // engine was restarted in the air continues under the new one.
   std::optional<autonomy::FlightRecord> continued_;  // cut by a restart in the air
@@ -323,9 +322,7 @@ void SitlRun::score(MasterState s) {
   // A touchdown: score where the vehicle really is, in the pad frame.
   const autonomy::FlightRecord& f = engine.flights().back();
   scorer_.touchdown(f.number, truth.p_WB, sim_->gps().drift().head<2>().norm());
-  const auto& pad = onboard_->engine_config().surveyed_pad;
-  touchdown_est_P_ =
-      Eigen::Rotation2Dd(-pad.yaw) * (onboard_->inputs().state.p_WB.head<2>() - pad.p_WP.head<2>());
+  touchdown_p_WB_ = onboard_->inputs().state.p_WB;
   if (f.number > last_scored_ && f.touchdown_s >= 0.0) end_flight(f, false);
 }
 
@@ -336,18 +333,8 @@ void SitlRun::end_flight(const autonomy::FlightRecord& rec, bool crashed) {
   continued_.reset();
   const ScoredFlight sf = scorer_.score(f, crashed);
   scorer_.count(sf);
-  if (StationSession* station = onboard_->station()) {
-    station::FlightReport r;
-    r.number = f.number;
-    r.takeoff_s = f.takeoff_s;
-    r.touchdown_s = f.touchdown_s;
-    r.outcome = sf.outcome;
-    r.x_m = touchdown_est_P_.x();
-    r.y_m = touchdown_est_P_.y();
-    r.mission_name = f.mission_name;
-    r.mission_version = f.mission_version;
-    station->report_flight(r);
-  }
+  if (StationSession* station = onboard_->station())
+    station->report_flight(f, sf.outcome, touchdown_p_WB_, onboard_->engine_config().surveyed_pad);
   report_.flights.push_back(sf);
   last_scored_ = f.number;
   if (options_.on_flight) options_.on_flight(sf);

@@ -220,20 +220,9 @@ void CompanionRun::report_flights() {
   const autonomy::FlightRecord& f = flights.back();
   reported_ = f.number;
   if (options_.on_flight) options_.on_flight(f);
-  if (!station) return;
-  const auto& pad = onboard_->engine_config().surveyed_pad;
-  const Eigen::Vector2d p_P =
-      Eigen::Rotation2Dd(-pad.yaw) * (onboard_->inputs().state.p_WB.head<2>() - pad.p_WP.head<2>());
-  station::FlightReport r;
-  r.number = f.number;
-  r.takeoff_s = f.takeoff_s;
-  r.touchdown_s = f.touchdown_s;
-  r.outcome = f.outcome;
-  r.x_m = p_P.x();
-  r.y_m = p_P.y();
-  r.mission_name = f.mission_name;
-  r.mission_version = f.mission_version;
-  station->report_flight(r);
+  if (station)
+    station->report_flight(f, f.outcome, onboard_->inputs().state.p_WB,
+                           onboard_->engine_config().surveyed_pad);
 }
 
 // The engine's tick (the flight stack's guidance group), then the stopping rule.

@@ -138,4 +138,19 @@ std::vector<StationNote> OperatorScript::take_notes() {
   return out;
 }
 
+void StationSession::report_flight(const autonomy::FlightRecord& f, std::string outcome,
+                                   const Eigen::Vector3d& p_WB, const autonomy::PadPrior& pad) {
+  const Eigen::Vector2d p_P = Eigen::Rotation2Dd(-pad.yaw) * (p_WB.head<2>() - pad.p_WP.head<2>());
+  station::FlightReport r;
+  r.number = f.number;
+  r.takeoff_s = f.takeoff_s;
+  r.touchdown_s = f.touchdown_s;
+  r.outcome = std::move(outcome);
+  r.x_m = p_P.x();
+  r.y_m = p_P.y();
+  r.mission_name = f.mission_name;
+  r.mission_version = f.mission_version;
+  report_flight(std::move(r));
+}
+
 }  // namespace aerie::runtime

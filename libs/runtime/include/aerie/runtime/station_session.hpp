@@ -51,6 +51,10 @@ class StationSession {
   void check_in_next_step() { next_checkin_s_ = -1.0; }
   /// Queued, and sent after the next check-in that gets an answer.
   void report_flight(station::FlightReport r) { flights_.push_back(std::move(r)); }
+  /// Reports flight `f` with its `outcome` and where the vehicle's own
+  /// estimate `p_WB` put the touchdown, in the frame of the surveyed `pad`.
+  void report_flight(const autonomy::FlightRecord& f, std::string outcome,
+                     const Eigen::Vector3d& p_WB, const autonomy::PadPrior& pad);
   /// The vehicle's computer reset: the transfer in progress is forgotten.
   void reset() { link_->reset(); }
 
