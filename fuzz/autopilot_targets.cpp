@@ -67,12 +67,15 @@ void camera_channel(const uint8_t* data, size_t size) {
   }
 }
 
-void autopilot_link(const uint8_t* data, size_t size) {
-  // Datagrams to the fixture's link, 20 ms of its clock apart, with its
-  // telemetry sent between them: arming, modes and setpoints from hostile
-  // bytes must leave the commander in a state it can be in.
+// Datagrams to the fixture's link, 20 ms of its clock apart, with its
+// telemetry sent between them: arming, modes, takeoffs and setpoints from
+// hostile bytes must leave the commander in a state it can be in, with
+// either autopilot's rules.
+static void autopilot_link_as(ml::Autopilot firmware, const uint8_t* data, size_t size) {
   ScriptedTransport transport({data, size});
-  ap::Commander commander(ap::CommanderParams{});
+  ap::CommanderParams params;
+  params.autopilot = firmware;
+  ap::Commander commander(params);
   ap::AutopilotLink link(transport, commander, ap::AutopilotLinkParams{});
   ap::AutopilotTelemetry tm;
   tm.estimate.valid = true;
@@ -86,11 +89,20 @@ void autopilot_link(const uint8_t* data, size_t size) {
       require(link.setpoint()->p_WB.allFinite() && link.setpoint()->v_WB.allFinite() &&
               link.setpoint()->a_WB.allFinite() && std::isfinite(link.setpoint()->yaw));
     }
-    require(commander.mode() != ml::Px4Mode::kOffboard || link.setpoint().has_value());
+    if (firmware == ml::Autopilot::kPx4)  // OFFBOARD only ever after a stream
+      require(commander.mode() != ml::FlightMode::kOffboard || link.setpoint().has_value());
+    const auto& takeoff = commander.takeoff();  // a takeoff only armed, in GUIDED
+    require(!takeoff || (commander.armed() && commander.mode() == ml::FlightMode::kOffboard &&
+                         std::isfinite(takeoff->altitude_m) && takeoff->altitude_m > 0.0));
     t += Duration::milliseconds(20);
   }
   const ap::AutopilotLinkStats& s = link.stats();
   require(s.setpoints_refused <= s.setpoints);
+}
+
+void autopilot_link(const uint8_t* data, size_t size) {
+  autopilot_link_as(ml::Autopilot::kPx4, data, size);
+  autopilot_link_as(ml::Autopilot::kArduPilot, data, size);
 }
 
 }  // namespace aerie::fuzz

@@ -28,15 +28,16 @@ jobs="${AERIE_JOBS:-$(nproc)}"
 # (docs/reliability.md, sanitizers): the README's command flies them in
 # Release only; `--sanitize` flies them sanitized too. The console's browser
 # test, which drives the page (the station's C++ runs sanitized in the other
-# station tests), also runs in Release only here. So does the companion's
-# whole flight beside the autopilot fixture: two programs paced against the
-# wall clock, which instrumented code (about 9 times slower) cannot keep up
-# with; its takeoff and mission run sanitized in the failsafe test.
+# station tests), also runs in Release only here. So do the companion's
+# whole flights beside the autopilot fixture (PX4's rules and ArduCopter's):
+# two programs paced against the wall clock, which instrumented code (about
+# 9 times slower) cannot keep up with; their takeoffs and missions run
+# sanitized in the failsafe tests.
 studies='^(seed_sweep\.|fault_matrix_test\.Cells/'
 studies+='|sim_cli_test\.SimCli\.(TheSeedsThatWereGroundedFlyTheirWholeDuration|APackShortOfChargeIsChargedBeforeTheFirstTakeoff)$'
 studies+='|sim_outputs_test\.SimOutputs\.(AKilledRunResumesFromItsCheckpointToItsEnd|SigkillAtAnyMomentLeavesValidFilesAndAReadableStorage|AFinishedRunIsExtendedByALongerDuration)$'
 studies+='|vision_sitl_test\.VisionSitl\.(DetectionRangeOfEveryTagSizeOfThePapersStudy|PoseNeverFlipsOver1000NoisyFrontoParallelFrames)$'
-studies+='|vehicle_cli_test\.VehicleCli\.AFlightBesideTheAutopilotLandsOnThePad$)'
+studies+='|vehicle_cli_test\.VehicleCli\.(AFlightBesideTheAutopilotLandsOnThePad|AFlightBesideArduPilotLandsOnThePad)$)'
 
 # The test-only npm packages (tests/package.json, pinned by
 # tests/package-lock.json) in tests/node_modules: playwright-core for the

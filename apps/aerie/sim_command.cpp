@@ -171,10 +171,15 @@ void run_autopilot_sim(const SimOptions& o, const sim::Scenario& scenario,
   }
   runtime::AutopilotSitlOptions ao;
   ao.address = *address;
+  // The autopilot the vehicle file says it carries (PX4 without one).
+  if (vehicle.companion) ao.commander.autopilot = vehicle.companion->autopilot;
   ao.duration_s = duration_s;
   ao.realtime = o.realtime;
   ao.on_listening = [&](uint16_t port) {
-    std::fprintf(stderr, "autopilot: listening on %s:%u (MAVLink over UDP; camera: sitl://%s:%u)\n",
+    std::fprintf(stderr,
+                 "autopilot: %s rules, listening on %s:%u (MAVLink over UDP; camera: "
+                 "sitl://%s:%u)\n",
+                 ao.commander.autopilot == mavlink::Autopilot::kPx4 ? "PX4" : "ArduCopter",
                  address->host.c_str(), port, address->host.c_str(), port);
   };
   ao.on_event = [](const autopilot::CommanderEvent& e) {
@@ -185,7 +190,8 @@ void run_autopilot_sim(const SimOptions& o, const sim::Scenario& scenario,
   auto report = runtime::run_autopilot_sitl(vehicle, scenario, ao);
   if (!report) throw CommandError(report.error().message);
   const auto& r = *report;
-  nlohmann::json j = {{"sim_s", r.sim_s},
+  nlohmann::json j = {{"autopilot", mavlink::to_string(ao.commander.autopilot)},
+                      {"sim_s", r.sim_s},
                       {"wall_s", r.wall_s},
                       {"max_lag_s", r.max_lag_s},
                       {"liftoffs", r.liftoffs},

@@ -61,7 +61,8 @@ nlohmann::json summary_of(const runtime::CompanionRunReport& r) {
                       {"heartbeats_heard", r.heartbeats_heard},
                       {"camera_frames", r.camera_frames},
                       {"camera_error", r.camera_error},
-                      {"autopilot_texts", r.autopilot_texts}};
+                      {"autopilot_texts", r.autopilot_texts},
+                      {"rates_refused", r.rates_refused}};
   if (r.grounded_reason) j["grounded_reason"] = *r.grounded_reason;
   if (r.interrupted) j["interrupted"] = stop_signal_name();
   return j;
@@ -129,6 +130,9 @@ void run_vehicle(const VehicleOptions& o) {
   };
   ro.on_autopilot_text = [&](double t_s, const std::string& text) {
     if (!o.json) std::fprintf(stderr, "  %9.2f s  autopilot: %s\n", t_s, text.c_str());
+  };
+  ro.on_note = [&](double t_s, const std::string& text) {
+    if (!o.json) std::fprintf(stderr, "  %9.2f s  companion: %s\n", t_s, text.c_str());
   };
   const StopSignals signals;
   ro.stop_requested = [] { return stop_signal() != 0; };

@@ -403,8 +403,12 @@ companion:
   estimate_timeout_s: 0.5       # its estimate this old is invalid (PX4 stops sending it)
   camera_timeout_s: 2.0         # pre-arm: no camera frame this long keeps it on the ground
   arm_timeout_s: 20.0           # takeoff: armed under offboard control by then
+  ask_rates: true               # SET_MESSAGE_INTERVAL for what it reads (ArduPilot needs it)
+  state_rate_hz: 50.0           # LOCAL_POSITION_NED, ATTITUDE_QUATERNION, HIGHRES_IMU
+  status_rate_hz: 1.0           # EXTENDED_SYS_STATE, BATTERY_STATUS
   setpoint_rate_hz: 20.0        # PX4 leaves OFFBOARD below 2 Hz
   stream_before_offboard_s: 1.5 # PX4 wants the stream running for 1 s first
   retry_after_refusal_s: 2.0
   confirm_timeout_s: 3.0        # an accepted mode or arming the heartbeat must show
+  takeoff_altitude_m: 1.0       # ardupilot: NAV_TAKEOFF's altitude; the climb's setpoints follow
   commands: {retry_s: 1.0, max_attempts: 3, in_progress_timeout_s: 10.0}

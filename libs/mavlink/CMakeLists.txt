@@ -4,6 +4,7 @@
 # SHA-256). Written from the MAVLink specification; no generated code.
 aerie_add_library(mavlink
   SOURCES src/codec.cpp src/transport.cpp src/local_ned.cpp src/command_client.cpp
+          src/flight_modes.cpp
   DEPS aerie::msgs aerie::geometry aerie::core OpenSSL::Crypto)
 
 if(AERIE_BUILD_TESTS)

@@ -169,7 +169,8 @@ TEST(SimCli, TheAutopilotFixtureRefusesBadInputAndRunsAlone) {
   EXPECT_EQ(j["liftoffs"], 0);
   EXPECT_EQ(j["crashes"], 0);
   EXPECT_EQ(j["setpoints"], 0);
-  EXPECT_NE(r.err.find("autopilot: listening on 127.0.0.1:24541"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("autopilot: PX4 rules, listening on 127.0.0.1:24541"), std::string::npos)
+      << r.err;
 }
 
 TEST(SimCli, AStorageThatCannotBeReplacedIsAnError) {

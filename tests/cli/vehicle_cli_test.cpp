@@ -2,23 +2,24 @@
 // over real UDP and the camera over TCP on the loopback, the simulation
 // paced against the wall clock (docs/companion.md). The companion computer
 // flies the autonomy engine on the autopilot's estimate, streaming
-// setpoints under PX4's offboard rules; the simulated autopilot scores its
-// touchdowns against the truth. Ports 24551-24559 are this file's.
+// setpoints under PX4's OFFBOARD or ArduCopter's GUIDED rules (the vehicle
+// file's companion.autopilot, which both read); the simulated autopilot
+// scores its touchdowns against the truth. Ports 24551-24559 are this file's.
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <regex>
 
 #include "aerie_process.hpp"
 #include "flight_states.hpp"
 #include "run_aerie.hpp"
+#include "vehicle_files.hpp"
 
 namespace fs = std::filesystem;
 using aerie::testing::AerieProcess;
 using aerie::testing::flights_from_events;
+using aerie::testing::pelican_with;
 using aerie::testing::run_aerie;
 using aerie::testing::slurp;
 using aerie::testing::source_path;
@@ -37,21 +38,49 @@ struct TempDir {
   ~TempDir() { fs::remove_all(path); }
 };
 
-// pelican.yaml with `from` replaced by `to`, written beside the test (its
-// camera file named by its absolute path).
-fs::path pelican_with(const fs::path& dir, const std::string& from, const std::string& to) {
-  std::string text = slurp(source_path("config/vehicles/pelican.yaml"));
-  text = std::regex_replace(text, std::regex(R"(\.\./cameras/downward\.yaml)"),
-                            source_path("config/cameras/downward.yaml"));
-  const auto at = text.find(from);
-  if (at == std::string::npos) return {};
-  text.replace(at, from.size(), to);
-  const fs::path p = dir / "vehicle.yaml";
-  std::ofstream(p) << text;
-  return p;
+const std::string kFourFlights = source_path("config/scenarios/four-flights.yaml");
+
+// The flight's sequence in the companion's events.csv, and the autopilot's
+// scoring in the simulator's summary: one flight, on the pad.
+void expect_one_flight_on_the_pad(const fs::path& out, const std::string& sim_json) {
+  const auto flights = flights_from_events(slurp(out / "events.csv"));
+  ASSERT_EQ(flights.size(), 1u);
+  using V = std::vector<std::string>;
+  EXPECT_EQ(flights[0].states, (V{"takeoff", "mission", "landing", "charging"}));
+  EXPECT_EQ(flights[0].causes, (V{"start", "takeoff_done", "mission_done", "touchdown"}));
+  const auto rows = aerie::testing::csv_rows(slurp(out / "flights.csv"));
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[1][3], "pad");
+  EXPECT_EQ(rows[1][4], "") << "no truth on the companion's side";
+  const auto j = nlohmann::json::parse(sim_json);
+  EXPECT_EQ(j["liftoffs"], 1);
+  EXPECT_EQ(j["touchdowns_on_pad"], 1);
+  EXPECT_EQ(j["crashes"], 0);
+  EXPECT_LT(j["max_lag_s"].get<double>(), 0.5);
 }
 
-const std::string kFourFlights = source_path("config/scenarios/four-flights.yaml");
+// `aerie vehicle SITE ARGS` beside the running `sim`, killed 10 s into the
+// mission; the simulator's summary must then show the one flight down and
+// no crash. `said` gets what the simulator said (its commander's events).
+void kill_the_companion_in_the_mission(AerieProcess& sim, const std::string& args,
+                                       const fs::path& dir, std::string& said) {
+  AerieProcess vehicle(
+      "vehicle " + kFourFlights + " " + args + " --out " + (dir / "vehicle").string(), dir,
+      "vehicle");
+  const fs::path events = dir / "vehicle" / "events.csv";
+  ASSERT_TRUE(
+      wait_for([&] { return slurp(events).find("takeoff_done") != std::string::npos; }, 60.0))
+      << vehicle.err() << sim.err();
+  std::this_thread::sleep_for(std::chrono::seconds(2));  // 10 s into the mission
+  vehicle.kill(SIGKILL);
+  EXPECT_EQ(vehicle.wait(), 128 + SIGKILL);
+  ASSERT_EQ(sim.wait(), 0) << sim.err();
+  const auto j = nlohmann::json::parse(sim.out());
+  EXPECT_EQ(j["liftoffs"], 1);
+  EXPECT_EQ(j["touchdowns"], 1);
+  EXPECT_EQ(j["crashes"], 0);
+  said = sim.err();
+}
 
 }  // namespace
 
@@ -74,19 +103,14 @@ TEST(VehicleCli, BadInputIsOneSentenceAndAMissingAutopilotIsAFailure) {
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("--flights: expected a number of flights >= 1"), std::string::npos) << r.err;
 
-  // A vehicle file without a companion section, and one with ArduPilot.
+  // A vehicle file without a companion section, and one with an autopilot
+  // aerie does not know.
   const std::string section = "\ncompanion:\n";
   fs::path v = pelican_with(dir.path, section, "\nnot_a_companion:\n");
   ASSERT_FALSE(v.empty());
   r = run_aerie("vehicle " + site + " --vehicle " + v.string());
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("not_a_companion"), std::string::npos) << "an unknown key: " << r.err;
-  v = pelican_with(dir.path, "autopilot: px4", "autopilot: ardupilot");
-  r = run_aerie("vehicle " + site + " --vehicle " + v.string());
-  EXPECT_EQ(r.exit_code, 1);
-  EXPECT_EQ(r.err,
-            "aerie: vehicle pelican: companion.autopilot: ardupilot (GUIDED) is not flown yet; "
-            "px4 is\n");
   v = pelican_with(dir.path, "autopilot: px4", "autopilot: inav");
   r = run_aerie("vehicle " + site + " --vehicle " + v.string());
   EXPECT_EQ(r.exit_code, 1);
@@ -113,22 +137,8 @@ TEST(VehicleCli, KillingTheCompanionInTheAirLandsTheVehicleWithTheAutopilotsFail
                    dir.path, "sim");
   ASSERT_TRUE(wait_for([&] { return sim.err().find("listening") != std::string::npos; }, 30.0))
       << sim.err();
-  AerieProcess vehicle("vehicle " + kFourFlights + " --mavlink udp://127.0.0.1:24552 --out " +
-                           (dir.path / "vehicle").string(),
-                       dir.path, "vehicle");
-  const fs::path events = dir.path / "vehicle" / "events.csv";
-  ASSERT_TRUE(
-      wait_for([&] { return slurp(events).find("takeoff_done") != std::string::npos; }, 60.0))
-      << vehicle.err() << sim.err();
-  std::this_thread::sleep_for(std::chrono::seconds(2));  // 10 s into the mission
-  vehicle.kill(SIGKILL);
-  EXPECT_EQ(vehicle.wait(), 128 + SIGKILL);
-  ASSERT_EQ(sim.wait(), 0) << sim.err();
-  const auto j = nlohmann::json::parse(sim.out());
-  EXPECT_EQ(j["liftoffs"], 1);
-  EXPECT_EQ(j["touchdowns"], 1);
-  EXPECT_EQ(j["crashes"], 0);
-  const std::string said = sim.err();
+  std::string said;
+  kill_the_companion_in_the_mission(sim, "--mavlink udp://127.0.0.1:24552", dir.path, said);
   const auto lost = said.find("offboard lost: failsafe AUTO.LAND");
   ASSERT_NE(lost, std::string::npos) << said;
   EXPECT_NE(said.find("disarmed", lost), std::string::npos) << said;
@@ -168,7 +178,8 @@ TEST(VehicleCli, ACameraThatStoppedKeepsTheVehicleOnTheGroundAndSaysWhy) {
   ASSERT_EQ(sim.wait(), 0) << sim.err();
   const auto j = nlohmann::json::parse(sim.out());
   EXPECT_EQ(j["liftoffs"], 0);
-  EXPECT_EQ(j["commands"], 0) << "the autopilot was never asked to arm";
+  EXPECT_EQ(j["commands"], 5) << "the five telemetry rates asked, and never an arming";
+  EXPECT_EQ(sim.err().find("armed"), std::string::npos) << sim.err();
 }
 
 // One flight of the four-flight demonstration from the companion computer:
@@ -206,15 +217,8 @@ TEST(VehicleCli, AFlightBesideTheAutopilotLandsOnThePad) {
                            " --station " + url + " --station-token " +
                            (data / "tokens" / "vehicle.token").string());
   ASSERT_EQ(vehicle.exit_code, 0) << vehicle.err;
-  const auto flights = flights_from_events(slurp(out / "events.csv"));
-  ASSERT_EQ(flights.size(), 1u) << vehicle.err;
-  using V = std::vector<std::string>;
-  EXPECT_EQ(flights[0].states, (V{"takeoff", "mission", "landing", "charging"}));
-  EXPECT_EQ(flights[0].causes, (V{"start", "takeoff_done", "mission_done", "touchdown"}));
-  const auto rows = aerie::testing::csv_rows(slurp(out / "flights.csv"));
-  ASSERT_EQ(rows.size(), 2u);
-  EXPECT_EQ(rows[1][3], "pad");
-  EXPECT_EQ(rows[1][4], "") << "no truth on the companion's side";
+  ASSERT_EQ(sim.wait(), 0) << sim.err();
+  expect_one_flight_on_the_pad(out, sim.out());
   const auto resources = aerie::testing::csv_rows(slurp(out / "resources.csv"));
   ASSERT_EQ(resources.size(), 2u) << "the header and the row at the start";
   EXPECT_EQ(resources[1][2], "0") << "no flight yet";
@@ -222,13 +226,7 @@ TEST(VehicleCli, AFlightBesideTheAutopilotLandsOnThePad) {
   EXPECT_EQ(v["final_state"], "charging");
   EXPECT_GT(v["camera_frames"].get<int>(), 100);
   EXPECT_GT(v["landing_targets_sent"].get<int>(), 20) << "the pad, for PX4's precision landing";
-
-  ASSERT_EQ(sim.wait(), 0) << sim.err();
   const auto j = nlohmann::json::parse(sim.out());
-  EXPECT_EQ(j["liftoffs"], 1);
-  EXPECT_EQ(j["touchdowns_on_pad"], 1);
-  EXPECT_EQ(j["crashes"], 0);
-  EXPECT_LT(j["max_lag_s"].get<double>(), 0.5);
   EXPECT_EQ(j["landing_targets"], v["landing_targets_sent"]) << "every one heard";
 
   const auto status = run_aerie("station status " + url + op);
@@ -238,4 +236,60 @@ TEST(VehicleCli, AFlightBesideTheAutopilotLandsOnThePad) {
   ASSERT_TRUE(st["vehicle"].is_object()) << status.out;
   EXPECT_EQ(st["vehicle"]["state"], "charging");
   EXPECT_EQ(st["vehicle"]["flights"], 1);
+}
+
+// ArduCopter's GUIDED, with the vehicle file's companion.autopilot:
+// ardupilot read by both programs. A companion whose file says PX4 is
+// refused by what the autopilot's heartbeat says. Then the takeoff through
+// MAV_CMD_NAV_TAKEOFF, and the companion killed in the air: GUIDED holds
+// the last target, and the GCS failsafe (FS_GCS_TIMEOUT 5 s, FS_GCS_ENABLE
+// land) lands the vehicle where it is and it disarms; nothing crashes.
+TEST(VehicleCli, WithArduPilotKillingTheCompanionLandsTheVehicleWithTheGcsFailsafe) {
+  TempDir dir;
+  const fs::path ardupilot = pelican_with(dir.path, "autopilot: px4", "autopilot: ardupilot");
+  ASSERT_FALSE(ardupilot.empty());
+  AerieProcess sim("sim " + kFourFlights + " --set vehicle=" + ardupilot.string() +
+                       " --autopilot udp://127.0.0.1:24555 --realtime 5 --duration 80s --json",
+                   dir.path, "sim");
+  ASSERT_TRUE(wait_for([&] { return sim.err().find("listening") != std::string::npos; }, 30.0))
+      << sim.err();
+  const auto px4 = run_aerie("vehicle " + kFourFlights + " --mavlink udp://127.0.0.1:24555");
+  EXPECT_EQ(px4.exit_code, 2);
+  EXPECT_NE(px4.err.find("aerie: the autopilot at 127.0.0.1:24555 says in its heartbeat that it "
+                         "runs ArduPilot, but the vehicle file's companion.autopilot is px4\n"),
+            std::string::npos)
+      << px4.err;
+
+  std::string said;
+  kill_the_companion_in_the_mission(
+      sim, "--vehicle " + ardupilot.string() + " --mavlink udp://127.0.0.1:24555", dir.path, said);
+  const auto guided = said.find("mode LOITER -> GUIDED");
+  ASSERT_NE(guided, std::string::npos) << said;
+  const auto takeoff = said.find("takeoff to 1.0 m", guided);
+  ASSERT_NE(takeoff, std::string::npos) << said;
+  const auto lost = said.find("GCS failsafe: LAND", takeoff);
+  ASSERT_NE(lost, std::string::npos) << said;
+  EXPECT_NE(said.find("disarmed", lost), std::string::npos) << said;
+  EXPECT_EQ(said.find("offboard lost"), std::string::npos) << "PX4's failsafe is not ArduPilot's";
+}
+
+// One flight of the four-flight demonstration beside ArduCopter's GUIDED:
+// the same sequence, on the pad.
+TEST(VehicleCli, AFlightBesideArduPilotLandsOnThePad) {
+  TempDir dir;
+  const fs::path ardupilot = pelican_with(dir.path, "autopilot: px4", "autopilot: ardupilot");
+  ASSERT_FALSE(ardupilot.empty());
+  AerieProcess sim("sim " + kFourFlights + " --set vehicle=" + ardupilot.string() +
+                       " --autopilot udp://127.0.0.1:24556 --realtime 5 --duration 7m --json",
+                   dir.path, "sim");
+  ASSERT_TRUE(wait_for([&] { return sim.err().find("listening") != std::string::npos; }, 30.0))
+      << sim.err();
+  const fs::path out = dir.path / "vehicle";
+  const auto vehicle =
+      run_aerie("vehicle " + kFourFlights + " --vehicle " + ardupilot.string() +
+                " --mavlink udp://127.0.0.1:24556 --duration 6m --out " + out.string());
+  ASSERT_EQ(vehicle.exit_code, 0) << vehicle.err;
+  ASSERT_EQ(sim.wait(), 0) << sim.err();
+  expect_one_flight_on_the_pad(out, sim.out());
+  EXPECT_NE(sim.err().find("takeoff to 1.0 m"), std::string::npos) << sim.err();
 }

@@ -4,7 +4,8 @@
 // sequence of master states, flight by flight, as the full stack flies
 // (tests/cli/sim_cli_test.cpp, SimCli.FourFlightsFollowThePapersSequence),
 // the three landings on the pad by the simulator's truth, and the fourth
-// an emergency landing in place. Label `long`.
+// an emergency landing in place; beside PX4's rules and beside ArduCopter's.
+// Label `long`.
 
 #include <gtest/gtest.h>
 
@@ -14,6 +15,7 @@
 #include "aerie_process.hpp"
 #include "flight_states.hpp"
 #include "run_aerie.hpp"
+#include "vehicle_files.hpp"
 
 namespace fs = std::filesystem;
 using aerie::testing::AerieProcess;
@@ -22,18 +24,27 @@ using aerie::testing::slurp;
 using aerie::testing::source_path;
 using aerie::testing::wait_for;
 
-TEST(VehicleLong, TheFourFlightDemonstrationFliesBesideTheAutopilot) {
-  const fs::path dir =
-      fs::temp_directory_path() / ("aerie_vehicle_long_" + std::to_string(::getpid()));
+namespace {
+
+// The demonstration with the vehicle file's companion.autopilot set to
+// `autopilot`, the simulated autopilot listening on `port`.
+void fly_the_four_flights(const std::string& autopilot, int port) {
+  const fs::path dir = fs::temp_directory_path() /
+                       ("aerie_vehicle_long_" + autopilot + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
+  const fs::path vehicle_file =
+      aerie::testing::pelican_with(dir, "autopilot: px4", "autopilot: " + autopilot);
+  ASSERT_FALSE(vehicle_file.empty());
   const std::string scenario = source_path("config/scenarios/four-flights.yaml");
-  AerieProcess sim("sim " + scenario + " --autopilot udp://127.0.0.1:24560 --realtime 10 --json",
+  const std::string at = "udp://127.0.0.1:" + std::to_string(port);
+  AerieProcess sim("sim " + scenario + " --set vehicle=" + vehicle_file.string() + " --autopilot " +
+                       at + " --realtime 10 --json",
                    dir, "sim");
   ASSERT_TRUE(wait_for([&] { return sim.err().find("listening") != std::string::npos; }, 30.0))
       << sim.err();
-  const auto vehicle = run_aerie("vehicle " + scenario + " --mavlink udp://127.0.0.1:24560 --out " +
-                                 (dir / "vehicle").string());
+  const auto vehicle = run_aerie("vehicle " + scenario + " --vehicle " + vehicle_file.string() +
+                                 " --mavlink " + at + " --out " + (dir / "vehicle").string());
   ASSERT_EQ(vehicle.exit_code, 0) << vehicle.err;
 
   const auto f = aerie::testing::flights_from_events(slurp(dir / "vehicle" / "events.csv"));
@@ -62,4 +73,14 @@ TEST(VehicleLong, TheFourFlightDemonstrationFliesBesideTheAutopilot) {
   EXPECT_EQ(j["crashes"], 0);
   EXPECT_LT(j["max_lag_s"].get<double>(), 0.5);
   fs::remove_all(dir);
+}
+
+}  // namespace
+
+TEST(VehicleLong, TheFourFlightDemonstrationFliesBesidePx4) {
+  fly_the_four_flights("px4", 24560);
+}
+
+TEST(VehicleLong, TheFourFlightDemonstrationFliesBesideArduPilot) {
+  fly_the_four_flights("ardupilot", 24561);
 }

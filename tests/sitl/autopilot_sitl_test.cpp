@@ -81,8 +81,9 @@ class Companion {
 bool armed(const Heard& h) {
   return h.heartbeat && (h.heartbeat->base_mode & ml::kModeFlagSafetyArmed) != 0;
 }
-std::optional<ml::Px4Mode> mode(const Heard& h) {
-  return h.heartbeat ? ml::px4_mode_of(h.heartbeat->custom_mode) : std::nullopt;
+std::optional<ml::FlightMode> mode(const Heard& h) {
+  return h.heartbeat ? ml::flight_mode_of(ml::Autopilot::kPx4, h.heartbeat->custom_mode)
+                     : std::nullopt;
 }
 
 }  // namespace
@@ -127,7 +128,7 @@ TEST(AutopilotSitl, ACompanionFliesOffboardAndItsSilenceLandsThePadWithTheFailsa
     c.listen(10);
   }
   ASSERT_TRUE(c.heard.position) << "LOCAL_POSITION_NED streams to whoever sent a HEARTBEAT";
-  const uint32_t offboard = ml::px4_custom_mode(ml::Px4Mode::kOffboard);
+  const uint32_t offboard = ml::custom_mode(ml::Autopilot::kPx4, ml::FlightMode::kOffboard);
   const float main_mode = static_cast<float>((offboard >> 16) & 0xFF);
   EXPECT_EQ(c.command(ml::MavCmd::kDoSetMode, ml::kModeFlagCustomModeEnabled, main_mode),
             static_cast<uint8_t>(ml::MavResult::kDenied))
@@ -175,7 +176,7 @@ TEST(AutopilotSitl, ACompanionFliesOffboardAndItsSilenceLandsThePadWithTheFailsa
   }
   ASSERT_GT(climbed_at, 0.0) << "the vehicle never climbed to the setpoint";
   EXPECT_TRUE(armed(c.heard));
-  EXPECT_EQ(mode(c.heard), ml::Px4Mode::kOffboard);
+  EXPECT_EQ(mode(c.heard), ml::FlightMode::kOffboard);
   run_for(since() + 2.0);
   EXPECT_GE(frames, 5u) << "about 7 camera frames a second on the sitl:// channel";
   EXPECT_EQ(frame_width, vehicle->camera.model.width());
@@ -186,7 +187,7 @@ TEST(AutopilotSitl, ACompanionFliesOffboardAndItsSilenceLandsThePadWithTheFailsa
   while (since() < silent_at + 30.0 && (armed(c.heard) || !c.heard.heartbeat) && wall_s() < 240.0)
     run_for(since() + 0.2);
   EXPECT_FALSE(armed(c.heard)) << "landed and disarmed within 30 s of the silence";
-  EXPECT_EQ(mode(c.heard), ml::Px4Mode::kLand);
+  EXPECT_EQ(mode(c.heard), ml::FlightMode::kLand);
   bool told = false;
   for (const auto& s : c.heard.texts)
     told = told || s.find("offboard lost: failsafe AUTO.LAND") == 0;

@@ -237,8 +237,13 @@ void Engine::enter(MasterState s, const VehicleInputs& in, VehicleCommands& cmd)
     case S::kRelanding:
       takeoff_.start({home_, 0.0, true, c_.params.charging.hop_height_m}, in.t);
       break;
+    case S::kAutopilotControl:
+      took_over_ = true;
+      cmd.set_camera(false);
+      break;
     case S::kLandedAway:
-      end_flight(in, "emergency");
+      end_flight(in, took_over_ ? "autopilot" : "emergency");
+      took_over_ = false;
       cmd.disarm();
       cmd.set_camera(false);
       break;
@@ -471,6 +476,12 @@ void Engine::step_state(const VehicleInputs& in, VehicleCommands& cmd) {
     storage_failure_unlogged_ = false;
     log(in, std::string(to_string(E::kStorageFailed)), state(), state(), *storage_failing_);
   }
+  // Companion mode: the autopilot flying on its own (its failsafe, an
+  // operator) is obeyed, never fought; nothing more is commanded.
+  if (flying && state() != S::kAutopilotControl && !in.autopilot_in_control.empty()) {
+    raise(E::kAutopilotTookOver, in, cmd, in.autopilot_in_control);
+    return;
+  }
   // In the air: the state means it and the loops fly (not idling on the pad).
   for (Event e : health_.update(in, flying && in.armed && !in.motors_idle)) {
     raise(e == E::kPositionNotHeld && drifting_from_home(in) ? E::kPositionNotHeldHomeUpwind : e,
@@ -546,6 +557,7 @@ void Engine::step_state(const VehicleInputs& in, VehicleCommands& cmd) {
       if (emergency_.status() == ActionStatus::kSucceeded) raise(E::kTouchdown, in, cmd);
       return;
     case S::kEmergencyControl:
+    case S::kAutopilotControl:
       if (!in.armed) raise(E::kTouchdown, in, cmd);
       return;
     case S::kCharging:

@@ -14,7 +14,8 @@ using E = Event;
 // on a dirty pad, a bounded search ending in a landing in place, the
 // estimate-loss controller, a standby on the pad after a takeoff that a
 // transient fault stopped, charging before a takeoff when the charge is
-// short, and the terminal states that wait for a human.
+// short, the autopilot taking over beside a companion computer, and the
+// terminal states that wait for a human.
 constexpr std::array kTable{
     Transition{S::kIdle, E::kStart, S::kTakeoff},
     Transition{S::kIdle, E::kChargeNeeded, S::kCharging},
@@ -53,6 +54,12 @@ constexpr std::array kTable{
     Transition{S::kEmergencyLanding, E::kTouchdown, S::kLandedAway},
     Transition{S::kEmergencyLanding, E::kStateEstimateLost, S::kEmergencyControl},
     Transition{S::kEmergencyControl, E::kTouchdown, S::kLandedAway},
+    Transition{S::kTakeoff, E::kAutopilotTookOver, S::kAutopilotControl},
+    Transition{S::kMission, E::kAutopilotTookOver, S::kAutopilotControl},
+    Transition{S::kLanding, E::kAutopilotTookOver, S::kAutopilotControl},
+    Transition{S::kRelanding, E::kAutopilotTookOver, S::kAutopilotControl},
+    Transition{S::kEmergencyLanding, E::kAutopilotTookOver, S::kAutopilotControl},
+    Transition{S::kAutopilotControl, E::kTouchdown, S::kLandedAway},
     Transition{S::kCharging, E::kChargingComplete, S::kTakeoff},
     Transition{S::kCharging, E::kChargingFailed, S::kRelanding},
     Transition{S::kCharging, E::kChargeRetriesExhausted, S::kGrounded},
@@ -86,6 +93,7 @@ bool MasterStateMachine::airborne(MasterState s) {
     case S::kLanding:
     case S::kEmergencyLanding:
     case S::kEmergencyControl:
+    case S::kAutopilotControl:
     case S::kRelanding:
       return true;
     default:
@@ -107,6 +115,8 @@ std::string_view to_string(MasterState s) {
       return "emergency_landing";
     case S::kEmergencyControl:
       return "emergency_control";
+    case S::kAutopilotControl:
+      return "autopilot_control";
     case S::kCharging:
       return "charging";
     case S::kRelanding:
@@ -174,6 +184,8 @@ std::string_view to_string(Event e) {
       return "position_not_held_home_upwind";
     case E::kStateEstimateLost:
       return "state_estimate_lost";
+    case E::kAutopilotTookOver:
+      return "autopilot_took_over";
     case E::kGeofenceBreach:
       return "geofence_breach";
     case E::kChargingComplete:

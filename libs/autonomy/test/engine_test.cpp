@@ -354,6 +354,34 @@ TEST(Engine, AnInvalidEstimateInTheAirHandsOverToTheEmergencyController) {
   EXPECT_EQ(s.engine->state(), MasterState::kLandedAway);
 }
 
+// Companion mode: the autopilot takes over in the air (its failsafe, an
+// operator's mode change). The engine obeys: it commands nothing more, and
+// once the autopilot has disarmed the flight ends away from the pad,
+// waiting for a human, with the autopilot's words kept.
+TEST(Engine, AnAutopilotThatTakesOverIsObeyedAndTheFlightEndsWaitingForAHuman) {
+  Script s = in_mission();
+  const size_t queued = s.vehicle.queue.size();
+  s.in.autopilot_in_control = "the autopilot left OFFBOARD for AUTO.RTL: RC override";
+  s.run(s.t + 0.1);
+  EXPECT_EQ(s.engine->state(), MasterState::kAutopilotControl);
+  ASSERT_FALSE(s.engine->events().empty());
+  EXPECT_EQ(s.engine->events().back().event, "autopilot_took_over");
+  EXPECT_EQ(s.engine->events().back().detail,
+            "the autopilot left OFFBOARD for AUTO.RTL: RC override");
+  EXPECT_TRUE(s.vehicle.armed) << "no disarm asked of a vehicle in the air";
+  EXPECT_FALSE(s.vehicle.emergency);
+  EXPECT_LE(s.vehicle.queue.size(), queued) << "nothing new to fly";
+  s.run(s.t + 30.0);  // however long the autopilot takes
+  EXPECT_EQ(s.engine->state(), MasterState::kAutopilotControl);
+  s.vehicle.disarm();  // the autopilot has landed it and disarmed
+  s.run(s.t + 0.2);
+  EXPECT_EQ(s.engine->state(), MasterState::kLandedAway);
+  ASSERT_FALSE(s.engine->flights().empty());
+  EXPECT_EQ(s.engine->flights().back().outcome, "autopilot");
+  s.run(s.t + 60.0);
+  EXPECT_EQ(s.engine->state(), MasterState::kLandedAway) << "waits for a human";
+}
+
 // The pad estimate moved after the descent was planned (an estimator that
 // was wrong when the pad was first seen): the line ends above the pad. The
 // approach is aborted touchdown_timeout_s later, not hovered in for ever.

@@ -38,7 +38,8 @@ TEST(Master, EveryStateIsReachableFromIdle) {
     }
   }
   for (S s : {S::kTakeoff, S::kMission, S::kLanding, S::kEmergencyLanding, S::kEmergencyControl,
-              S::kCharging, S::kRelanding, S::kStandby, S::kLandedAway, S::kGrounded, S::kDone}) {
+              S::kAutopilotControl, S::kCharging, S::kRelanding, S::kStandby, S::kLandedAway,
+              S::kGrounded, S::kDone}) {
     EXPECT_TRUE(reached.count(s)) << to_string(s);
   }
 }

@@ -9,7 +9,33 @@ namespace aerie::autopilot {
 namespace ml = mavlink;
 
 AutopilotLink::AutopilotLink(ml::Transport& transport, Commander& commander, AutopilotLinkParams p)
-    : transport_(transport), commander_(commander), p_(p) {}
+    : transport_(transport), commander_(commander), p_(p) {
+  const Duration state = Duration::period_of(p.state_hz), status = Duration::period_of(p.status_hz);
+  for (uint32_t id : {ml::AttitudeQuaternion::kId, ml::LocalPositionNed::kId, ml::HighresImu::kId})
+    streams_.push_back({id, state, state, Timestamp{}});
+  for (uint32_t id : {ml::ExtendedSysState::kId, ml::BatteryStatus::kId})
+    streams_.push_back({id, status, status, Timestamp{}});
+}
+
+// MAV_CMD_SET_MESSAGE_INTERVAL (common.xml): param1 the message id, param2
+// the interval in microseconds, -1 to stop it, 0 for its default rate.
+CommandOutcome AutopilotLink::set_interval(const ml::CommandLong& c) {
+  const float id = c.param1, us = c.param2;
+  Stream* stream = nullptr;
+  for (Stream& s : streams_)
+    if (std::isfinite(id) && static_cast<double>(id) == static_cast<double>(s.id)) stream = &s;
+  if (!stream) return {ml::MavResult::kUnsupported, "SET_MESSAGE_INTERVAL: not a streamed message"};
+  if (us == -1.0f) {
+    stream->period.reset();
+  } else if (us == 0.0f) {
+    stream->period = stream->default_period;
+  } else if (std::isfinite(us) && us >= 1000.0f && us <= 1e8f) {  // 1 kHz to one per 100 s
+    stream->period = Duration::nanoseconds(static_cast<int64_t>(std::llround(us * 1e3)));
+  } else {
+    return {ml::MavResult::kDenied, "SET_MESSAGE_INTERVAL: an interval of 1 ms to 100 s, -1 or 0"};
+  }
+  return {ml::MavResult::kAccepted, "interval set"};
+}
 
 uint32_t AutopilotLink::boot_ms(Timestamp now) {
   return static_cast<uint32_t>(std::max<int64_t>(0, now.ns() / 1'000'000));
@@ -28,6 +54,7 @@ void AutopilotLink::handle(Timestamp now, const ml::Frame& f, const Preflight& p
   if (!m) return;
   if (std::holds_alternative<ml::Heartbeat>(*m)) {
     ++stats_.heartbeats_in;
+    commander_.heartbeat_received(now);  // the companion is alive (ArduPilot's GCS failsafe)
   } else if (std::holds_alternative<ml::LandingTarget>(*m)) {
     ++stats_.landing_targets;
   } else if (const auto* s = std::get_if<ml::SetPositionTargetLocalNed>(&*m)) {
@@ -45,7 +72,9 @@ void AutopilotLink::handle(Timestamp now, const ml::Frame& f, const Preflight& p
     const bool for_us = c->target_system == 0 || c->target_system == p_.self.system_id;
     if (!for_us) return;
     ++stats_.commands;
-    const CommandOutcome o = commander_.command(now, *c, preflight);
+    const CommandOutcome o = c->command == static_cast<uint16_t>(ml::MavCmd::kSetMessageInterval)
+                                 ? set_interval(*c)
+                                 : commander_.command(now, *c, preflight);
     ml::CommandAck ack;
     ack.command = c->command;
     ack.result = static_cast<uint8_t>(o.result);
@@ -90,6 +119,29 @@ ml::BatteryStatus battery_status(const AutopilotTelemetry& tm) {
 
 }  // namespace
 
+void AutopilotLink::send_stream(uint32_t id, uint32_t ms, const AutopilotTelemetry& tm) {
+  switch (id) {
+    case ml::AttitudeQuaternion::kId:
+      send(ml::attitude_of(tm.estimate, ms));
+      return;
+    case ml::LocalPositionNed::kId:
+      send(ml::local_position_of(tm.estimate, ms));
+      return;
+    case ml::HighresImu::kId:
+      if (tm.imu) send(ml::highres_imu_of(*tm.imu));
+      return;
+    case ml::ExtendedSysState::kId: {
+      ml::ExtendedSysState x;
+      x.landed_state = tm.landed ? 1 : 2;  // MAV_LANDED_STATE_ON_GROUND, _IN_AIR
+      send(x);
+      return;
+    }
+    case ml::BatteryStatus::kId:
+      send(battery_status(tm));
+      return;
+  }
+}
+
 std::vector<CommanderEvent> AutopilotLink::send_due(Timestamp now, const AutopilotTelemetry& tm) {
   std::vector<CommanderEvent> events = commander_.take_events();
   for (const CommanderEvent& e : events) {
@@ -103,18 +155,10 @@ std::vector<CommanderEvent> AutopilotLink::send_due(Timestamp now, const Autopil
     send(commander_.heartbeat());
     next_heartbeat_ = now + Duration::period_of(p_.heartbeat_hz);
   }
-  if (now >= next_state_) {
-    send(ml::attitude_of(tm.estimate, ms));
-    send(ml::local_position_of(tm.estimate, ms));
-    if (tm.imu) send(ml::highres_imu_of(*tm.imu));
-    next_state_ = now + Duration::period_of(p_.state_hz);
-  }
-  if (now >= next_status_) {
-    ml::ExtendedSysState x;
-    x.landed_state = tm.landed ? 1 : 2;  // MAV_LANDED_STATE_ON_GROUND, _IN_AIR
-    send(x);
-    send(battery_status(tm));
-    next_status_ = now + Duration::period_of(p_.status_hz);
+  for (Stream& s : streams_) {
+    if (!s.period || now < s.next) continue;
+    send_stream(s.id, ms, tm);
+    s.next = now + *s.period;
   }
   return events;
 }

@@ -4,7 +4,7 @@ namespace aerie::autopilot {
 
 namespace ml = mavlink;
 
-LoopbackFixture::LoopbackFixture() {
+LoopbackFixture::LoopbackFixture(CommanderParams p) : commander(p) {
   ml::LinkAddress in;
   in.kind = ml::LinkAddress::Kind::kUdpIn;
   in.host = "127.0.0.1";

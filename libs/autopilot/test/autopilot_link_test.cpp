@@ -96,12 +96,12 @@ TEST(AutopilotLink, ACompanionComputerEntersOffboardAndItsSilenceLands) {
   };
   step(1.5, true);
   companion.send(command(ml::MavCmd::kComponentArmDisarm, 1));
-  const uint32_t offboard = ml::px4_custom_mode(ml::Px4Mode::kOffboard);
+  const uint32_t offboard = ml::custom_mode(ml::Autopilot::kPx4, ml::FlightMode::kOffboard);
   companion.send(command(ml::MavCmd::kDoSetMode, ml::kModeFlagCustomModeEnabled,
                          static_cast<float>((offboard >> 16) & 0xFF), 0));
   step(3.0, true);
   EXPECT_TRUE(commander.armed());
-  EXPECT_EQ(commander.mode(), ml::Px4Mode::kOffboard);
+  EXPECT_EQ(commander.mode(), ml::FlightMode::kOffboard);
   ASSERT_TRUE(link.setpoint().has_value());
   EXPECT_LT((link.setpoint()->p_WB - hover.p_WB).norm(), 1e-5) << "the setpoint, back in ENU";
 
@@ -114,10 +114,11 @@ TEST(AutopilotLink, ACompanionComputerEntersOffboardAndItsSilenceLands) {
 
   // The companion computer goes silent: the offboard-loss failsafe after 1 s.
   step(4.5, false);
-  EXPECT_EQ(commander.mode(), ml::Px4Mode::kLand);
+  EXPECT_EQ(commander.mode(), ml::FlightMode::kLand);
   const auto beats = companion.all<ml::Heartbeat>();
   ASSERT_GE(beats.size(), 4u) << "1 Hz over 4.5 s";
-  EXPECT_EQ(ml::px4_mode_of(beats.back().custom_mode), ml::Px4Mode::kLand);
+  EXPECT_EQ(ml::flight_mode_of(ml::Autopilot::kPx4, beats.back().custom_mode),
+            ml::FlightMode::kLand);
   EXPECT_NE(beats.back().base_mode & ml::kModeFlagSafetyArmed, 0);
   const auto texts = companion.all<ml::StatusText>();
   bool told = false;

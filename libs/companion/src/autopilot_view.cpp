@@ -38,7 +38,9 @@ void TelemetryReader::on_message(const ml::Message& m, ml::Endpoint from, double
     ++view_.heartbeats;
     view_.last_heartbeat_wall_s = wall_s;
     view_.armed = (h->base_mode & ml::kModeFlagSafetyArmed) != 0;
-    view_.mode = ml::px4_mode_of(h->custom_mode);
+    view_.firmware = ml::autopilot_of(h->autopilot);
+    view_.mode =
+        view_.firmware ? ml::flight_mode_of(*view_.firmware, h->custom_mode) : std::nullopt;
     return;
   }
   if (view_.autopilot != from) return;  // only the followed autopilot's telemetry

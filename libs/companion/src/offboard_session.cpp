@@ -15,9 +15,11 @@ const char* to_string(OffboardPhase p) {
     case OffboardPhase::kStreaming:
       return "streaming";
     case OffboardPhase::kSwitching:
-      return "switching to OFFBOARD";
+      return "switching mode";
     case OffboardPhase::kArming:
       return "arming";
+    case OffboardPhase::kTakingOff:
+      return "taking off";
     case OffboardPhase::kEngaged:
       return "engaged";
     case OffboardPhase::kRefused:
@@ -28,30 +30,22 @@ const char* to_string(OffboardPhase p) {
   return "?";
 }
 
-namespace {
+OffboardSession::OffboardSession(OffboardParams p, ml::Autopilot firmware, ml::Endpoint self,
+                                 ml::Endpoint autopilot)
+    : p_(p), firmware_(firmware), self_(self), autopilot_(autopilot), commands_(p.commands, self) {}
 
-// DO_SET_MODE's parameters for a PX4 mode (px4_modes.hpp's packing).
-struct ModeParams {
-  float base, main, sub;
-};
-ModeParams mode_params(ml::Px4Mode m) {
-  const uint32_t c = ml::px4_custom_mode(m);
-  return {static_cast<float>(ml::kModeFlagCustomModeEnabled), static_cast<float>((c >> 16) & 0xFF),
-          static_cast<float>((c >> 24) & 0xFF)};
-}
-
-}  // namespace
-
-OffboardSession::OffboardSession(OffboardParams p, ml::Endpoint self, ml::Endpoint autopilot)
-    : p_(p), self_(self), autopilot_(autopilot), commands_(p.commands, self) {}
-
-void OffboardSession::submit(Timestamp now, MavCmd cmd, float p1, float p2, float p3) {
+void OffboardSession::submit(Timestamp now, MavCmd cmd, float p1, float p2, float p3, float p7) {
   ml::CommandLong c;
   c.target_system = autopilot_.system_id;
   c.target_component = autopilot_.component_id;
   c.command = static_cast<uint16_t>(cmd);
-  c.param1 = p1, c.param2 = p2, c.param3 = p3;
+  c.param1 = p1, c.param2 = p2, c.param3 = p3, c.param7 = p7;
   (void)commands_.submit(now, c);  // one of each in flight: a repeat waits for the first
+}
+
+void OffboardSession::ask_mode(Timestamp now, ml::FlightMode m) {
+  const ml::SetModeParams p = ml::set_mode_params(firmware_, m);
+  submit(now, MavCmd::kDoSetMode, p.base, p.custom, p.sub);
 }
 
 void OffboardSession::engage(Timestamp now) {
@@ -60,8 +54,7 @@ void OffboardSession::engage(Timestamp now) {
 }
 
 void OffboardSession::land(Timestamp now) {
-  const ModeParams m = mode_params(ml::Px4Mode::kLand);
-  submit(now, MavCmd::kDoSetMode, m.base, m.main, m.sub);
+  ask_mode(now, ml::FlightMode::kLand);
   if (phase_ != OffboardPhase::kEnded) phase_ = OffboardPhase::kIdle;
 }
 
@@ -110,7 +103,7 @@ void OffboardSession::to(OffboardPhase p, Timestamp now) {
 
 void OffboardSession::advance(Timestamp now, const AutopilotView& view) {
   const double in_phase_s = (now - phase_since_).seconds();
-  const bool offboard = view.mode == ml::Px4Mode::kOffboard;
+  const bool offboard = view.mode == ml::FlightMode::kOffboard;  // or GUIDED
   switch (phase_) {
     case OffboardPhase::kIdle:
     case OffboardPhase::kEnded:
@@ -122,25 +115,39 @@ void OffboardSession::advance(Timestamp now, const AutopilotView& view) {
       const bool proven =
           streaming_since_ && (now - *streaming_since_).seconds() >= p_.stream_before_offboard_s;
       if (!proven) return;
-      const ModeParams m = mode_params(ml::Px4Mode::kOffboard);
-      submit(now, MavCmd::kDoSetMode, m.base, m.main, m.sub);
+      ask_mode(now, ml::FlightMode::kOffboard);
       to(OffboardPhase::kSwitching, now);
       return;
     }
     case OffboardPhase::kSwitching:
-      if (!confirmed(now, MavCmd::kDoSetMode, "OFFBOARD", offboard, view)) return;
+      if (!confirmed(now, MavCmd::kDoSetMode, name(ml::FlightMode::kOffboard), offboard, view))
+        return;
       submit(now, MavCmd::kComponentArmDisarm, 1.0f);
       to(OffboardPhase::kArming, now);
       return;
-    case OffboardPhase::kArming:
-      if (confirmed(now, MavCmd::kComponentArmDisarm, "arming", view.armed && offboard, view))
+    case OffboardPhase::kArming: {
+      if (!confirmed(now, MavCmd::kComponentArmDisarm, "arming", view.armed && offboard, view))
+        return;
+      // Armed in GUIDED on the ground, ArduCopter waits to be told to take off.
+      const bool takeoff = firmware_ == ml::Autopilot::kArduPilot && view.landed != false;
+      if (takeoff) {
+        submit(now, MavCmd::kNavTakeoff, 0, 0, 0, static_cast<float>(p_.takeoff_altitude_m));
+        to(OffboardPhase::kTakingOff, now);
+      } else {
+        to(OffboardPhase::kEngaged, now);
+      }
+      return;
+    }
+    case OffboardPhase::kTakingOff:
+      // The answer is the confirmation: the climb's setpoints take over at once.
+      if (confirmed(now, MavCmd::kNavTakeoff, "the takeoff", true, view))
         to(OffboardPhase::kEngaged, now);
       return;
     case OffboardPhase::kEngaged:
       if (!view.armed || !offboard) {
         why_ = !view.armed ? "the autopilot disarmed"
-                           : std::string("the autopilot left OFFBOARD for ") +
-                                 (view.mode ? ml::to_string(*view.mode) : "a mode not known here");
+                           : std::string("the autopilot left ") + name(ml::FlightMode::kOffboard) +
+                                 " for " + (view.mode ? name(*view.mode) : "a mode not known here");
         if (!view.texts.empty()) why_ += ": " + view.texts.back();
         to(OffboardPhase::kEnded, now);
       }

@@ -26,10 +26,18 @@ namespace {
 
 constexpr ml::Endpoint kCompanion{1, 191}, kAutopilot{1, 1};
 
+ap::CommanderParams commander_for(ml::Autopilot a) {
+  ap::CommanderParams p;
+  p.autopilot = a;
+  return p;
+}
+
 struct Bench {
+  explicit Bench(ml::Autopilot a = ml::Autopilot::kPx4)
+      : fixture(commander_for(a)), session{co::OffboardParams{}, a, kCompanion, kAutopilot} {}
   ap::LoopbackFixture fixture;
   co::TelemetryReader reader;
-  co::OffboardSession session{co::OffboardParams{}, kCompanion, kAutopilot};
+  co::OffboardSession session;
   double t = 0.0;
   std::set<co::OffboardPhase> phases;
 
@@ -66,9 +74,9 @@ TEST(OffboardSession, StreamsFirstIsRefusedUntilTheChecksPassThenEngages) {
   b.session.engage(Timestamp{});
   b.run(1.4, 3.0);
   EXPECT_EQ(b.session.phase(), co::OffboardPhase::kStreaming) << "no switch before 1.5 s of stream";
-  EXPECT_EQ(b.fixture.commander.mode(), ml::Px4Mode::kPosition);
+  EXPECT_EQ(b.fixture.commander.mode(), ml::FlightMode::kPosition);
   b.run(2.5, 3.0);
-  EXPECT_EQ(b.fixture.commander.mode(), ml::Px4Mode::kOffboard);
+  EXPECT_EQ(b.fixture.commander.mode(), ml::FlightMode::kOffboard);
   EXPECT_TRUE(b.phases.count(co::OffboardPhase::kRefused))
       << "armed too early: " << b.session.why();
   EXPECT_NE(
@@ -96,13 +104,43 @@ TEST(OffboardSession, TheAutopilotsFailsafeEndsTheSessionWithItsWords) {
   b.run(4.0, 0.0);
   ASSERT_EQ(b.session.phase(), co::OffboardPhase::kEngaged) << b.session.why();
   b.run(6.0, 0.0, /*silent=*/true);
-  EXPECT_EQ(b.fixture.commander.mode(), ml::Px4Mode::kLand) << "COM_OF_LOSS_T: 1 s";
+  EXPECT_EQ(b.fixture.commander.mode(), ml::FlightMode::kLand) << "COM_OF_LOSS_T: 1 s";
   b.run(6.5, 0.0);
   EXPECT_EQ(b.session.phase(), co::OffboardPhase::kEnded);
   EXPECT_EQ(b.session.why(),
             "the autopilot left OFFBOARD for AUTO.LAND: offboard lost: failsafe AUTO.LAND");
   b.run(10.0, 0.0);
-  EXPECT_EQ(b.fixture.commander.mode(), ml::Px4Mode::kLand) << "never asked back without engage";
+  EXPECT_EQ(b.fixture.commander.mode(), ml::FlightMode::kLand) << "never asked back without engage";
+}
+
+// ArduCopter's GUIDED: the same stream first (harmless there), GUIDED, arming,
+// and on the ground MAV_CMD_NAV_TAKEOFF; then the companion's silence is
+// ArduPilot's GCS failsafe (FS_GCS_TIMEOUT 5 s), which ends the session.
+TEST(OffboardSession, WithArduPilotGuidedArmsThenTakesOffAndTheGcsFailsafeEndsIt) {
+  Bench b(ml::Autopilot::kArduPilot);
+  aerie::msgs::TrajectoryPoint hover;
+  hover.p_WB = Eigen::Vector3d(0, 0, 2);
+  b.session.set_reference(hover);
+  b.session.engage(Timestamp{});
+  b.run(6.0, 0.0);
+  ASSERT_EQ(b.session.phase(), co::OffboardPhase::kEngaged) << b.session.why();
+  EXPECT_TRUE(b.phases.count(co::OffboardPhase::kTakingOff));
+  EXPECT_EQ(b.reader.view().firmware, ml::Autopilot::kArduPilot);
+  EXPECT_EQ(b.reader.view().mode, ml::FlightMode::kOffboard) << "GUIDED, custom mode 4";
+  EXPECT_EQ(b.fixture.commander.mode(), ml::FlightMode::kOffboard);
+  EXPECT_TRUE(b.fixture.commander.armed());
+  ASSERT_TRUE(b.fixture.commander.takeoff());
+  EXPECT_DOUBLE_EQ(b.fixture.commander.takeoff()->altitude_m, 1.0) << "takeoff_altitude_m";
+  EXPECT_FALSE(b.fixture.commander.on_ground());
+
+  b.run(10.0, 0.0, /*silent=*/true);
+  EXPECT_EQ(b.fixture.commander.mode(), ml::FlightMode::kOffboard)
+      << "the stream stopping is no failsafe in GUIDED, nor is a silence shorter than 5 s";
+  b.run(12.0, 0.0, /*silent=*/true);
+  EXPECT_EQ(b.fixture.commander.mode(), ml::FlightMode::kLand);
+  b.run(12.5, 0.0);
+  EXPECT_EQ(b.session.phase(), co::OffboardPhase::kEnded);
+  EXPECT_EQ(b.session.why(), "the autopilot left GUIDED for LAND: GCS failsafe: LAND");
 }
 
 TEST(TelemetryReader, FollowsTheFirstAutopilotHeardAndNoOneElse) {
@@ -115,12 +153,13 @@ TEST(TelemetryReader, FollowsTheFirstAutopilotHeardAndNoOneElse) {
   ml::Heartbeat px4;
   px4.autopilot = ml::kAutopilotPx4;
   px4.base_mode = ml::kModeFlagCustomModeEnabled | ml::kModeFlagSafetyArmed;
-  px4.custom_mode = ml::px4_custom_mode(ml::Px4Mode::kHold);
+  px4.custom_mode = ml::custom_mode(ml::Autopilot::kPx4, ml::FlightMode::kHold);
   r.on_message(px4, kAutopilot, 1.0);
   r.on_message(ml::Heartbeat{}, {2, 1}, 1.0);  // a second vehicle
   EXPECT_EQ(r.view().autopilot, kAutopilot);
   EXPECT_TRUE(r.view().armed);
-  EXPECT_EQ(r.view().mode, ml::Px4Mode::kHold);
+  EXPECT_EQ(r.view().mode, ml::FlightMode::kHold);
+  EXPECT_EQ(r.view().firmware, ml::Autopilot::kPx4);
   EXPECT_FALSE(r.link_lost(3.5, 3.0));
   EXPECT_TRUE(r.link_lost(4.5, 3.0)) << "no heartbeat for 3 s of wall time";
 
@@ -229,10 +268,10 @@ TEST(TelemetryReader, OdometryIsTheEstimateAndTheImuAndGpsAreRead) {
 }
 
 TEST(OffboardSession, AnAcceptedSwitchTheHeartbeatNeverShowsIsNotTakenForOne) {
-  co::OffboardSession session(co::OffboardParams{}, kCompanion, kAutopilot);
+  co::OffboardSession session(co::OffboardParams{}, ml::Autopilot::kPx4, kCompanion, kAutopilot);
   co::AutopilotView view;  // its heartbeat says POSCTL throughout
   view.autopilot = kAutopilot;
-  view.mode = ml::Px4Mode::kPosition;
+  view.mode = ml::FlightMode::kPosition;
   session.set_reference(aerie::msgs::TrajectoryPoint{});
   session.engage(Timestamp{});
   bool answered = false;

@@ -13,7 +13,7 @@
 namespace aerie::runtime {
 
 using Eigen::Vector3d;
-using mavlink::Px4Mode;
+using mavlink::FlightMode;
 using Clock = std::chrono::steady_clock;
 
 namespace {
@@ -21,6 +21,11 @@ namespace {
 // The link's step: received and sent at the state rate, like PX4's
 // onboard link streams its attitude and position.
 constexpr double kLinkRateHz = 50.0;
+
+// ArduCopter's GUIDED holds a position target with velocity that has not
+// been renewed for this long, its velocity and acceleration dropped
+// (mode_guided.cpp, GUIDED_POSVEL_TIMEOUT_MS).
+constexpr double kGuidedTimeout_s = 3.0;
 
 // The fixture's navigator: what the flight stack flies in each mode, as a
 // reference it holds (the flight stack's guidance group asks at 20 Hz).
@@ -34,10 +39,12 @@ class FixtureNavigator {
     entry_.reset();
   }
 
-  /// The reference for `mode` at `t` (none: stay at idle on the ground).
-  std::optional<msgs::TrajectoryPoint> reference(Timestamp t, Px4Mode mode,
+  /// The reference for the commander's mode at `t` (none: stay at idle on
+  /// the ground).
+  std::optional<msgs::TrajectoryPoint> reference(Timestamp t, const autopilot::Commander& commander,
                                                  const msgs::StateEstimate& s, bool landed,
                                                  const std::optional<msgs::TrajectoryPoint>& sp) {
+    const FlightMode mode = commander.mode();
     if (mode != mode_ || !entry_) {
       mode_ = mode;
       entry_ = s;
@@ -49,27 +56,58 @@ class FixtureNavigator {
     r.t = t;
     r.yaw = geometry::yaw_of(entry_->q_WB);
     switch (mode) {
-      case Px4Mode::kOffboard:
+      case FlightMode::kOffboard:
+        if (commander.autopilot() == mavlink::Autopilot::kArduPilot)
+          return guided(t, commander, sp);
         if (!sp) return std::nullopt;
         // On the ground, a setpoint that does not lift it leaves it at idle.
         if (landed && sp->p_WB.z() <= home_.z() + p_.liftoff_setpoint_m) return std::nullopt;
         r = *sp;
         r.t = t;
         return r;
-      case Px4Mode::kPosition:
-      case Px4Mode::kHold:
+      case FlightMode::kPosition:
+      case FlightMode::kHold:
         if (landed) return std::nullopt;
         r.p_WB = entry_->p_WB;
         return r;
-      case Px4Mode::kLand:
+      case FlightMode::kLand:
         return descent(t, entry_->p_WB, entry_t_);
-      case Px4Mode::kReturn:
+      case FlightMode::kReturn:
         return go_home(t, s, landed);
     }
     return std::nullopt;
   }
 
  private:
+  // ArduCopter's GUIDED: on the ground (land complete) the motors idle
+  // whatever it is told; a takeoff climbs straight up to its altitude until
+  // a newer target takes over (a position target ends the takeoff
+  // sub-mode); a target not renewed for kGuidedTimeout_s is held.
+  std::optional<msgs::TrajectoryPoint> guided(Timestamp t, const autopilot::Commander& commander,
+                                              const std::optional<msgs::TrajectoryPoint>& sp) {
+    if (commander.on_ground()) return std::nullopt;
+    const auto& takeoff = commander.takeoff();
+    if (takeoff && (!sp || sp->t <= takeoff->t)) {
+      msgs::TrajectoryPoint r;
+      r.t = t;
+      r.yaw = geometry::yaw_of(entry_->q_WB);
+      const double climbed_m = p_.takeoff_speed_mps * (t - takeoff->t).seconds();
+      r.p_WB = home_ + Vector3d(0, 0, std::min(climbed_m, takeoff->altitude_m));
+      if (climbed_m < takeoff->altitude_m) r.v_WB.z() = p_.takeoff_speed_mps;
+      return r;
+    }
+    if (!sp) return std::nullopt;
+    msgs::TrajectoryPoint r = *sp;
+    r.t = t;
+    if ((t - sp->t).seconds() > kGuidedTimeout_s) {
+      r.v_WB.setZero();
+      r.a_WB.setZero();
+      r.j_WB.setZero();
+      r.s_WB.setZero();
+    }
+    return r;
+  }
+
   // Straight down from `from`, begun at `since`, through the ground until
   // the commander disarms (a LAND asked for on the ground leaves it at idle).
   std::optional<msgs::TrajectoryPoint> descent(Timestamp t, const Vector3d& from,
@@ -106,7 +144,7 @@ class FixtureNavigator {
   }
 
   AutopilotFixtureParams p_;
-  Px4Mode mode_ = Px4Mode::kPosition;
+  FlightMode mode_ = FlightMode::kPosition;
   std::optional<msgs::StateEstimate> entry_;
   Timestamp entry_t_, returned_at_;
   Vector3d home_ = Vector3d::Zero();
@@ -180,7 +218,7 @@ class AutopilotSitl {
       stack_.control().engage_emergency_landing(t, home_z_m_);
       return;
     }
-    const auto ref = navigator_.reference(t, commander_.mode(), s, landed_, link_.setpoint());
+    const auto ref = navigator_.reference(t, commander_, s, landed_, link_.setpoint());
     if (!ref) return;
     if (!loops_on_) {
       stack_.arm(t);

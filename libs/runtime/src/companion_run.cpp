@@ -7,6 +7,7 @@
 #include <variant>
 
 #include "aerie/companion/autopilot_view.hpp"
+#include "aerie/companion/stream_requests.hpp"
 #include "aerie/mavlink/local_ned.hpp"
 #include "aerie/runtime/companion_vehicle.hpp"
 #include "aerie/runtime/offboard_control.hpp"
@@ -33,6 +34,20 @@ std::string address_text(const ml::LinkAddress& a) {
   return a.host + ":" + std::to_string(a.port);
 }
 
+const char* firmware_name(ml::Autopilot a) {
+  return a == ml::Autopilot::kPx4 ? "PX4" : "ArduPilot";
+}
+
+// What the companion reads, at the rates the vehicle file asks for.
+std::vector<companion::StreamRate> asked_rates(const companion::CompanionParams& p) {
+  if (!p.ask_rates) return {};
+  return {{ml::LocalPositionNed::kId, p.state_rate_hz},
+          {ml::AttitudeQuaternion::kId, p.state_rate_hz},
+          {ml::HighresImu::kId, p.state_rate_hz},
+          {ml::ExtendedSysState::kId, p.status_rate_hz},
+          {ml::BatteryStatus::kId, p.status_rate_hz}};
+}
+
 class CompanionRun {
  public:
   CompanionRun(const VehicleConfig& vehicle, const sim::Scenario& site,
@@ -52,7 +67,8 @@ class CompanionRun {
         camera_(std::move(camera)),
         vehicle_(reader_.view(), *camera_),
         state_(reader_.view(), params_.estimate_timeout_s),
-        control_(params_.offboard, self_, autopilot_, reader_.view()),
+        control_(params_.offboard, params_.autopilot, self_, autopilot_, reader_.view()),
+        rates_(asked_rates(params_), params_.offboard.commands, self_, autopilot_),
         stop_({options.duration_s, options.finish_flight_s}) {
     // The payload camera is not on the companion's side in this program.
     config_.payload.reset();
@@ -92,6 +108,7 @@ class CompanionRun {
   CompanionVehicle vehicle_;
   AutopilotStateSource state_;
   OffboardControl control_;
+  companion::StreamRequests rates_;
   std::unique_ptr<Scheduler> scheduler_;
   std::unique_ptr<Onboard> onboard_;
   std::vector<ml::Message> outbox_;  // from the onboard tasks (LANDING_TARGET)
@@ -99,11 +116,12 @@ class CompanionRun {
   Timestamp t0_;
   std::string storage_path_;
   const Clock::time_point wall_start_ = Clock::now();
-  double next_heartbeat_s_ = 0.0;
+  double next_heartbeat_s_ = 0.0;  // on the wall clock, then on the autopilot's
+  bool heartbeat_on_clock_ = false;
   int reported_ = 0;          // the last flight reported to the station
   double next_hour_s_ = 0.0;  // flown time of the next resources row
   uint8_t sequence_ = 0;
-  bool done_ = false;
+  bool done_ = false, rates_said_ = false;
   CompanionRunReport report_;
 };
 
@@ -111,9 +129,18 @@ void CompanionRun::send(const ml::Message& m) {
   if (auto bytes = ml::encode(m, self_, sequence_++)) (void)transport_->send(*bytes);
 }
 
-// The companion's heartbeat (an onboard controller, no autopilot of its own).
+// The companion's heartbeat (an onboard controller, no autopilot of its
+// own), at heartbeat_hz on the autopilot's clock once it is known (the
+// companion's clock: a simulation paced faster than the wall clock hears it
+// at its own pace, as ArduPilot's GCS failsafe must), on the wall clock
+// before.
 void CompanionRun::send_heartbeat_if_due() {
-  const double now = wall_s();
+  const std::optional<Timestamp>& clock = reader_.view().clock;
+  const double now = clock ? clock->seconds() : wall_s();
+  if (clock && !heartbeat_on_clock_) {  // the clock has just become known
+    heartbeat_on_clock_ = true;
+    next_heartbeat_s_ = now;
+  }
   if (now < next_heartbeat_s_) return;
   ml::Heartbeat h;
   h.type = kMavTypeOnboardController;
@@ -132,7 +159,10 @@ void CompanionRun::receive() {
     if (!m) continue;
     reader_.on_message(*m, f.from, wall);
     const auto* ack = std::get_if<ml::CommandAck>(&*m);
-    if (ack && reader_.view().clock) control_.session().on_ack(*reader_.view().clock, *ack, f.from);
+    if (ack && reader_.view().clock) {
+      control_.session().on_ack(*reader_.view().clock, *ack, f.from);
+      rates_.on_ack(*reader_.view().clock, *ack, f.from);
+    }
   }
   const double t_s = reader_.view().clock ? reader_.view().clock->seconds() : 0.0;
   for (std::string& text : reader_.take_texts()) {
@@ -158,6 +188,11 @@ Status CompanionRun::check_link() {
         " component " + std::to_string(v.autopilot->component_id) +
         ", but the vehicle file's companion.system_id and component_id say " +
         std::to_string(autopilot_.system_id) + " and " + std::to_string(autopilot_.component_id)};
+  if (v.firmware != params_.autopilot)
+    return Error{"the autopilot at " + where + " says in its heartbeat that it runs " +
+                 (v.firmware ? firmware_name(*v.firmware) : "neither PX4 nor ArduPilot") +
+                 ", but the vehicle file's companion.autopilot is " +
+                 ml::to_string(params_.autopilot)};
   if (reader_.link_lost(wall_s(), params_.link_timeout_s))
     return Error{"the autopilot at " + where + " has been silent for more than " +
                  std::to_string(static_cast<int>(params_.link_timeout_s)) +
@@ -274,6 +309,13 @@ Result<CompanionRunReport> CompanionRun::run() {
     }
     scheduler_->run_until(*clock);
     for (ml::Message& m : control_.take_messages(*clock)) outbox_.push_back(std::move(m));
+    for (const ml::CommandLong& c : rates_.step(*clock)) outbox_.emplace_back(c);
+    if (rates_.done() && !rates_said_) {
+      rates_said_ = true;
+      report_.rates_refused = rates_.refusals();
+      if (!report_.rates_refused.empty() && options_.on_note)
+        options_.on_note(clock->seconds(), "telemetry rates not taken: " + report_.rates_refused);
+    }
     for (const ml::Message& m : outbox_) {
       if (std::holds_alternative<ml::SetPositionTargetLocalNed>(m)) ++report_.setpoints_sent;
       if (std::holds_alternative<ml::CommandLong>(m)) ++report_.commands_sent;
@@ -312,9 +354,6 @@ Result<CompanionSetup> prepare_companion(const VehicleConfig& vehicle, const sim
     return Error{"vehicle " + vehicle.name +
                  ": its file has no companion: section, which aerie vehicle needs (the "
                  "autopilot it flies beside, docs/companion.md)"};
-  if (vehicle.companion->autopilot != companion::AutopilotKind::kPx4)
-    return Error{"vehicle " + vehicle.name +
-                 ": companion.autopilot: ardupilot (GUIDED) is not flown yet; px4 is"};
   auto planned = guidance::build_mission_trajectory(mission, vehicle.limits, vehicle.planner);
   if (!planned)
     return mission.source.empty()

@@ -4,9 +4,10 @@
 
 namespace aerie::runtime {
 
-OffboardControl::OffboardControl(companion::OffboardParams p, mavlink::Endpoint self,
-                                 mavlink::Endpoint autopilot, const companion::AutopilotView& view)
-    : session_(p, self, autopilot), view_(view) {}
+OffboardControl::OffboardControl(companion::OffboardParams p, mavlink::Autopilot firmware,
+                                 mavlink::Endpoint self, mavlink::Endpoint autopilot,
+                                 const companion::AutopilotView& view)
+    : session_(p, firmware, self, autopilot), view_(view) {}
 
 void OffboardControl::arm(Timestamp t) {
   idle_ = false;
@@ -36,6 +37,11 @@ void OffboardControl::engage_emergency_landing(Timestamp t, double) {
 void OffboardControl::follow(Timestamp t, const msgs::TrajectoryPoint& reference) {
   now_ = t;
   if (emergency_) return;
+  // The autopilot has taken over: nothing is streamed it could take for ours.
+  if (session_.phase() == companion::OffboardPhase::kEnded) {
+    session_.stop_streaming();
+    return;
+  }
   if (session_.phase() == companion::OffboardPhase::kEngaged) {
     session_.set_reference(reference);
     return;
@@ -56,6 +62,12 @@ ControlStatus OffboardControl::status() const {
   s.idle = idle_ ||
            (view_.armed && session_.phase() != companion::OffboardPhase::kEngaged && !emergency_);
   s.emergency = emergency_ && view_.armed;
+  // The session ended by the autopilot (a mode of its own, or a disarm)
+  // with the vehicle armed or in the air: it flies on its own. Disarmed on
+  // the ground is a landing the autopilot finished first.
+  if (session_.phase() == companion::OffboardPhase::kEnded &&
+      (view_.armed || view_.landed == false))
+    s.taken_over = session_.why();
   // The autopilot's thrust is its own: the pilot's landing detection goes
   // by height and speed alone (a thrust at hover never reads as "stopped
   // with low thrust").

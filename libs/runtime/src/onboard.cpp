@@ -192,6 +192,7 @@ void Onboard::read_inputs(Timestamp t) {
   in_.playing = cur ? std::optional<uint64_t>(cur->id) : std::nullopt;
   in_.armed = c.armed;
   in_.motors_idle = c.idle;
+  in_.autopilot_in_control = c.taken_over;
   in_.emergency_controller = c.emergency;
   in_.thrust_mps2 = c.thrust_mps2;
   in_.hover_thrust_mps2 = c.hover_thrust_mps2;

@@ -27,7 +27,8 @@ constexpr ml::Endpoint kCompanion{1, 191}, kAutopilot{1, 1};
 struct Bench {
   ap::LoopbackFixture fixture;
   co::TelemetryReader reader;
-  rt::OffboardControl control{co::OffboardParams{}, kCompanion, kAutopilot, reader.view()};
+  rt::OffboardControl control{co::OffboardParams{}, ml::Autopilot::kPx4, kCompanion, kAutopilot,
+                              reader.view()};
   double t = 0.0;
   bool landed = true;
 
@@ -66,7 +67,7 @@ TEST(OffboardControl, ArmingIsTheOffboardEntryAndTheEmergencyIsTheAutopilotsLand
   EXPECT_EQ(b.control.session().phase(), co::OffboardPhase::kEngaged) << b.control.session().why();
   EXPECT_TRUE(b.control.status().armed);
   EXPECT_FALSE(b.control.status().idle);
-  EXPECT_EQ(b.fixture.commander.mode(), ml::Px4Mode::kOffboard);
+  EXPECT_EQ(b.fixture.commander.mode(), ml::FlightMode::kOffboard);
   ASSERT_TRUE(b.fixture.link().setpoint());
   EXPECT_NEAR(b.fixture.link().setpoint()->p_WB.z(), 2.0, 1e-5);
 
@@ -81,7 +82,7 @@ TEST(OffboardControl, ArmingIsTheOffboardEntryAndTheEmergencyIsTheAutopilotsLand
 
   b.control.engage_emergency_landing(Timestamp::from_seconds(b.t), 0.0);
   b.run(6.0, hover);
-  EXPECT_EQ(b.fixture.commander.mode(), ml::Px4Mode::kLand);
+  EXPECT_EQ(b.fixture.commander.mode(), ml::FlightMode::kLand);
   EXPECT_TRUE(b.control.status().emergency);
   // Down: the autopilot disarms after COM_DISARM_LAND.
   b.landed = true;
@@ -89,4 +90,45 @@ TEST(OffboardControl, ArmingIsTheOffboardEntryAndTheEmergencyIsTheAutopilotsLand
   EXPECT_FALSE(b.fixture.commander.armed());
   EXPECT_FALSE(b.control.status().armed);
   EXPECT_FALSE(b.control.status().emergency);
+}
+
+// The autopilot takes over in the air (an operator's mode change from a
+// ground station): the control says so with the autopilot's words, and
+// streams no more. A disarm on the ground after a landing is no takeover.
+TEST(OffboardControl, AnAutopilotThatTakesOverInTheAirIsSaidAndTheStreamStops) {
+  Bench b;
+  aerie::msgs::TrajectoryPoint hover;
+  hover.p_WB = Eigen::Vector3d(0, 0, 2);
+  b.control.arm(Timestamp{});
+  b.run(4.0, hover);
+  ASSERT_EQ(b.control.session().phase(), co::OffboardPhase::kEngaged) << b.control.session().why();
+  b.landed = false;
+  b.fixture.telemetry.landed = false;
+  b.run(5.0, hover);
+  EXPECT_EQ(b.control.status().taken_over, "");
+
+  ml::CommandLong rtl;
+  rtl.target_system = 1;
+  rtl.command = static_cast<uint16_t>(ml::MavCmd::kDoSetMode);
+  const ml::SetModeParams p = ml::set_mode_params(ml::Autopilot::kPx4, ml::FlightMode::kReturn);
+  rtl.param1 = p.base, rtl.param2 = p.custom, rtl.param3 = p.sub;
+  b.fixture.companion_send(rtl, {255, 190});  // the operator's ground station
+  b.run(6.0, hover);
+  EXPECT_EQ(b.fixture.commander.mode(), ml::FlightMode::kReturn);
+  EXPECT_NE(b.control.status().taken_over.find("the autopilot left OFFBOARD for AUTO.RTL"),
+            std::string::npos)
+      << b.control.status().taken_over;
+  const uint64_t sent = b.fixture.link().stats().setpoints;
+  b.run(7.0, hover);
+  EXPECT_EQ(b.fixture.link().stats().setpoints, sent) << "nothing streamed once it has taken over";
+
+  // Another flight: engaged, then down, and the autopilot disarms first.
+  Bench g;
+  g.control.arm(Timestamp{});
+  g.run(4.0, hover);
+  ASSERT_EQ(g.control.session().phase(), co::OffboardPhase::kEngaged);
+  g.run(8.0, hover);  // landed 4 s: COM_DISARM_LAND disarms it
+  EXPECT_FALSE(g.fixture.commander.armed());
+  EXPECT_EQ(g.control.session().phase(), co::OffboardPhase::kEnded);
+  EXPECT_EQ(g.control.status().taken_over, "") << "a landing the autopilot finished first";
 }

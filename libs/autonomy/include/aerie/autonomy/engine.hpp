@@ -201,6 +201,7 @@ class Engine {
   int charge_retries_ = 0;
   int takeoff_aborts_ = 0;
   bool position_lost_ = false;   ///< this flight could not hold its position
+  bool took_over_ = false;       ///< this flight's autopilot took over (companion mode)
   bool fence_breached_ = false;  ///< outside the geofence, or not back long enough
   std::optional<Timestamp> fence_inside_since_;
   double retry_at_s_ = 0.0;

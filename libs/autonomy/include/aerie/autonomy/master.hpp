@@ -17,9 +17,12 @@ enum class MasterState {
   kLanding,           ///< landing autopilot (return, search, align, descend)
   kEmergencyLanding,  ///< emergency lander: critically low battery, land in place
   kEmergencyControl,  ///< state estimate lost: the emergency landing controller (-2 m/s)
-  kCharging,          ///< on the charging surface, charging
-  kRelanding,         ///< no charge current: lift off and land again
-  kStandby,  ///< on the pad, charging: a takeoff stopped by a transient fault waits to be retried
+  /// Companion mode: the autopilot flies on its own (its failsafe, an
+  /// operator); nothing is commanded until it is down and disarmed.
+  kAutopilotControl,
+  kCharging,   ///< on the charging surface, charging
+  kRelanding,  ///< no charge current: lift off and land again
+  kStandby,    ///< on the pad, charging: a takeoff stopped by a transient fault waits to be retried
   kLandedAway,  ///< down away from the pad (after an emergency): waits for a human
   kGrounded,    ///< a check failed on the pad: no flight until a human looks
   kDone,        ///< mission-end command received on the pad (the last state)
@@ -57,6 +60,9 @@ enum class Event {
   kChargeRetriesExhausted,
   kMissionEndCommand,
   kStorageFailed,  ///< a write to permanent storage failed (logged once per failure streak)
+  /// Companion mode: the autopilot left the companion's mode in the air, or
+  /// disarmed there (its failsafe, an operator): it is obeyed, not fought.
+  kAutopilotTookOver,
 };
 
 [[nodiscard]] std::string_view to_string(MasterState s);

@@ -26,7 +26,10 @@ struct VehicleInputs {
   msgs::TrajectoryPoint reference;  ///< latest reference of the guidance group
   std::optional<uint64_t> playing;  ///< sequencer element being played (none: idle)
   bool armed = false;
-  bool motors_idle = false;           ///< armed at idle speed, loops off (on the ground)
+  bool motors_idle = false;  ///< armed at idle speed, loops off (on the ground)
+  /// Companion mode: non-empty once the autopilot flies on its own (it left
+  /// the companion's mode in the air, or disarmed there), with its words.
+  std::string autopilot_in_control;
   bool emergency_controller = false;  ///< the -2 m/s emergency landing controller is flying
   double thrust_mps2 = 0.0;           ///< collective thrust command (mass-normalised)
   double hover_thrust_mps2 = 9.81;

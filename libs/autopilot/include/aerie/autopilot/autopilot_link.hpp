@@ -4,11 +4,13 @@
 /// with a COMMAND_ACK), and the autopilot's state goes out at fixed rates,
 /// as PX4's onboard link streams it to a companion computer (HEARTBEAT,
 /// ATTITUDE_QUATERNION, LOCAL_POSITION_NED, EXTENDED_SYS_STATE, BATTERY_STATUS,
-/// STATUSTEXT for the commander's events). It talks to whoever sent last
+/// STATUSTEXT for the commander's events), each message's rate as
+/// MAV_CMD_SET_MESSAGE_INTERVAL last set it. It talks to whoever sent last
 /// (the transport's udpin:// behaviour) and keeps no state of its own
 /// beyond the latest setpoint and what is due when.
 
 #include <optional>
+#include <vector>
 
 #include "aerie/autopilot/commander.hpp"
 #include "aerie/mavlink/local_ned.hpp"
@@ -20,8 +22,8 @@ namespace aerie::autopilot {
 struct AutopilotLinkParams {
   mavlink::Endpoint self{1, 1};  ///< PX4's autopilot: system 1, component 1
   double heartbeat_hz = 1.0;
-  double state_hz = 50.0;  ///< attitude and local position
-  double status_hz = 1.0;  ///< landed state and battery
+  double state_hz = 50.0;  ///< attitude, local position and raw IMU, until asked otherwise
+  double status_hz = 1.0;  ///< landed state and battery, until asked otherwise
 };
 
 /// What the autopilot reports at one instant.
@@ -61,7 +63,16 @@ class AutopilotLink {
   [[nodiscard]] const mavlink::Parser& parser() const { return parser_; }
 
  private:
+  // One periodic message and when it is next due (off: no period).
+  struct Stream {
+    uint32_t id;
+    Duration default_period;
+    std::optional<Duration> period;
+    Timestamp next;
+  };
   void handle(Timestamp now, const mavlink::Frame& f, const Preflight& preflight, double hold_yaw);
+  [[nodiscard]] CommandOutcome set_interval(const mavlink::CommandLong& c);
+  void send_stream(uint32_t id, uint32_t boot_ms, const AutopilotTelemetry& tm);
   void send(const mavlink::Message& m);
   [[nodiscard]] static uint32_t boot_ms(Timestamp now);
 
@@ -71,7 +82,8 @@ class AutopilotLink {
   mavlink::Parser parser_;
   uint8_t sequence_ = 0;
   std::optional<msgs::TrajectoryPoint> setpoint_;
-  Timestamp next_heartbeat_, next_state_, next_status_;
+  Timestamp next_heartbeat_;
+  std::vector<Stream> streams_;
   AutopilotLinkStats stats_;
 };
 

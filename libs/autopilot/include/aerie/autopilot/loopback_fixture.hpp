@@ -13,7 +13,7 @@ namespace aerie::autopilot {
 
 class LoopbackFixture {
  public:
-  LoopbackFixture();
+  explicit LoopbackFixture(CommanderParams p = {});
 
   /// One step of the autopilot's side at `now`: what arrived, its
   /// failsafes, what is due out.
@@ -27,7 +27,7 @@ class LoopbackFixture {
   /// Sends from the companion's side as `from`.
   void companion_send(const mavlink::Message& m, mavlink::Endpoint from);
 
-  Commander commander{CommanderParams{}};
+  Commander commander;
   AutopilotTelemetry telemetry;
   [[nodiscard]] AutopilotLink& link() { return *link_; }
 

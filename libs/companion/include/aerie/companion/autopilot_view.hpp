@@ -15,8 +15,9 @@
 
 #include "aerie/core/timestamp.hpp"
 #include "aerie/mavlink/codec.hpp"
+#include "aerie/mavlink/commands.hpp"
+#include "aerie/mavlink/flight_modes.hpp"
 #include "aerie/mavlink/messages.hpp"
-#include "aerie/mavlink/px4_modes.hpp"
 #include "aerie/msgs/sensors.hpp"
 #include "aerie/msgs/state_estimate.hpp"
 
@@ -24,7 +25,9 @@ namespace aerie::companion {
 
 struct AutopilotView {
   std::optional<mavlink::Endpoint> autopilot;  ///< whose heartbeats are followed
-  std::optional<mavlink::Px4Mode> mode;        ///< none: a mode this view does not know
+  /// Whose firmware its heartbeat says it runs (none: neither PX4 nor ArduPilot).
+  std::optional<mavlink::Autopilot> firmware;
+  std::optional<mavlink::FlightMode> mode;  ///< none: a mode this view does not know
   bool armed = false;
   std::optional<bool> landed;
   /// The autopilot's clock: its latest time_boot_ms.

@@ -11,12 +11,9 @@
 
 namespace aerie::companion {
 
-enum class AutopilotKind { kPx4, kArduPilot };
-[[nodiscard]] const char* to_string(AutopilotKind k);
-
 struct CompanionParams {
   friend bool operator==(const CompanionParams&, const CompanionParams&) = default;
-  AutopilotKind autopilot = AutopilotKind::kPx4;
+  mavlink::Autopilot autopilot = mavlink::Autopilot::kPx4;
   uint8_t autopilot_system_id = 1;     ///< MAV_SYS_ID
   uint8_t autopilot_component_id = 1;  ///< MAV_COMP_ID_AUTOPILOT1
   uint8_t own_component_id = 191;      ///< MAV_COMP_ID_ONBOARD_COMPUTER
@@ -35,6 +32,11 @@ struct CompanionParams {
   /// The takeoff fails when the autopilot has not armed under offboard
   /// control this long after it was asked.
   double arm_timeout_s = 20.0;
+  /// The telemetry rates asked of the autopilot (stream_requests.hpp), once
+  /// it is heard: its estimate and raw IMU, and its landed state and battery.
+  bool ask_rates = true;
+  double state_rate_hz = 50.0;
+  double status_rate_hz = 1.0;
   OffboardParams offboard;
 
   [[nodiscard]] static CompanionParams read(const params::Reader& section);

@@ -1,13 +1,18 @@
 #pragma once
-/// The companion computer's side of PX4's offboard control (docs.px4.io,
-/// "Offboard Mode"): the setpoint stream, kept at `setpoint_rate_hz` while
-/// there is a reference to fly, begins before the mode switch; after
-/// `stream_before_offboard_s` of it OFFBOARD is asked for, then arming, each
-/// through the command protocol (mavlink::CommandClient: resends, time-outs).
-/// A refusal is kept with the autopilot's answer and what it said
-/// (STATUSTEXT), and asked again after `retry_after_refusal_s`. Once engaged,
-/// the autopilot leaving OFFBOARD or disarming (its failsafe, an operator)
-/// ends the session: it is never asked back without `engage`.
+/// The companion computer's side of offboard control: PX4's OFFBOARD
+/// (docs.px4.io, "Offboard Mode") or ArduCopter's GUIDED (ardupilot.org,
+/// "Copter Commands in Guided Mode"). The setpoint stream, kept at
+/// `setpoint_rate_hz` while there is a reference to fly, begins before the
+/// mode switch (PX4 requires it; ArduPilot does not mind); after
+/// `stream_before_offboard_s` of it the mode is asked for, then arming, and
+/// with ArduPilot on the ground MAV_CMD_NAV_TAKEOFF to `takeoff_altitude_m`
+/// (armed in GUIDED, ArduCopter stays down until told to take off; the
+/// climb's setpoints take over from there). Each goes through the command
+/// protocol (mavlink::CommandClient: resends, time-outs). A refusal is kept
+/// with the autopilot's answer and what it said (STATUSTEXT), and asked
+/// again after `retry_after_refusal_s`. Once engaged, the autopilot leaving
+/// the mode or disarming (its failsafe, an operator) ends the session: it
+/// is never asked back without `engage`.
 ///
 /// A pure class: time (the autopilot's clock) is passed in, and the
 /// messages to send are returned.
@@ -18,6 +23,7 @@
 
 #include "aerie/companion/autopilot_view.hpp"
 #include "aerie/mavlink/command_client.hpp"
+#include "aerie/mavlink/flight_modes.hpp"
 #include "aerie/msgs/trajectory_point.hpp"
 
 namespace aerie::companion {
@@ -30,15 +36,18 @@ struct OffboardParams {
   /// An accepted mode or arming the autopilot's heartbeat does not show
   /// this long after the answer did not happen (3 heartbeats at PX4's 1 Hz).
   double confirm_timeout_s = 3.0;
+  /// ArduPilot: MAV_CMD_NAV_TAKEOFF's altitude above home [m].
+  double takeoff_altitude_m = 1.0;
   mavlink::CommandClientParams commands;
 };
 
 enum class OffboardPhase {
   kIdle,       ///< not asked to engage (setpoints still stream while there is a reference)
   kStreaming,  ///< proving the stream before the switch
-  kSwitching,  ///< OFFBOARD asked for
+  kSwitching,  ///< OFFBOARD (GUIDED) asked for
   kArming,     ///< arming asked for
-  kEngaged,    ///< armed in OFFBOARD, flying the setpoints
+  kTakingOff,  ///< ArduPilot: NAV_TAKEOFF asked for
+  kEngaged,    ///< armed in OFFBOARD (GUIDED, taken off), flying the setpoints
   kRefused,    ///< the autopilot said no; asked again after a while
   kEnded,      ///< the autopilot left OFFBOARD or disarmed after engaging
 };
@@ -46,16 +55,18 @@ enum class OffboardPhase {
 
 class OffboardSession {
  public:
-  /// `self`: the companion's endpoint; `autopilot`: the one it controls.
-  OffboardSession(OffboardParams p, mavlink::Endpoint self, mavlink::Endpoint autopilot);
+  /// `firmware`: whose rules; `self`: the companion's endpoint;
+  /// `autopilot`: the one it controls.
+  OffboardSession(OffboardParams p, mavlink::Autopilot firmware, mavlink::Endpoint self,
+                  mavlink::Endpoint autopilot);
 
   /// The reference to stream from now on (the guidance group's, in ENU).
   void set_reference(const msgs::TrajectoryPoint& r) { reference_ = r; }
   /// Starts the entry sequence (stream, OFFBOARD, arm).
   void engage(Timestamp now);
-  /// Asks for AUTO.LAND (the autopilot lands where it is).
+  /// Asks for AUTO.LAND or LAND (the autopilot lands where it is).
   void land(Timestamp now);
-  /// Asks to disarm; `force` also in the air (PX4's 21196).
+  /// Asks to disarm; `force` also in the air (21196, PX4's and ArduPilot's).
   void disarm(Timestamp now, bool force = false);
   /// Stops the entry sequence where it is, asking nothing of the autopilot.
   void cancel() {
@@ -77,7 +88,12 @@ class OffboardSession {
   [[nodiscard]] const mavlink::CommandClient& commands() const { return commands_; }
 
  private:
-  void submit(Timestamp now, mavlink::MavCmd cmd, float p1, float p2 = 0, float p3 = 0);
+  void submit(Timestamp now, mavlink::MavCmd cmd, float p1, float p2 = 0, float p3 = 0,
+              float p7 = 0);
+  void ask_mode(Timestamp now, mavlink::FlightMode m);
+  [[nodiscard]] const char* name(mavlink::FlightMode m) const {
+    return mavlink::mode_name(firmware_, m);
+  }
   void advance(Timestamp now, const AutopilotView& view);
   [[nodiscard]] std::optional<mavlink::CommandState> answer(mavlink::MavCmd cmd) const;
   void refused(Timestamp now, mavlink::MavCmd cmd, const char* what, const AutopilotView& view);
@@ -89,6 +105,7 @@ class OffboardSession {
   void to(OffboardPhase p, Timestamp now);
 
   OffboardParams p_;
+  mavlink::Autopilot firmware_;
   mavlink::Endpoint self_, autopilot_;
   mavlink::CommandClient commands_;
   std::optional<msgs::TrajectoryPoint> reference_;

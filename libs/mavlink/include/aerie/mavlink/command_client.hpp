@@ -16,8 +16,8 @@
 
 #include "aerie/core/timestamp.hpp"
 #include "aerie/mavlink/codec.hpp"
+#include "aerie/mavlink/commands.hpp"
 #include "aerie/mavlink/messages.hpp"
-#include "aerie/mavlink/px4_modes.hpp"
 
 namespace aerie::mavlink {
 

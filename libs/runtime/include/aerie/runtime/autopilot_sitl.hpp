@@ -1,14 +1,17 @@
 #pragma once
 /// `aerie sim SCENARIO --autopilot udp://HOST:PORT`: the simulated vehicle
 /// behind a MAVLink autopilot, for a companion computer on the other side of
-/// the link (`aerie vehicle`, docs/companion.md). A test fixture in PX4's
-/// manner, not a replacement for PX4:
-///   - the commander's rules (autopilot::Commander): the setpoint stream
-///     before OFFBOARD, arming checks (the estimator must be ready), the
-///     offboard-loss failsafe, the disarm after landing;
+/// the link (`aerie vehicle`, docs/companion.md). A test fixture in PX4's or
+/// ArduCopter's manner (the vehicle file's companion.autopilot), not a
+/// replacement for either:
+///   - the commander's rules (autopilot::Commander): PX4's setpoint stream
+///     before OFFBOARD and offboard-loss failsafe, or ArduCopter's GUIDED
+///     takeoff and GCS failsafe; arming checks (the estimator must be
+///     ready), the disarm after landing;
 ///   - the flight controller is aerie's own flight stack on its own EKF,
-///     standing in for PX4's estimator and position controller. In OFFBOARD
-///     it flies the latest SET_POSITION_TARGET_LOCAL_NED; in LAND it descends
+///     standing in for the autopilot's estimator and position controller. In
+///     OFFBOARD it flies the latest SET_POSITION_TARGET_LOCAL_NED (GUIDED:
+///     once it has taken off, and a target older than 3 s held); in LAND it descends
 ///     where it is at `land_speed_mps` (MPC_LAND_SPEED); in HOLD and
 ///     POSITION it holds where it was when the mode began; in RETURN it
 ///     flies home at its altitude (at least `return_altitude_m` above home)
@@ -45,6 +48,8 @@ struct AutopilotFixtureParams {
   /// OFFBOARD on the ground: a setpoint less than this above home leaves
   /// the motors at idle (no thrust for the wind to turn into a slide).
   double liftoff_setpoint_m = 0.1;
+  /// ArduCopter's GUIDED takeoff climbs at this speed (WPNAV_SPEED_UP).
+  double takeoff_speed_mps = 1.0;
 };
 
 struct AutopilotSitlOptions {

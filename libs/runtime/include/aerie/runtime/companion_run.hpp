@@ -53,6 +53,9 @@ struct CompanionRunOptions {
   /// What the autopilot says (STATUSTEXT), at the companion's time (the
   /// autopilot's clock, as the engine's events are) [s].
   std::function<void(double t_s, const std::string&)> on_autopilot_text;
+  /// What the companion itself has to say of the link (telemetry rates the
+  /// autopilot did not take), at the companion's time [s].
+  std::function<void(double t_s, const std::string&)> on_note;
   /// Polled in the loop: true ends the run there (a signal).
   std::function<bool()> stop_requested;
 };
@@ -65,6 +68,8 @@ struct CompanionRunReport {
   std::optional<std::string> grounded_reason;
   /// What the autopilot said, in order (STATUSTEXT).
   std::vector<std::string> autopilot_texts;
+  /// The telemetry rates the autopilot did not take (StreamRequests::refusals).
+  std::string rates_refused;
   uint64_t setpoints_sent = 0, commands_sent = 0, heartbeats_heard = 0, camera_frames = 0;
   uint64_t landing_targets_sent = 0;  ///< LANDING_TARGET, one per frame that saw the pad
   /// Why the camera last dropped its stream or gave up ("" if it did not).

@@ -6,6 +6,8 @@
 /// the reference at the guidance rate; the pilot arms and disarms through
 /// it and reads its status.
 
+#include <string>
+
 #include "aerie/core/timestamp.hpp"
 #include "aerie/msgs/state_estimate.hpp"
 #include "aerie/msgs/trajectory_point.hpp"
@@ -17,8 +19,11 @@ inline constexpr double kGuidanceRateHz = 20.0;  // paper §5 and §7
 /// What the pilot (the autonomy engine, the scripted flight) is told.
 struct ControlStatus {
   bool armed = false;
-  bool idle = false;         ///< armed at idle speed, loops off (on the ground)
-  bool emergency = false;    ///< the emergency landing controller is flying
+  bool idle = false;       ///< armed at idle speed, loops off (on the ground)
+  bool emergency = false;  ///< the emergency landing controller is flying
+  /// Companion mode: non-empty once the autopilot flies on its own, with
+  /// its words (runtime::OffboardControl).
+  std::string taken_over;
   double thrust_mps2 = 0.0;  ///< collective thrust command, mass-normalised
   double hover_thrust_mps2 = 9.81;
 };

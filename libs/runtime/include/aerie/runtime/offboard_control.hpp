@@ -1,14 +1,15 @@
 #pragma once
 /// Companion mode's flight control (docs/architecture.md, "Two ways to
 /// fly"): the autopilot beside the companion computer flies the flight
-/// stack's reference, streamed to it as setpoints under PX4's offboard
-/// rules (companion::OffboardSession). Arming is the offboard entry
-/// sequence; the emergency landing is the autopilot's AUTO.LAND; what the
+/// stack's reference, streamed to it as setpoints under PX4's OFFBOARD or
+/// ArduCopter's GUIDED rules (companion::OffboardSession). Arming is the offboard entry
+/// sequence; the emergency landing is the autopilot's LAND mode; what the
 /// pilot is told comes from the autopilot's own reports
 /// (companion::AutopilotView). No motor is commanded from here.
 ///
-/// Until the autopilot is engaged (armed in OFFBOARD), the stream holds the
-/// vehicle where it is; from then on it is the flight stack's reference.
+/// Until the autopilot is engaged (armed in OFFBOARD, or taken off in
+/// GUIDED), the stream holds the vehicle where it is; from then on it is the
+/// flight stack's reference.
 ///
 /// A pure class: `take_messages` returns what to send at each step, and
 /// whoever owns the link sends them and feeds the answers back.
@@ -23,9 +24,10 @@ namespace aerie::runtime {
 
 class OffboardControl final : public FlightControl {
  public:
-  /// `view` (the telemetry reader's) outlives the control.
-  OffboardControl(companion::OffboardParams p, mavlink::Endpoint self, mavlink::Endpoint autopilot,
-                  const companion::AutopilotView& view);
+  /// `firmware`: PX4 (OFFBOARD) or ArduPilot (GUIDED); `view` (the
+  /// telemetry reader's) outlives the control.
+  OffboardControl(companion::OffboardParams p, mavlink::Autopilot firmware, mavlink::Endpoint self,
+                  mavlink::Endpoint autopilot, const companion::AutopilotView& view);
 
   /// On the ground before the climb: the stream begins, nothing is armed
   /// yet (PX4 spins the motors up when it arms).
