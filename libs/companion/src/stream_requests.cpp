@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstdio>
 
+#include "aerie/mavlink/codec.hpp"
+
 namespace aerie::companion {
 
 namespace ml = mavlink;
@@ -10,22 +12,6 @@ namespace ml = mavlink;
 namespace {
 
 constexpr auto kSetMessageInterval = static_cast<uint16_t>(ml::MavCmd::kSetMessageInterval);
-
-const char* message_name(uint32_t id) {
-  switch (id) {
-    case ml::AttitudeQuaternion::kId:
-      return "ATTITUDE_QUATERNION";
-    case ml::LocalPositionNed::kId:
-      return "LOCAL_POSITION_NED";
-    case ml::HighresImu::kId:
-      return "HIGHRES_IMU";
-    case ml::BatteryStatus::kId:
-      return "BATTERY_STATUS";
-    case ml::ExtendedSysState::kId:
-      return "EXTENDED_SYS_STATE";
-  }
-  return "message";
-}
 
 }  // namespace
 
@@ -58,9 +44,11 @@ std::string StreamRequests::refusals() const {
   std::string out;
   for (const StreamAnswer& a : answers_) {
     if (a.state == ml::CommandState::kAccepted) continue;
-    char line[96];
-    std::snprintf(line, sizeof line, "%s (%u) at %g Hz: %s", message_name(a.asked.message_id),
-                  a.asked.message_id, a.asked.rate_hz,
+    const ml::MessageInfo* info = ml::find_message(a.asked.message_id);
+    const std::string name = info ? std::string(info->name) : "message";
+    char line[128];
+    std::snprintf(line, sizeof line, "%s (%u) at %g Hz: %s", name.c_str(), a.asked.message_id,
+                  a.asked.rate_hz,
                   a.state == ml::CommandState::kTimedOut ? "no answer" : ml::to_string(a.result));
     if (!out.empty()) out += "; ";
     out += line;
