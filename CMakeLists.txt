@@ -60,6 +60,7 @@ add_subdirectory(libs/mavlink)
 add_subdirectory(libs/autopilot)
 add_subdirectory(libs/companion)
 add_subdirectory(libs/runtime)
+add_subdirectory(libs/campaign)
 add_subdirectory(apps/aerie)
 add_subdirectory(fuzz)
 

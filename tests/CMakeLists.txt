@@ -17,6 +17,11 @@ aerie_add_test(sim_outputs_test LABELS cli sitl
   DEPS aerie::autonomy nlohmann_json::nlohmann_json)
 add_dependencies(sim_outputs_test aerie)
 
+aerie_add_test(campaign_cli_test LABELS campaign cli sitl
+  SOURCES cli/campaign_cli_test.cpp
+  DEPS nlohmann_json::nlohmann_json)
+add_dependencies(campaign_cli_test aerie)
+
 aerie_add_test(station_cli_test LABELS station cli sitl
   FIRST "AnUploadIsFlown|LinkFaults"
   SOURCES cli/station_cli_test.cpp

@@ -4,6 +4,7 @@
 #include <exception>
 #include <iostream>
 
+#include "campaign_command.hpp"
 #include "cli_support.hpp"
 #include "estimate_command.hpp"
 #include "fly_command.hpp"
@@ -23,6 +24,7 @@ int main(int argc, char** argv) {
   aerie::cli::add_sim_command(app);
   aerie::cli::add_station_commands(app);
   aerie::cli::add_vehicle_command(app);
+  aerie::cli::add_campaign_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -372,6 +372,34 @@ std::optional<Reader> Reader::optional_section(std::string_view key) const {
   return section(key);
 }
 
+std::vector<std::string> Reader::scalar_list(std::string_view key, size_t min_count) const {
+  const YAML::Node n = required_child(key);
+  if (!n.IsSequence()) type_error(key, "a list");
+  if (n.size() < min_count) {
+    fail(key, "expected at least " + std::to_string(min_count) + " values, got " +
+                  std::to_string(n.size()));
+  }
+  std::vector<std::string> out;
+  out.reserve(n.size());
+  size_t i = 0;
+  for (const auto& item : n) {
+    if (!item.IsScalar()) {
+      throw ConfigError(src_->name + ":" + std::to_string(line_of(item, line_)) + ": " +
+                        full_key(key) + "[" + std::to_string(i) +
+                        "]: expected a number, a text or true/false, got " + describe_value(item));
+    }
+    out.push_back(item.Scalar());
+    ++i;
+  }
+  return out;
+}
+
+std::vector<std::string> Reader::keys() const {
+  std::vector<std::string> out;
+  for (const auto& kv : *node_) out.push_back(kv.first.Scalar());
+  return out;
+}
+
 std::vector<Reader> Reader::list(std::string_view key, size_t min_count) const {
   const YAML::Node n = required_child(key);
   if (!n.IsSequence()) type_error(key, "a list");

@@ -60,8 +60,8 @@ void RunScorer::count(const ScoredFlight& f) {
 RunTally RunScorer::tally() const {
   RunTally t = tally_;
   if (const auto e = landing_error_2sigma(touchdowns_)) {
-    t.landing_error_2sigma_major_m = e->first;
-    t.landing_error_2sigma_minor_m = e->second;
+    t.landing_error_2sigma_major_m = e->major_m;
+    t.landing_error_2sigma_minor_m = e->minor_m;
   }
   return t;
 }
@@ -80,15 +80,18 @@ autonomy::FlightRecord merge(const autonomy::FlightRecord& earlier,
   return f;
 }
 
-std::optional<std::pair<double, double>> landing_error_2sigma(
-    const std::vector<Vector2d>& touchdowns_P) {
+std::optional<LandingEllipse> landing_error_2sigma(const std::vector<Vector2d>& touchdowns_P) {
   if (touchdowns_P.size() < kMinTouchdownsFor2Sigma) return std::nullopt;
   Eigen::Matrix2d M = Eigen::Matrix2d::Zero();
   for (const auto& p : touchdowns_P) M += p * p.transpose();
   M /= static_cast<double>(touchdowns_P.size());
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(M);
-  return std::pair{2.0 * std::sqrt(std::max(0.0, es.eigenvalues()(1))),
-                   2.0 * std::sqrt(std::max(0.0, es.eigenvalues()(0)))};
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(M);  // eigenvalues ascending
+  const Vector2d axis = es.eigenvectors().col(1);
+  double deg = std::atan2(axis.y(), axis.x()) * 180.0 / M_PI;
+  if (deg < 0.0) deg += 180.0;
+  if (deg >= 180.0) deg -= 180.0;
+  return LandingEllipse{2.0 * std::sqrt(std::max(0.0, es.eigenvalues()(1))),
+                        2.0 * std::sqrt(std::max(0.0, es.eigenvalues()(0))), deg};
 }
 
 }  // namespace aerie::runtime

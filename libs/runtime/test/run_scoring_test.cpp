@@ -65,6 +65,19 @@ TEST(RunScoring, NoTouchdownGivesNoEllipse) {
   EXPECT_TRUE(landing_error_2sigma({Vector2d(0.1, 0.0), Vector2d(0.0, 0.1)}));
 }
 
+TEST(RunScoring, TheEllipsesMajorAxisPointsAlongTheSpread) {
+  // Touchdowns on the line y = x, and a little beside it: the major axis is at 45 degrees.
+  const auto e = landing_error_2sigma(
+      {Vector2d(0.1, 0.1), Vector2d(-0.1, -0.1), Vector2d(0.01, -0.01), Vector2d(-0.2, -0.2)});
+  ASSERT_TRUE(e);
+  EXPECT_NEAR(e->major_axis_deg, 45.0, 1e-9);
+  EXPECT_GT(e->major_m, e->minor_m);
+  // Along P's y axis: 90 degrees, not -90.
+  const auto v = landing_error_2sigma({Vector2d(0.0, 0.3), Vector2d(0.0, -0.1)});
+  ASSERT_TRUE(v);
+  EXPECT_NEAR(v->major_axis_deg, 90.0, 1e-9);
+}
+
 TEST(RunScoring, OnlyAFlightsFirstTouchdownCounts) {
   RunScorer s(pad());
   s.touchdown(3, Vector3d(10.1, -5.0, 0.1), 0.0);

@@ -120,6 +120,15 @@ class Reader {
   [[nodiscard]] std::vector<double> rows(std::string_view key, size_t cols, size_t min_rows,
                                          size_t max_rows, Bounds b = Bounds::any()) const;
 
+  /// A list of at least `min_count` scalars (numbers, text or booleans), each
+  /// as written: the values of a campaign's sweep, passed on as overrides.
+  [[nodiscard]] std::vector<std::string> scalar_list(std::string_view key,
+                                                     size_t min_count = 0) const;
+  /// The keys of this map in the file's order, for maps whose keys are data
+  /// (a campaign's `set` and `sweep`); they still count as unread until an
+  /// accessor asks for them.
+  [[nodiscard]] std::vector<std::string> keys() const;
+
   /// A nested map. Its keys must be read and `finish()`ed by the caller.
   [[nodiscard]] Reader section(std::string_view key) const;
   [[nodiscard]] std::optional<Reader> optional_section(std::string_view key) const;

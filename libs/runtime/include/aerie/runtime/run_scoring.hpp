@@ -87,10 +87,19 @@ class RunScorer {
 /// spread, and none has no error.
 inline constexpr size_t kMinTouchdownsFor2Sigma = 2;
 
-/// The 2-sigma half-axes (major, minor) of the touchdown positions about the
-/// landing point (2 sqrt of the eigenvalues of their second-moment matrix, so
-/// a bias counts); none below kMinTouchdownsFor2Sigma touchdowns.
-[[nodiscard]] std::optional<std::pair<double, double>> landing_error_2sigma(
+/// The paper's 2-sigma landing ellipse (§8.1): the touchdown positions'
+/// second-moment matrix about the landing point (so a bias counts), its axes
+/// 2 sqrt of the eigenvalues.
+struct LandingEllipse {
+  double major_m = 0.0;
+  double minor_m = 0.0;
+  /// The major axis's direction in the pad frame, from P's x axis towards y,
+  /// in [0, 180) degrees.
+  double major_axis_deg = 0.0;
+};
+
+/// None below kMinTouchdownsFor2Sigma touchdowns.
+[[nodiscard]] std::optional<LandingEllipse> landing_error_2sigma(
     const std::vector<Eigen::Vector2d>& touchdowns_P);
 
 }  // namespace aerie::runtime

@@ -7,8 +7,10 @@
 /// Relative paths are resolved against the directory of the scenario file;
 /// paths given with `--set` against the current directory.
 
+#include <array>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "aerie/core/params.hpp"
@@ -85,6 +87,12 @@ struct Scenario {
   /// The scenario as YAML after overrides (the effective configuration).
   std::string effective_yaml;
 };
+
+/// The top-level keys that name a file: relative to the scenario's folder
+/// when written in the file, taken as given (relative to the working
+/// directory) when they come from an override.
+inline constexpr std::array<std::string_view, 3> kScenarioFileKeys = {"vehicle", "mission",
+                                                                      "bundle"};
 
 /// Loads a scenario file and applies `KEY=VALUE` overrides, all strictly.
 [[nodiscard]] Result<Scenario> load_scenario(const std::string& path,

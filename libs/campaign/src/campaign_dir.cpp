@@ -1,0 +1,131 @@
+#include "aerie/campaign/campaign_dir.hpp"
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "aerie/core/durable_file.hpp"
+#include "aerie/core/text.hpp"
+
+namespace aerie::campaign {
+namespace {
+
+namespace fs = std::filesystem;
+
+// A run's files are ours; anything larger than this is not.
+constexpr std::uintmax_t kMaxRecordBytes = 1 << 20;
+
+Status write_json(const fs::path& file, const nlohmann::json& j) {
+  const std::string text = j.dump(2) + "\n";
+  return write_durably(file, std::span(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
+}
+
+std::optional<nlohmann::json> read_json(const fs::path& file) {
+  std::error_code ec;
+  const auto size = fs::file_size(file, ec);
+  if (ec || size > kMaxRecordBytes) return std::nullopt;
+  std::ifstream in(file, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  auto j = nlohmann::json::parse(text, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) return std::nullopt;
+  return j;
+}
+
+nlohmann::json settings_json(const std::vector<Setting>& v) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const auto& s : v) out.push_back({{"key", s.key}, {"value", s.value}});
+  return out;
+}
+
+}  // namespace
+
+bool is_final_exit(int exit_code) {
+  return exit_code >= 0 && exit_code <= 3;
+}
+
+Result<CampaignDir> CampaignDir::open(const fs::path& dir) {
+  std::error_code ec;
+  if (fs::exists(dir, ec)) {
+    if (!fs::is_directory(dir, ec)) return Error{dir.string() + ": exists and is not a directory"};
+    if (!fs::is_empty(dir, ec) && !fs::exists(dir / "plan.json", ec)) {
+      return Error{dir.string() +
+                   ": holds files but no campaign (no plan.json); give a new or empty directory"};
+    }
+  }
+  fs::create_directories(dir / "runs", ec);
+  if (ec) return Error{(dir / "runs").string() + ": cannot create it: " + ec.message()};
+  return CampaignDir(dir);
+}
+
+Status CampaignDir::write_plan(const Campaign& c, const Plan& plan) const {
+  nlohmann::json sweep = nlohmann::json::array();
+  for (const auto& a : c.sweep) {
+    nlohmann::json values = nlohmann::json::array();
+    for (const auto& v : a.values) values.push_back(v.value);
+    sweep.push_back({{"key", a.key}, {"values", values}});
+  }
+  nlohmann::json runs = nlohmann::json::array();
+  for (const auto& r : plan.runs) {
+    runs.push_back({{"id", r.id}, {"cell", r.cell}, {"seed", r.seed}, {"args", r.sim_args}});
+  }
+  const nlohmann::json j = {{"name", c.name},
+                            {"campaign_file", c.path},
+                            {"seeds", {c.seeds.first, c.seeds.last}},
+                            {"flights", c.flights},
+                            {"duration", c.duration ? nlohmann::json(*c.duration) : nullptr},
+                            {"set", settings_json(c.set)},
+                            {"sweep", sweep},
+                            {"runs", runs}};
+  return write_json(dir_ / "plan.json", j);
+}
+
+fs::path CampaignDir::run_dir(const RunSpec& r) const {
+  return dir_ / "runs" / r.id;
+}
+fs::path CampaignDir::stdout_path(const RunSpec& r) const {
+  return dir_ / "runs" / (r.id + ".out");
+}
+fs::path CampaignDir::stderr_path(const RunSpec& r) const {
+  return dir_ / "runs" / (r.id + ".err");
+}
+fs::path CampaignDir::record_path(const RunSpec& r) const {
+  return dir_ / "runs" / (r.id + ".json");
+}
+
+std::optional<RunRecord> CampaignDir::finished(const RunSpec& r) const {
+  const auto j = read_json(record_path(r));
+  if (!j || !j->contains("args") || !j->contains("exit") || !(*j)["exit"].is_number_integer())
+    return std::nullopt;
+  if ((*j)["args"] != nlohmann::json(r.sim_args)) return std::nullopt;
+  RunRecord rec;
+  rec.exit_code = (*j)["exit"].get<int>();
+  rec.wall_s = j->value("wall_s", 0.0);
+  if (!is_final_exit(rec.exit_code)) return std::nullopt;
+  return rec;
+}
+
+bool CampaignDir::stale(const RunSpec& r) const {
+  std::error_code ec;
+  return fs::exists(record_path(r), ec) && !finished(r);
+}
+
+Status CampaignDir::record(const RunSpec& r, const RunRecord& rec) const {
+  return write_json(
+      record_path(r),
+      {{"id", r.id}, {"args", r.sim_args}, {"exit", rec.exit_code}, {"wall_s", rec.wall_s}});
+}
+
+std::string CampaignDir::last_error_line(const RunSpec& r) const {
+  std::ifstream in(stderr_path(r), std::ios::binary);
+  if (!in) return "";
+  in.seekg(0, std::ios::end);
+  const auto size = static_cast<std::streamoff>(in.tellg());
+  const std::streamoff from = size > 4096 ? size - 4096 : 0;
+  in.seekg(from);
+  std::string tail((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  while (!tail.empty() && (tail.back() == '\n' || tail.back() == '\r')) tail.pop_back();
+  // The progress of a terminal run ends in \r; take what follows the last break.
+  const auto cut = tail.find_last_of("\r\n");
+  return printable(cut == std::string::npos ? tail : tail.substr(cut + 1), 300);
+}
+
+}  // namespace aerie::campaign
