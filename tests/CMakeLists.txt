@@ -22,6 +22,10 @@ aerie_add_test(campaign_cli_test LABELS campaign cli sitl
   DEPS nlohmann_json::nlohmann_json)
 add_dependencies(campaign_cli_test aerie)
 
+aerie_add_test(campaign_slurm_test LABELS campaign slurm cli sitl
+  SOURCES cli/campaign_slurm_test.cpp)
+add_dependencies(campaign_slurm_test aerie)
+
 aerie_add_test(station_cli_test LABELS station cli sitl
   FIRST "AnUploadIsFlown|LinkFaults"
   SOURCES cli/station_cli_test.cpp

@@ -7,11 +7,14 @@
 #include <cstdio>
 #include <filesystem>
 #include <memory>
+#include <sstream>
 
 #include "aerie/campaign/campaign_dir.hpp"
 #include "aerie/campaign/local_backend.hpp"
+#include "aerie/campaign/slurm_backend.hpp"
 #include "aerie/campaign/statistics.hpp"
 #include "aerie/core/duration_text.hpp"
+#include "aerie/core/params.hpp"
 #include "cli_support.hpp"
 #include "stop_signals.hpp"
 
@@ -30,6 +33,8 @@ struct CampaignOptions {
   int flights = 0;
   int jobs = 0;
   std::string backend = "local";
+  std::string partition, time;
+  int resubmits = 2;
 };
 
 // What the campaign has done so far, for its progress line.
@@ -38,6 +43,7 @@ struct Progress {
   int landings = 0, on_pad = 0;
   std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
   bool tty = false;
+  bool quiet = true;  // while the runs kept from before are counted
 
   void count(const std::optional<campaign::RunResult>& r) {
     if (!r) return;
@@ -56,6 +62,7 @@ struct Progress {
     return ", about " + format_duration(Duration::seconds(std::round(left_s))) + " left";
   }
   void show(const RunSpec& r, int exit_code, double wall_s) const {
+    if (quiet) return;
     if (tty) {
       std::fprintf(stderr, "\r\033[Kcampaign: %zu/%zu runs, %d landings (%d on the pad)%s%s", done,
                    runs, landings, on_pad,
@@ -100,118 +107,227 @@ void print_cells(const Plan& plan, const nlohmann::json& j) {
   }
 }
 
-void run_campaign(CampaignOptions o) {
-  if (o.out.empty()) throw CommandError("--out: give the campaign's directory");
-  if (!o.seeds.empty()) o.overrides.seeds = o.seeds;
-  if (!o.duration.empty()) o.overrides.duration = o.duration;
-  if (o.flights != 0) o.overrides.flights = o.flights;
-  if (o.jobs < 0) throw CommandError("--jobs: expected a number of processes >= 1");
-  auto loaded = campaign::load_campaign(o.file);
-  if (!loaded) throw CommandError(loaded.error().message);
-  auto c = campaign::apply_overrides(*loaded, o.overrides);
-  if (!c) throw CommandError(c.error().message);
-  const Plan plan = campaign::make_plan(*c);
-  if (auto st = campaign::check_cells(*c, plan); !st) throw CommandError(st.error().message);
-  auto dir = campaign::CampaignDir::open(o.out);
-  if (!dir) throw CommandError(dir.error().message);
-  if (auto st = dir->write_plan(*c, plan); !st) throw CommandError(st.error().message);
+// The results so far: each run's files once it has ended for good.
+struct Tally {
+  campaign::PlanResults results;
+  std::vector<int> exit_of;  // -1: not ended
+  Progress progress;
+  std::string error;  // a finished run whose files could not be read or recorded
 
-  campaign::PlanResults results(plan.runs.size());
-  std::vector<int> exit_of(plan.runs.size(), -1);
-  std::vector<size_t> pending;
-  size_t stale = 0;
-  for (size_t i = 0; i < plan.runs.size(); ++i) {
-    const auto rec = dir->finished(plan.runs[i]);
-    if (!rec) {
-      stale += dir->stale(plan.runs[i]) ? 1 : 0;
-      pending.push_back(i);
-      continue;
-    }
-    exit_of[i] = rec->exit_code;
-    if (rec->exit_code == 0 || rec->exit_code == 2) {
-      auto r = campaign::read_run(dir->run_dir(plan.runs[i]));
-      if (!r) throw CommandError(r.error().message + " (a finished run's files are damaged)");
+  void ended(const campaign::CampaignDir& dir, const Plan& plan, size_t i, int exit_code,
+             double wall_s) {
+    if (exit_code == 0 || exit_code == 2) {
+      auto r = campaign::read_run(dir.run_dir(plan.runs[i]));
+      if (!r) {
+        error = r.error().message + " (a finished run's files are damaged)";
+        return;
+      }
       results[i] = std::move(*r);
     }
-  }
-  const int jobs = o.jobs > 0 ? o.jobs : campaign::available_cores();
-  Progress progress;
-  progress.runs = plan.runs.size();
-  progress.kept = progress.done = plan.runs.size() - pending.size();
-  progress.tty = isatty(STDERR_FILENO) != 0;
-  for (size_t i = 0; i < plan.runs.size(); ++i) {
+    exit_of[i] = exit_code;
+    ++progress.done;
+    progress.failed += exit_code != 0 ? 1 : 0;
     progress.count(results[i]);
-    progress.failed += exit_of[i] > 0 ? 1 : 0;
+    progress.show(plan.runs[i], exit_code, wall_s);
   }
-  std::fprintf(stderr,
-               "campaign %s: %zu runs (%zu cells x %llu seeds); %zu finished and kept%s; "
-               "%zu to run, %d at a time\n",
-               c->name.c_str(), plan.runs.size(), plan.cells.size(),
-               static_cast<unsigned long long>(c->seeds.count()), progress.kept,
-               stale > 0
-                   ? (", " + std::to_string(stale) + " run again (their arguments changed)").c_str()
-                   : "",
-               pending.size(), jobs);
+};
 
-  const StopSignals signals;
-  const auto jobs_list = jobs_of(*dir, plan, pending);
+void run_local(const campaign::CampaignDir& dir, const Plan& plan,
+               const std::vector<size_t>& pending, int jobs, Tally& tally) {
   const campaign::LocalBackend backend(fs::read_symlink("/proc/self/exe").string(), jobs);
-  std::string record_error;
   const auto status = backend.run(
-      jobs_list,
+      jobs_of(dir, plan, pending),
       [&](const campaign::JobEnd& e) {
         const size_t i = pending[e.index];
-        const RunSpec& r = plan.runs[i];
         if (!campaign::is_final_exit(e.exit_code)) return;  // stopped: run again next time
-        if (e.exit_code == 0 || e.exit_code == 2) {
-          auto res = campaign::read_run(dir->run_dir(r));
-          if (!res) {
-            record_error = res.error().message;
-            return;
-          }
-          results[i] = std::move(*res);
+        if (auto st = dir.record(plan.runs[i], {e.exit_code, e.wall_s}); !st) {
+          tally.error = st.error().message;
+          return;
         }
-        if (auto st = dir->record(r, {e.exit_code, e.wall_s}); !st)
-          record_error = st.error().message;
-        exit_of[i] = e.exit_code;
-        ++progress.done;
-        progress.failed += e.exit_code != 0 ? 1 : 0;
-        progress.count(results[i]);
-        progress.show(r, e.exit_code, e.wall_s);
+        tally.ended(dir, plan, i, e.exit_code, e.wall_s);
       },
       [] { return stop_signal() != 0; });
-  if (progress.tty) std::fprintf(stderr, "\n");
   if (!status) throw CommandError(status.error().message);
+}
 
+// The runs that never got a record from Slurm, or "".
+std::string run_slurm(const campaign::CampaignDir& dir, const Plan& plan,
+                      const std::vector<size_t>& pending, const campaign::SlurmOptions& so,
+                      Tally& tally) {
+  const campaign::SlurmBackend backend(fs::read_symlink("/proc/self/exe").string(), so);
+  const auto status = backend.run(
+      dir, plan, pending,
+      [&](size_t i, const campaign::RunRecord& rec) {
+        tally.ended(dir, plan, i, rec.exit_code, rec.wall_s);
+      },
+      [&](const std::string& line) {
+        std::fprintf(stderr, "%scampaign: %s\n", tally.progress.tty ? "\r\033[K" : "",
+                     line.c_str());
+      },
+      [] { return stop_signal() != 0; });
+  if (!status) throw CommandError("--backend slurm: " + status.error().message);
+  size_t missing = 0;
+  for (const size_t i : pending) missing += tally.exit_of[i] < 0 ? 1 : 0;
+  if (missing == 0 || stop_signal() != 0) return "";
+  return std::to_string(missing) + " runs never finished on Slurm in " +
+         std::to_string(so.resubmits + 1) +
+         " submissions (the tasks' output: " + (dir.path() / "slurm").string() + ")";
+}
+
+// flights.csv and campaign.json, then the exit status: stopped, failed runs, or 0.
+void write_results(const campaign::Campaign& c, const Plan& plan, const campaign::CampaignDir& dir,
+                   const Tally& tally, const std::string& out, const std::string& unfinished) {
   std::vector<std::string> failed;
   std::string why;
   for (size_t i = 0; i < plan.runs.size(); ++i) {
-    if (exit_of[i] <= 0) continue;
+    if (tally.exit_of[i] <= 0) continue;
     failed.push_back(plan.runs[i].id);
     if (failed.size() <= 3) {
-      why += (why.empty() ? "" : "; ") + plan.runs[i].id + " exited " + std::to_string(exit_of[i]) +
-             ": " + dir->last_error_line(plan.runs[i]);
+      why += (why.empty() ? "" : "; ") + plan.runs[i].id + " exited " +
+             std::to_string(tally.exit_of[i]) + ": " + dir.last_error_line(plan.runs[i]);
     }
   }
-  auto merged = campaign::merged_flights_csv(*c, plan, results);
+  auto merged = campaign::merged_flights_csv(c, plan, tally.results);
   if (!merged) throw CommandError(merged.error().message);
-  write_file_atomically((dir->path() / "flights.csv").string(), *merged);
-  const auto summary = campaign::campaign_json(*c, plan, results, failed);
-  write_file_atomically((dir->path() / "campaign.json").string(), summary.dump(2) + "\n");
+  write_file_atomically((dir.path() / "flights.csv").string(), *merged);
+  const auto summary = campaign::campaign_json(c, plan, tally.results, failed);
+  write_file_atomically((dir.path() / "campaign.json").string(), summary.dump(2) + "\n");
 
-  std::printf("%s: %zu of %zu runs finished\n", c->name.c_str(), progress.done, plan.runs.size());
+  std::printf("%s: %zu of %zu runs finished\n", c.name.c_str(), tally.progress.done,
+              plan.runs.size());
   print_cells(plan, summary);
-  std::printf("  written to %s (flights.csv, campaign.json, runs/)\n", o.out.c_str());
-  if (!record_error.empty()) throw CommandError(record_error);
+  std::printf("  written to %s (flights.csv, campaign.json, runs/)\n", out.c_str());
+  if (!tally.error.empty()) throw CommandError(tally.error);
   if (stop_signal() != 0) {
     std::fprintf(stderr, "aerie: campaign stopped by %s; run the same command to resume it\n",
                  stop_signal_name());
     throw ExitRequest(128 + stop_signal());
   }
+  if (!unfinished.empty()) throw RunFailed(unfinished);
   if (!failed.empty()) {
     throw RunFailed(std::to_string(failed.size()) + " of " + std::to_string(plan.runs.size()) +
                     " runs failed (" + why + (failed.size() > 3 ? "; ..." : "") + ")");
   }
+}
+
+campaign::Campaign load(CampaignOptions& o) {
+  if (!o.seeds.empty()) o.overrides.seeds = o.seeds;
+  if (!o.duration.empty()) o.overrides.duration = o.duration;
+  if (o.flights != 0) o.overrides.flights = o.flights;
+  if (o.jobs < 0) throw CommandError("--jobs: expected a number of processes >= 1");
+  if (o.backend != "slurm" && (!o.partition.empty() || !o.time.empty()))
+    throw CommandError("--partition and --time are for --backend slurm");
+  auto loaded = campaign::load_campaign(o.file);
+  if (!loaded) throw CommandError(loaded.error().message);
+  auto c = campaign::apply_overrides(*loaded, o.overrides);
+  if (!c) throw CommandError(c.error().message);
+  return *c;
+}
+
+void run_campaign(CampaignOptions o) {
+  const campaign::Campaign c = load(o);
+  const Plan plan = campaign::make_plan(c);
+  if (auto st = campaign::check_cells(c, plan); !st) throw CommandError(st.error().message);
+  auto dir = campaign::CampaignDir::open(o.out);
+  if (!dir) throw CommandError(dir.error().message);
+  if (auto st = dir->write_plan(c, plan); !st) throw CommandError(st.error().message);
+
+  Tally tally{
+      campaign::PlanResults(plan.runs.size()), std::vector<int>(plan.runs.size(), -1), {}, {}};
+  std::vector<size_t> pending;
+  size_t stale = 0;
+  for (size_t i = 0; i < plan.runs.size(); ++i) {
+    if (const auto rec = dir->finished(plan.runs[i])) {
+      tally.ended(*dir, plan, i, rec->exit_code, rec->wall_s);
+    } else {
+      stale += dir->stale(plan.runs[i]) ? 1 : 0;
+      pending.push_back(i);
+    }
+  }
+  if (!tally.error.empty()) throw CommandError(tally.error);
+  tally.progress.runs = plan.runs.size();
+  tally.progress.kept = tally.progress.done;
+  tally.progress.start = std::chrono::steady_clock::now();
+  tally.progress.tty = isatty(STDERR_FILENO) != 0;
+  const int jobs = o.jobs > 0 ? o.jobs : campaign::available_cores();
+  std::fprintf(
+      stderr,
+      "campaign %s: %zu runs (%zu cells x %llu seeds); %zu finished and kept%s; "
+      "%zu to run%s\n",
+      c.name.c_str(), plan.runs.size(), plan.cells.size(),
+      static_cast<unsigned long long>(c.seeds.count()), tally.progress.kept,
+      stale > 0 ? (", " + std::to_string(stale) + " run again (their arguments changed)").c_str()
+                : "",
+      pending.size(),
+      o.backend == "slurm" ? " on Slurm" : (", " + std::to_string(jobs) + " at a time").c_str());
+  tally.progress.quiet = false;
+  const StopSignals signals;
+  std::string unfinished;
+  if (o.backend == "slurm") {
+    campaign::SlurmOptions so;
+    so.job_name = c.name;
+    so.partition = o.partition;
+    so.time = o.time;
+    so.resubmits = o.resubmits;
+    unfinished = run_slurm(*dir, plan, pending, so, tally);
+  } else {
+    run_local(*dir, plan, pending, jobs, tally);
+  }
+  if (tally.progress.tty) std::fprintf(stderr, "\n");
+  write_results(c, plan, *dir, tally, o.out, unfinished);
+}
+
+struct TaskOptions {
+  std::string out, list;
+  int64_t index = -1;
+};
+
+// The run named on line `index` of `list` (from 0), as one Slurm array task
+// runs it: an `aerie sim` child, its record written once it has ended for good.
+void run_task(const TaskOptions& o) {
+  auto dir = campaign::CampaignDir::open(o.out);
+  if (!dir) throw CommandError(dir.error().message);
+  std::string text;
+  try {
+    text = params::Reader::read_text_file(o.list, "a campaign's list of runs", size_t{64} << 20);
+  } catch (const params::ConfigError& e) {
+    throw CommandError(e.what());
+  }
+  std::istringstream lines(text);
+  std::string id;
+  std::string line;
+  for (int64_t k = 0; std::getline(lines, line); ++k) {
+    if (k == o.index) {
+      id = line;
+      break;
+    }
+  }
+  if (o.index < 0 || id.empty()) {
+    throw CommandError(o.list + ": no run on line " + std::to_string(o.index) + " (from 0)");
+  }
+  auto spec = dir->planned(id);
+  if (!spec) throw CommandError(spec.error().message);
+  if (dir->finished(*spec)) {
+    std::fprintf(stderr, "campaign-task: %s has finished already\n", id.c_str());
+    return;
+  }
+  const StopSignals signals;
+  const campaign::LocalBackend backend(fs::read_symlink("/proc/self/exe").string(), 1);
+  int exit_code = -1;
+  std::string record_error;
+  const auto status = backend.run(
+      jobs_of(*dir, Plan{{}, {*spec}}, {0}),
+      [&](const campaign::JobEnd& e) {
+        exit_code = e.exit_code;
+        if (!campaign::is_final_exit(e.exit_code)) return;
+        if (auto st = dir->record(*spec, {e.exit_code, e.wall_s}); !st)
+          record_error = st.error().message;
+      },
+      [] { return stop_signal() != 0; });
+  if (!status) throw CommandError(status.error().message);
+  if (!record_error.empty()) throw CommandError(record_error);
+  std::fprintf(stderr, "campaign-task: %s exited %d\n", id.c_str(), exit_code);
+  if (exit_code != 0) throw ExitRequest(exit_code);
 }
 
 }  // namespace
@@ -233,9 +349,26 @@ void add_campaign_command(CLI::App& app) {
       ->allow_extra_args(false)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
   s->add_option("--jobs", o->jobs, "Runs at once (default: the number of cores)");
-  s->add_option("--backend", o->backend, "Where the runs go: local (this machine's processes)")
-      ->check(CLI::IsMember({"local"}));
+  s->add_option("--backend", o->backend,
+                "Where the runs go: local (this machine's processes) or slurm (job arrays "
+                "through sbatch; DIR on a file system the nodes share)")
+      ->check(CLI::IsMember({"local", "slurm"}));
+  s->add_option("--partition", o->partition, "With --backend slurm: sbatch --partition");
+  s->add_option("--time", o->time,
+                "With --backend slurm: sbatch --time for each run, e.g. 2:00:00");
+  s->add_option("--resubmits", o->resubmits,
+                "With --backend slurm: how often the runs of failed tasks are submitted again")
+      ->check(CLI::Range(0, 100));
   s->callback([o] { run_campaign(*o); });
+
+  auto t = std::make_shared<TaskOptions>();
+  CLI::App* task = app.add_subcommand(
+      "campaign-task", "Fly one run of a campaign (what each Slurm array task runs)");
+  task->add_option("--out", t->out, "The campaign's directory")->required();
+  task->add_option("--list", t->list, "The file of run ids, one a line")->required();
+  task->add_option("--index", t->index, "The line of the run to fly, from 0 ($SLURM_ARRAY_TASK_ID)")
+      ->required();
+  task->callback([t] { run_task(*t); });
 }
 
 }  // namespace aerie::cli

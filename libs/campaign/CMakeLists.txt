@@ -2,7 +2,7 @@
 # flight table and per-cell statistics, and the back ends that run them.
 aerie_add_library(campaign
   SOURCES src/campaign_file.cpp src/plan.cpp src/campaign_dir.cpp src/run_results.cpp
-          src/statistics.cpp src/local_backend.cpp
+          src/statistics.cpp src/local_backend.cpp src/slurm_backend.cpp
   DEPS aerie::runtime aerie::sim aerie::core nlohmann_json::nlohmann_json)
 
 if(AERIE_BUILD_TESTS)

@@ -9,29 +9,15 @@
 
 #include "aerie_process.hpp"
 #include "run_aerie.hpp"
+#include "small_campaign.hpp"
 
 namespace aerie::testing {
 namespace {
 
 namespace fs = std::filesystem;
 
-class CampaignCli : public ::testing::Test {
+class CampaignCli : public SmallCampaignTest {
  protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("aerie_campaign_cli_" + std::to_string(::getpid()) + "_" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-    // Two winds, two seeds, one landing each: four runs of a few seconds.
-    campaign_ = (dir_ / "small.yaml").string();
-    std::ofstream(campaign_) << "name: small\nscenario: "
-                             << source_path("config/scenarios/landings-30kmh.yaml")
-                             << "\nseeds: 1:2\nflights: 1\nduration: 2h\n"
-                                "sweep: {wind.mean_kmh: [0, 20]}\n";
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   // Every aerie process whose command line names `needle`.
   static int processes_naming(const std::string& needle) {
     int n = 0;
@@ -50,9 +36,6 @@ class CampaignCli : public ::testing::Test {
       n += e.path().extension() == ".json";
     return n;
   }
-
-  fs::path dir_;
-  std::string campaign_;
 };
 
 TEST_F(CampaignCli, ResultsAreTheSameWithOneOrTwoProcesses) {

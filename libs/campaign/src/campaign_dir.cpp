@@ -11,18 +11,20 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A run's files are ours; anything larger than this is not.
+// A run's record is ours; anything larger than this is not. A plan holds
+// every run's arguments: a few hundred bytes each, kMaxRuns of them at most.
 constexpr std::uintmax_t kMaxRecordBytes = 1 << 20;
+constexpr std::uintmax_t kMaxPlanBytes = std::uintmax_t{1} << 30;
 
 Status write_json(const fs::path& file, const nlohmann::json& j) {
   const std::string text = j.dump(2) + "\n";
   return write_durably(file, std::span(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
 }
 
-std::optional<nlohmann::json> read_json(const fs::path& file) {
+std::optional<nlohmann::json> read_json(const fs::path& file, std::uintmax_t max_bytes) {
   std::error_code ec;
   const auto size = fs::file_size(file, ec);
-  if (ec || size > kMaxRecordBytes) return std::nullopt;
+  if (ec || size > max_bytes) return std::nullopt;
   std::ifstream in(file, std::ios::binary);
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   auto j = nlohmann::json::parse(text, nullptr, false);
@@ -78,6 +80,24 @@ Status CampaignDir::write_plan(const Campaign& c, const Plan& plan) const {
   return write_json(dir_ / "plan.json", j);
 }
 
+Result<RunSpec> CampaignDir::planned(const std::string& id) const {
+  const fs::path file = dir_ / "plan.json";
+  const auto j = read_json(file, kMaxPlanBytes);
+  if (!j || !j->contains("runs") || !(*j)["runs"].is_array()) {
+    return Error{file.string() + ": not a campaign's plan"};
+  }
+  for (const auto& r : (*j)["runs"]) {
+    if (!r.is_object() || r.value("id", "") != id) continue;
+    try {
+      return RunSpec{id, r.at("cell").get<size_t>(), r.at("seed").get<uint64_t>(),
+                     r.at("args").get<std::vector<std::string>>()};
+    } catch (const nlohmann::json::exception& e) {
+      return Error{file.string() + ": run " + printable(id) + ": " + e.what()};
+    }
+  }
+  return Error{file.string() + ": no run '" + printable(id) + "' in the plan"};
+}
+
 fs::path CampaignDir::run_dir(const RunSpec& r) const {
   return dir_ / "runs" / r.id;
 }
@@ -92,7 +112,7 @@ fs::path CampaignDir::record_path(const RunSpec& r) const {
 }
 
 std::optional<RunRecord> CampaignDir::finished(const RunSpec& r) const {
-  const auto j = read_json(record_path(r));
+  const auto j = read_json(record_path(r), kMaxRecordBytes);
   if (!j || !j->contains("args") || !j->contains("exit") || !(*j)["exit"].is_number_integer())
     return std::nullopt;
   if ((*j)["args"] != nlohmann::json(r.sim_args)) return std::nullopt;

@@ -39,6 +39,9 @@ class CampaignDir {
 
   [[nodiscard]] Status write_plan(const Campaign& c, const Plan& plan) const;
 
+  /// The run `id` as plan.json has it (for a task that runs one run).
+  [[nodiscard]] Result<RunSpec> planned(const std::string& id) const;
+
   [[nodiscard]] std::filesystem::path run_dir(const RunSpec& r) const;
   [[nodiscard]] std::filesystem::path stdout_path(const RunSpec& r) const;
   [[nodiscard]] std::filesystem::path stderr_path(const RunSpec& r) const;
