@@ -78,7 +78,8 @@ std::string checkpoint_note(const ResumePoint& p) {
                   {"csv_bytes",
                    {{"events", p.sizes.events},
                     {"flights", p.sizes.flights},
-                    {"resources", p.sizes.resources}}}};
+                    {"resources", p.sizes.resources},
+                    {"battery", p.sizes.battery}}}};
   return j.dump();
 }
 
@@ -126,7 +127,10 @@ ResumePoint read_checkpoint(const std::filesystem::path& path) {
     if (it == bytes.end()) r.fail(std::string("csv_bytes.") + name, "is missing");
     return it->second;
   };
-  p.sizes = {size_of("events"), size_of("flights"), size_of("resources")};
+  // battery.csv came later: a checkpoint without it starts the file again.
+  const auto battery = bytes.find("battery");
+  p.sizes = {size_of("events"), size_of("flights"), size_of("resources"),
+             battery == bytes.end() ? 0 : battery->second};
   return p;
 }
 

@@ -15,7 +15,7 @@ namespace aerie::cli {
 
 /// How far each of the run's CSV files had been written [bytes].
 struct CsvSizes {
-  uint64_t events = 0, flights = 0, resources = 0;
+  uint64_t events = 0, flights = 0, resources = 0, battery = 0;
 };
 
 /// A checkpoint and the run it belongs to.

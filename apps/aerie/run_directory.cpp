@@ -19,12 +19,14 @@ const char* const kFlightsHeader =
     "flight,takeoff_s,touchdown_s,outcome,touchdown_x_m,touchdown_y_m,error_m,mission_s,search_s,"
     "min_soc,gps_error_m,max_distance_m,takeoff_health,mission,mission_version";
 
+const char* const kBatteryHeader = "t_s,soc,voltage_v,state";
+
 const std::vector<std::string>& RunDirectory::run_files() {
   static const std::vector<std::string> kFiles{
-      "events.csv",           "flights.csv",      "resources.csv",     "summary.json",
-      "scenario.yaml",        "engine.sqlite",    "engine.sqlite-wal", "engine.sqlite-shm",
-      "engine.sqlite.tmp",    "summary.json.tmp", "scenario.yaml.tmp", "checkpoint.sqlite",
-      "checkpoint.sqlite.tmp"};
+      "events.csv",        "flights.csv",          "resources.csv",    "battery.csv",
+      "summary.json",      "scenario.yaml",        "engine.sqlite",    "engine.sqlite-wal",
+      "engine.sqlite-shm", "engine.sqlite.tmp",    "summary.json.tmp", "scenario.yaml.tmp",
+      "checkpoint.sqlite", "checkpoint.sqlite.tmp"};
   return kFiles;
 }
 
@@ -58,12 +60,15 @@ RunDirectory::RunDirectory(const fs::path& dir, bool force) : dir_(dir) {
   events_ = open_csv("events.csv", "t_s,event,from_state,to_state,detail");
   flights_ = open_csv("flights.csv", kFlightsHeader);
   resources_ = open_csv("resources.csv", "sim_s,wall_s,flights,rss_mb,storage_bytes");
+  battery_ = open_csv("battery.csv", kBatteryHeader);
 }
 
 RunDirectory::RunDirectory(const fs::path& dir, const CsvSizes& sizes) : dir_(dir) {
   events_ = reopen_csv("events.csv", sizes.events);
   flights_ = reopen_csv("flights.csv", sizes.flights);
   resources_ = reopen_csv("resources.csv", sizes.resources);
+  battery_ = sizes.battery > 0 ? reopen_csv("battery.csv", sizes.battery)
+                               : open_csv("battery.csv", kBatteryHeader);
   restore_storage();
 }
 
@@ -189,6 +194,13 @@ void RunDirectory::resources(double sim_s, double wall_s, int flights) {
   std::snprintf(row, sizeof row, "%.1f,%.2f,%d,%.1f,%ju\n", sim_s, wall_s, flights, rss_mb(),
                 bytes);
   append(resources_, "resources.csv", row);
+}
+
+void RunDirectory::sample(const runtime::RunSample& s) {
+  char row[128];
+  std::snprintf(row, sizeof row, "%.2f,%.4f,%.3f,%.*s\n", s.t_s, s.soc, s.voltage_v,
+                static_cast<int>(s.state.size()), s.state.data());
+  append(battery_, "battery.csv", row);
 }
 
 void RunDirectory::summary(const std::string& json_text) {

@@ -5,6 +5,7 @@
 ///   events.csv     one row per engine event, appended and flushed as it happens
 ///   flights.csv    one row per flight, appended and flushed at its end
 ///   resources.csv  every simulated hour: wall time, memory, storage size
+///   battery.csv    every 10 simulated seconds: the pack's charge, the master state
 ///   summary.json   at the end, written atomically (a temporary file renamed)
 ///   scenario.yaml  the effective scenario, at the start
 ///   engine.sqlite  the engine's permanent storage (its own WAL journal)
@@ -34,7 +35,7 @@ class RunDirectory {
   [[nodiscard]] std::string checkpoint_path() const;
   /// How far the CSV files have been written.
   [[nodiscard]] CsvSizes sizes() const {
-    return {events_.size(), flights_.size(), resources_.size()};
+    return {events_.size(), flights_.size(), resources_.size(), battery_.size()};
   }
   [[nodiscard]] std::string storage_path() const;
   /// The onboard capture store (payload/), indexed in the storage.
@@ -46,6 +47,7 @@ class RunDirectory {
   /// touchdown position, error, GPS error and distance columns are empty).
   void engine_flight(const autonomy::FlightRecord& f);
   void resources(double sim_s, double wall_s, int flights);
+  void sample(const runtime::RunSample& s);
   void summary(const std::string& json_text);
 
   /// The names of the files a run writes (what --force removes).
@@ -76,7 +78,7 @@ class RunDirectory {
   void append(File& f, const std::string& name, const std::string& row);
 
   std::filesystem::path dir_;
-  File events_, flights_, resources_;
+  File events_, flights_, resources_, battery_;
 };
 
 /// A flights.csv row (with its line end) and the header it goes under.

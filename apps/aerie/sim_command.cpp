@@ -281,6 +281,7 @@ void run_sim(const SimOptions& o) {
     if (!resume) out->write_scenario(scenario->effective_yaml);
     ro.on_event = [&](const autonomy::EventRecord& e) { out->event(e); };
     ro.on_flight = [&](const runtime::ScoredFlight& f) { out->flight(f); };
+    ro.on_sample = [&](const runtime::RunSample& s) { out->sample(s); };
     ro.checkpoint_path = out->checkpoint_path();
     ro.checkpoint_note = [&](const runtime::RunCheckpoint& cp) {
       // The scenario by its absolute path: a resume may start from elsewhere.

@@ -308,7 +308,7 @@ TEST(SimOutputs, EveryCsvReadsBackWithPythonsCsvModule) {
       "    print(name, len(rows[0]), len(rows) - 1, widths, commas)\n";
   { std::ofstream(d.path / "read.py") << script; }
   const std::string cmd = "python3 " + (d.path / "read.py").string() + " " + d.path.string() +
-                          " events.csv flights.csv resources.csv > " +
+                          " events.csv flights.csv resources.csv battery.csv > " +
                           (d.path / "read.out").string() + " 2>&1";
   ASSERT_EQ(std::system(cmd.c_str()), 0) << slurp(d.path / "read.out");
   std::istringstream lines(slurp(d.path / "read.out"));
@@ -333,7 +333,22 @@ TEST(SimOutputs, EveryCsvReadsBackWithPythonsCsvModule) {
       EXPECT_GT(commas, 0) << "no message with a comma was read back";
     }
   }
-  EXPECT_EQ(files, 3);
+  EXPECT_EQ(files, 4);
+  // battery.csv: a row every 10 simulated seconds of the run (it ends
+  // once the vehicle is grounded) and one at its end, its charge within [0, 1].
+  const auto battery = aerie::testing::csv_rows(slurp(d.path / "battery.csv"));
+  ASSERT_EQ(battery[0], (std::vector<std::string>{"t_s", "soc", "voltage_v", "state"}));
+  const double sim_s = nlohmann::json::parse(slurp(d.path / "summary.json"))["sim_s"].get<double>();
+  EXPECT_EQ(battery.size() - 1, static_cast<size_t>(std::floor(sim_s / 10.0)) + 2);
+  EXPECT_NEAR(std::stod(battery.back()[0]), sim_s, 0.01);
+  EXPECT_EQ(battery.back()[3], "grounded");
+  for (size_t i = 1; i < battery.size(); ++i) {
+    const double soc = std::stod(battery[i][1]);
+    EXPECT_TRUE(soc >= 0.0 && soc <= 1.0) << i;
+    if (i + 1 < battery.size()) {
+      EXPECT_NEAR(std::stod(battery[i][0]), 10.0 * static_cast<double>(i - 1), 0.05) << i;
+    }
+  }
 }
 
 }  // namespace

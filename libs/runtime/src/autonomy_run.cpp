@@ -1,6 +1,7 @@
 #include "aerie/runtime/autonomy_run.hpp"
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 
 #include "aerie/runtime/onboard.hpp"
@@ -128,6 +129,8 @@ class SitlRun {
   int checkpointed_flight_ = 0;
   double checkpoint_due_s_ = 0.0;
   double last_progress_s_ = 0.0;
+  double next_sample_s_ = 0.0;
+  double last_sample_s_ = -1.0;
 };
 
 Status SitlRun::build(const guidance::MissionSpec& mission, guidance::Trajectory planned,
@@ -277,6 +280,13 @@ void SitlRun::tick(Timestamp t) {
     report_.interrupted = true;
     scheduler_.request_stop();
   }
+  if (options_.on_sample && t.seconds() >= next_sample_s_) {
+    const double period = options_.sample_period_s;
+    next_sample_s_ = (std::floor(t.seconds() / period) + 1.0) * period;
+    last_sample_s_ = t.seconds();
+    options_.on_sample(RunSample{t.seconds(), sim_->battery().state_of_charge(),
+                                 sim_->battery().terminal_voltage(), autonomy::to_string(s)});
+  }
   if (options_.progress && t.seconds() - last_progress_s_ >= 60.0) {
     last_progress_s_ = t.seconds();
     options_.progress(t.seconds(), onboard_->engine().flight_count());
@@ -413,6 +423,12 @@ void SitlRun::finish() {
     report_.crashes = 1;  // also when it came after a touchdown (a tip-over)
   }
   report_.final_state = std::string(autonomy::to_string(engine.state()));
+  // The run's last moment closes battery.csv, unless a sample fell on it.
+  if (options_.on_sample && scheduler_.now().seconds() > last_sample_s_) {
+    options_.on_sample(RunSample{scheduler_.now().seconds(), sim_->battery().state_of_charge(),
+                                 sim_->battery().terminal_voltage(),
+                                 autonomy::to_string(engine.state())});
+  }
   report_.engine_flight_count = engine.flight_count();
   if (engine.state() == MasterState::kGrounded)
     report_.grounded_reason = onboard_->grounded_reason();

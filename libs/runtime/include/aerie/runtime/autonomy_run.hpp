@@ -9,6 +9,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "aerie/autonomy/engine.hpp"
@@ -37,6 +38,14 @@ struct RunCheckpoint {
   int charge_failures = 0, aborted_approaches = 0;
 };
 
+/// The pack and the master state at one moment of a run (battery.csv).
+struct RunSample {
+  double t_s = 0.0;
+  double soc = 0.0;        ///< the pack's state of charge (truth), 0-1
+  double voltage_v = 0.0;  ///< its terminal voltage (truth)
+  std::string_view state;  ///< the master state's name
+};
+
 struct AutonomyRunOptions {
   double duration_s = 3600.0;
   /// The engine's permanent storage (empty: a fresh file is not kept).
@@ -57,6 +66,10 @@ struct AutonomyRunOptions {
   int max_flights = 0;
   /// Called about once per simulated minute with the time [s] (progress).
   std::function<void(double sim_s, int flights)> progress;
+  /// Called every `sample_period_s` of simulated time (at the first engine
+  /// tick at or after each multiple of it).
+  std::function<void(const RunSample&)> on_sample;
+  double sample_period_s = 10.0;
   /// Called with each event as an engine logs it.
   std::function<void(const autonomy::EventRecord&)> on_event;
   /// Called with each flight once it has ended (at its touchdown; a flight
