@@ -106,6 +106,12 @@ if(AERIE_NODE)
             $<TARGET_FILE:aerie> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/screenshots)
   set_tests_properties(console_browser_test PROPERTIES
     LABELS "station;sitl" SKIP_RETURN_CODE 77 TIMEOUT 600)
+  # aerie report's page of a small campaign and of one run (docs/campaigns.md).
+  add_test(NAME report_browser_test
+    COMMAND ${AERIE_NODE} ${PROJECT_SOURCE_DIR}/tests/browser/report_test.mjs
+            $<TARGET_FILE:aerie> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/screenshots)
+  set_tests_properties(report_browser_test PROPERTIES
+    LABELS "campaign;sitl" SKIP_RETURN_CODE 77 TIMEOUT 600)
 endif()
 
 # MAVLink on the wire against an independent implementation: node-mavlink

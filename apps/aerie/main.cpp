@@ -9,6 +9,7 @@
 #include "estimate_command.hpp"
 #include "fly_command.hpp"
 #include "mission_commands.hpp"
+#include "report_command.hpp"
 #include "sim_command.hpp"
 #include "station_commands.hpp"
 #include "vehicle_command.hpp"
@@ -25,6 +26,7 @@ int main(int argc, char** argv) {
   aerie::cli::add_station_commands(app);
   aerie::cli::add_vehicle_command(app);
   aerie::cli::add_campaign_command(app);
+  aerie::cli::add_report_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -25,6 +25,7 @@
 #include "aerie/vision/tag_detector.hpp"
 #include "aerie/vision/undistorter.hpp"
 #include "cli_support.hpp"
+#include "report_command.hpp"
 
 namespace aerie::cli {
 namespace {
@@ -229,12 +230,11 @@ void run_study(const VisionOptions& o) {
         });
     const std::string stem = std::filesystem::path(path).stem().string();
     write_file_atomically(o.out + "/" + stem + ".csv", runtime::study_csv(rows));
-    std::vector<uint8_t> png;
-    cv::imencode(".png", runtime::study_plot(rows, b.name), png);
-    write_file_atomically(o.out + "/" + stem + ".png", std::string(png.begin(), png.end()));
     std::printf("%s: %zu heights -> %s/%s.csv\n", b.name.c_str(), rows.size(), o.out.c_str(),
                 stem.c_str());
   }
+  // The plots: the same page as aerie report's, of every study in the folder.
+  std::printf("plots -> %s\n", write_report(o.out).c_str());
 }
 
 }  // namespace

@@ -13,31 +13,13 @@
 // test. Exit 77 (skipped) when chromium or playwright-core is not installed.
 
 import { spawn } from 'node:child_process';
-import { existsSync, mkdtempSync, readFileSync, rmSync, mkdirSync } from 'node:fs';
+import { mkdtempSync, readFileSync, rmSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import path from 'node:path';
 import assert from 'node:assert/strict';
+import { browserTestSetup } from './browser_test_setup.mjs';
 
-const SKIP = 77;
-const [aerie, sourceDir, outDir] = process.argv.slice(2);
-if (!aerie || !sourceDir || !outDir) {
-  console.error('usage: console_test.mjs AERIE_BINARY SOURCE_DIR OUT_DIR');
-  process.exit(2);
-}
-const chromiumPath = process.env.AERIE_CHROMIUM || '/usr/bin/chromium';
-if (!existsSync(chromiumPath)) {
-  console.log(`SKIP: no chromium at ${chromiumPath} (Debian package chromium; scripts/test.sh installs it)`);
-  process.exit(SKIP);
-}
-let chromium;
-try {
-  ({ chromium } = await import('playwright-core'));
-} catch {
-  console.log('SKIP: playwright-core is not installed (npm ci --prefix tests; scripts/test.sh does it)');
-  process.exit(SKIP);
-}
-
-mkdirSync(outDir, { recursive: true });
+const { aerie, sourceDir, outDir, chromium, chromiumPath } = await browserTestSetup('console_test.mjs');
 const work = mkdtempSync(path.join(tmpdir(), 'aerie_console_'));
 const data = path.join(work, 'station');
 const children = [];

@@ -2,7 +2,6 @@
 
 #include <cmath>
 #include <cstdio>
-#include <opencv2/imgproc.hpp>
 #include <sstream>
 
 #include "aerie/geometry/rotation.hpp"
@@ -79,47 +78,6 @@ std::string study_csv(const std::vector<StudyRow>& rows) {
     os << line;
   }
   return os.str();
-}
-
-cv::Mat study_plot(const std::vector<StudyRow>& rows, const std::string& title) {
-  const int W = 800, H = 500, L = 80, R = 60, T = 50, B = 60;
-  cv::Mat img(H, W, CV_8UC3, cv::Scalar(255, 255, 255));
-  if (rows.empty()) return img;
-  const double h_max = rows.back().height_m;
-  double s_max = 1e-3;
-  for (const auto& r : rows) s_max = std::max(s_max, r.height_std_m);
-  auto px = [&](double h) { return L + static_cast<int>((W - L - R) * h / h_max); };
-  auto py = [&](double v, double vmax) { return H - B - static_cast<int>((H - T - B) * v / vmax); };
-  cv::rectangle(img, cv::Point(L, T), cv::Point(W - R, H - B), cv::Scalar(0, 0, 0), 1);
-  cv::putText(img, title, cv::Point(L, 30), cv::FONT_HERSHEY_SIMPLEX, 0.6, cv::Scalar(0, 0, 0), 1,
-              cv::LINE_AA);
-  cv::putText(img, "height [m]", cv::Point(W / 2 - 40, H - 15), cv::FONT_HERSHEY_SIMPLEX, 0.5,
-              cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "height std (blue), max %.3f m", s_max);
-  cv::putText(img, buf, cv::Point(L + 5, T + 20), cv::FONT_HERSHEY_SIMPLEX, 0.45,
-              cv::Scalar(200, 0, 0), 1, cv::LINE_AA);
-  cv::putText(img, "detected fraction (red), 0..1", cv::Point(L + 5, T + 40),
-              cv::FONT_HERSHEY_SIMPLEX, 0.45, cv::Scalar(0, 0, 200), 1, cv::LINE_AA);
-  for (int k = 0; k <= 5; ++k) {
-    const double h = h_max * k / 5;
-    std::snprintf(buf, sizeof buf, "%.1f", h);
-    cv::putText(img, buf, cv::Point(px(h) - 10, H - B + 20), cv::FONT_HERSHEY_SIMPLEX, 0.4,
-                cv::Scalar(0, 0, 0), 1, cv::LINE_AA);
-  }
-  for (size_t i = 1; i < rows.size(); ++i) {
-    const auto& a = rows[i - 1];
-    const auto& b = rows[i];
-    cv::line(img, cv::Point(px(a.height_m), py(a.detected_fraction, 1.0)),
-             cv::Point(px(b.height_m), py(b.detected_fraction, 1.0)), cv::Scalar(0, 0, 200), 2,
-             cv::LINE_AA);
-    if (a.detected_fraction > 0 && b.detected_fraction > 0) {
-      cv::line(img, cv::Point(px(a.height_m), py(a.height_std_m, s_max)),
-               cv::Point(px(b.height_m), py(b.height_std_m, s_max)), cv::Scalar(200, 0, 0), 2,
-               cv::LINE_AA);
-    }
-  }
-  return img;
 }
 
 }  // namespace aerie::runtime

@@ -5,7 +5,6 @@
 /// pad pose measured from them.
 
 #include <functional>
-#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
 
@@ -32,7 +31,5 @@ struct StudyRow {
     const std::function<void(const StudyRow&)>& progress = {});
 
 [[nodiscard]] std::string study_csv(const std::vector<StudyRow>& rows);
-/// Height std and detected fraction vs height, as an image.
-[[nodiscard]] cv::Mat study_plot(const std::vector<StudyRow>& rows, const std::string& title);
 
 }  // namespace aerie::runtime
