@@ -19,7 +19,7 @@ add_dependencies(sim_outputs_test aerie)
 
 aerie_add_test(campaign_cli_test LABELS campaign cli sitl
   SOURCES cli/campaign_cli_test.cpp
-  DEPS nlohmann_json::nlohmann_json)
+  DEPS SQLite::SQLite3 nlohmann_json::nlohmann_json)
 add_dependencies(campaign_cli_test aerie)
 
 aerie_add_test(campaign_slurm_test LABELS campaign slurm cli sitl

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "aerie/campaign/campaign_dir.hpp"
+#include "aerie/campaign/flight_table.hpp"
 #include "aerie/campaign/local_backend.hpp"
 #include "aerie/campaign/slurm_backend.hpp"
 #include "aerie/campaign/statistics.hpp"
@@ -190,13 +191,21 @@ void write_results(const campaign::Campaign& c, const Plan& plan, const campaign
   auto merged = campaign::merged_flights_csv(c, plan, tally.results);
   if (!merged) throw CommandError(merged.error().message);
   write_file_atomically((dir.path() / "flights.csv").string(), *merged);
+  // The same table for SQL: read back from the text just written (none
+  // before the first run has finished).
+  if (!merged->empty()) {
+    auto table = campaign::parse_csv(*merged, (dir.path() / "flights.csv").string());
+    if (!table) throw CommandError(table.error().message);
+    if (auto st = campaign::write_flights_sqlite(dir.path() / "flights.sqlite", *table); !st)
+      throw CommandError(st.error().message);
+  }
   const auto summary = campaign::campaign_json(c, plan, tally.results, failed);
   write_file_atomically((dir.path() / "campaign.json").string(), summary.dump(2) + "\n");
 
   std::printf("%s: %zu of %zu runs finished\n", c.name.c_str(), tally.progress.done,
               plan.runs.size());
   print_cells(plan, summary);
-  std::printf("  written to %s (flights.csv, campaign.json, runs/)\n", out.c_str());
+  std::printf("  written to %s (flights.csv, flights.sqlite, campaign.json, runs/)\n", out.c_str());
   if (!tally.error.empty()) throw CommandError(tally.error);
   if (stop_signal() != 0) {
     std::fprintf(stderr, "aerie: campaign stopped by %s; run the same command to resume it\n",

@@ -2,6 +2,7 @@
 // processes, killed and resumed, and refused input.
 
 #include <gtest/gtest.h>
+#include <sqlite3.h>
 
 #include <filesystem>
 #include <fstream>
@@ -68,6 +69,22 @@ TEST_F(CampaignCli, ResultsAreTheSameWithOneOrTwoProcesses) {
   EXPECT_EQ(j["cells"][0]["flights"], 2);
   EXPECT_EQ(j["runs_finished"], 4);
   EXPECT_NE(r1.out.find("wind.mean_kmh=20: 2 runs, 2 landings"), std::string::npos) << r1.out;
+  // flights.sqlite holds the same rows, the numbers as numbers.
+  sqlite3* db = nullptr;
+  ASSERT_EQ(sqlite3_open_v2((one / "flights.sqlite").c_str(), &db, SQLITE_OPEN_READONLY, nullptr),
+            SQLITE_OK);
+  sqlite3_stmt* st = nullptr;
+  ASSERT_EQ(sqlite3_prepare_v2(db,
+                               "SELECT count(*), sum(\"wind.mean_kmh\"), typeof(error_m) FROM "
+                               "flights",
+                               -1, &st, nullptr),
+            SQLITE_OK);
+  ASSERT_EQ(sqlite3_step(st), SQLITE_ROW);
+  EXPECT_EQ(sqlite3_column_int(st, 0), 4);
+  EXPECT_EQ(sqlite3_column_double(st, 1), 40.0);
+  EXPECT_STREQ(reinterpret_cast<const char*>(sqlite3_column_text(st, 2)), "real");
+  sqlite3_finalize(st);
+  sqlite3_close(db);
   // Run again: every run is kept, none flown twice.
   const auto again = run_aerie("campaign " + campaign_ + " --out " + one.string());
   ASSERT_EQ(again.exit_code, 0) << again.err;
