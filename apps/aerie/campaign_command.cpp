@@ -62,13 +62,17 @@ struct Progress {
         wall.count() / static_cast<double>(ran) * static_cast<double>(runs - done);
     return ", about " + format_duration(Duration::seconds(std::round(left_s))) + " left";
   }
+  // The terminal's one line, rewritten in place.
+  void line() const {
+    std::fprintf(stderr, "\r\033[Kcampaign: %zu/%zu runs, %d landings (%d on the pad)%s%s", done,
+                 runs, landings, on_pad,
+                 failed > 0 ? (", " + std::to_string(failed) + " failed").c_str() : "",
+                 eta().c_str());
+  }
   void show(const RunSpec& r, int exit_code, double wall_s) const {
     if (quiet) return;
     if (tty) {
-      std::fprintf(stderr, "\r\033[Kcampaign: %zu/%zu runs, %d landings (%d on the pad)%s%s", done,
-                   runs, landings, on_pad,
-                   failed > 0 ? (", " + std::to_string(failed) + " failed").c_str() : "",
-                   eta().c_str());
+      line();
     } else {
       std::fprintf(stderr, "campaign: [%zu/%zu] %s exited %d after %.1f s; %d landings so far\n",
                    done, runs, r.id.c_str(), exit_code, wall_s, landings);
@@ -270,6 +274,7 @@ void run_campaign(CampaignOptions o) {
       pending.size(),
       o.backend == "slurm" ? " on Slurm" : (", " + std::to_string(jobs) + " at a time").c_str());
   tally.progress.quiet = false;
+  if (tally.progress.tty) tally.progress.line();
   const StopSignals signals;
   std::string unfinished;
   if (o.backend == "slurm") {
@@ -335,6 +340,7 @@ void run_task(const TaskOptions& o) {
       [] { return stop_signal() != 0; });
   if (!status) throw CommandError(status.error().message);
   if (!record_error.empty()) throw CommandError(record_error);
+  if (exit_code < 0) throw ExitRequest(128 + stop_signal());  // stopped before the run began
   std::fprintf(stderr, "campaign-task: %s exited %d\n", id.c_str(), exit_code);
   if (exit_code != 0) throw ExitRequest(exit_code);
 }

@@ -76,7 +76,8 @@ Campaign read_campaign(const params::Reader& r, const std::string& path) {
 // The first problem with the size of `c`, or "".
 std::string too_large(const Campaign& c) {
   const uint64_t cells = c.cell_count();
-  if (c.seeds.count() > kMaxRuns || cells * c.seeds.count() > kMaxRuns) {
+  // last - first, not count(): 0:2^64-1 would wrap count() to 0.
+  if (c.seeds.last - c.seeds.first >= kMaxRuns || cells * c.seeds.count() > kMaxRuns) {
     return "expected at most " + std::to_string(kMaxRuns) + " runs (cells times seeds), got " +
            std::to_string(cells) + " x " + std::to_string(c.seeds.count());
   }

@@ -20,6 +20,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// squeue failing this many times in a row ends the campaign.
+constexpr int kMaxSqueueFailures = 5;
+
 // A word for sh: in single quotes, a quote as '\''.
 std::string sh_quote(const std::string& s) {
   std::string out = "'";
@@ -185,6 +188,7 @@ Status SlurmBackend::run(const CampaignDir& dir, const Plan& plan,
            (attempt > 0 ? " (their tasks failed; submitted again)" : ""));
     }
     std::vector<size_t> waiting = todo;
+    int squeue_failures = 0;
     const auto collect = [&] {
       std::erase_if(waiting, [&](size_t i) {
         const auto rec = dir.finished(plan.runs[i]);
@@ -200,9 +204,16 @@ Status SlurmBackend::run(const CampaignDir& dir, const Plan& plan,
       collect();
       auto queued = still_queued(jobs);
       if (!queued) {
+        // A busy controller may time out a query now and then; give up on
+        // the campaign only when it keeps failing.
+        if (++squeue_failures < kMaxSqueueFailures) {
+          std::this_thread::sleep_for(std::chrono::duration<double>(o_.poll_s));
+          continue;
+        }
         cancel(jobs);
         return queued.error();
       }
+      squeue_failures = 0;
       if (queued->empty()) break;
       std::this_thread::sleep_for(std::chrono::duration<double>(o_.poll_s));
     }
