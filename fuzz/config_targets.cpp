@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <string>
 
+#include "aerie/campaign/campaign_file.hpp"
+#include "aerie/campaign/plan.hpp"
+#include "aerie/campaign/run_results.hpp"
 #include "aerie/core/duration_text.hpp"
 #include "aerie/guidance/mission_file.hpp"
 #include "aerie/guidance/qgc_plan.hpp"
@@ -101,6 +104,20 @@ void overrides(const uint8_t* data, size_t size) {
     at = end + 1;
   }
   (void)sim::load_scenario(config_file("scenarios/default.yaml"), sets);
+}
+
+void campaign(const uint8_t* data, size_t size) {
+  // A campaign file beside config/campaigns/'s, then its plan and (for a
+  // small one) every cell's scenario, as aerie campaign does before a run.
+  const auto c = campaign::load_campaign(write_input("campaigns", "fuzz-input.yaml", data, size));
+  if (c && c->cell_count() * c->seeds.count() <= 64) {
+    const auto p = campaign::make_plan(*c);
+    if (p.runs.size() != c->cell_count() * c->seeds.count()) __builtin_trap();
+    if (c->cell_count() <= 4) (void)campaign::check_cells(*c, p);
+  }
+  // The same bytes as a run's CSV file read back (flights.csv, battery.csv).
+  (void)campaign::parse_csv(std::string_view(reinterpret_cast<const char*>(data), size),
+                            "fuzz.csv");
 }
 
 }  // namespace aerie::fuzz

@@ -19,6 +19,7 @@ const std::vector<NamedTarget>& targets() {
       {"mavlink", mavlink},
       {"camera_channel", camera_channel},
       {"autopilot_link", autopilot_link},
+      {"campaign", campaign},
   };
   return all;
 }

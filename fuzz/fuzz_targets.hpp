@@ -40,5 +40,6 @@ void capture_png(const uint8_t* data, size_t size);      ///< a capture file rea
 void mavlink(const uint8_t* data, size_t size);         ///< MAVLink bytes from a serial line or UDP
 void camera_channel(const uint8_t* data, size_t size);  ///< the sitl:// camera stream, in pieces
 void autopilot_link(const uint8_t* data, size_t size);  ///< datagrams to the autopilot fixture
+void campaign(const uint8_t* data, size_t size);        ///< campaign YAML, and a run's CSV file
 
 }  // namespace aerie::fuzz

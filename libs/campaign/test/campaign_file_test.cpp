@@ -78,9 +78,9 @@ TEST_F(CampaignFileTest, BadFilesAreOneSentenceNamingTheLineAndKey) {
   expect_error("scenario: s.yaml\nseeds: 1:2\nduration: 3 weeks\n", ":3: duration:");
   expect_error("scenario: s.yaml\nseeds: 1:2\nflights: 0\n", "flights: expected an integer");
   expect_error("seeds: 1:2\n", "missing required key 'scenario'");
-  expect_error("scenario: s.yaml\nseeds: 0:2000000\n", "expected at most 1000000 runs");
+  expect_error("scenario: s.yaml\nseeds: 0:200000\n", "expected at most 100000 runs");
   expect_error("scenario: s.yaml\nseeds: 0:18446744073709551615\n",
-               "expected at most 1000000 runs");
+               "expected at most 100000 runs");
   std::string many = "scenario: s.yaml\nseeds: 1:1\nsweep:\n";
   for (int k = 0; k < 5; ++k) {
     many += "  k" + std::to_string(k) + ": [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]\n";

@@ -27,9 +27,10 @@
 namespace aerie::campaign {
 
 /// The most cells and runs a campaign may hold: far beyond any study, and a
-/// bound on what a typing error can make it allocate.
+/// bound on what a typing error can make it allocate (a plan keeps about a
+/// kilobyte of arguments per run).
 inline constexpr size_t kMaxCells = 10'000;
-inline constexpr size_t kMaxRuns = 1'000'000;
+inline constexpr size_t kMaxRuns = 100'000;
 
 struct SeedRange {
   uint64_t first = 1;
