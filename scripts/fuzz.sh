@@ -16,7 +16,7 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 all=(mission plan vehicle scenario camera bundle fault_matrix overrides inertialnav image station_request
-     capture_png mavlink camera_channel autopilot_link)
+     capture_png mavlink camera_channel autopilot_link campaign)
 seconds="${1:-600}"
 [[ $# -gt 0 ]] && shift
 targets=("$@")
@@ -44,6 +44,7 @@ seeds_of() {
     camera) echo config/cameras ;;
     bundle) echo config/bundles ;;
     fault_matrix) echo config ;;
+    campaign) echo config/campaigns ;;
     *) ;;
   esac
 }

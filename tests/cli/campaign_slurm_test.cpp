@@ -88,6 +88,27 @@ TEST_F(CampaignSlurm, AJobArrayGivesTheLocalResultAndACancelledTaskIsSubmittedAg
   EXPECT_EQ(slurp(slurm / "campaign.json"), slurp(local / "campaign.json"));
 }
 
+TEST_F(CampaignSlurm, AKilledCampaignsArraysAreCancelledBeforeItsRunsAreSubmittedAgain) {
+  const fs::path out = dir_ / "killed", local = dir_ / "local";
+  {
+    AerieProcess p("campaign " + campaign_ + " --out " + out.string() + " --backend slurm", dir_,
+                   "first");
+    ASSERT_TRUE(
+        wait_for([&] { return p.err().find("job array") != std::string::npos || p.ended(); }, 60.0))
+        << p.err();
+    p.kill(SIGKILL);  // no scancel: its array keeps flying
+    p.wait();
+  }
+  const auto again =
+      run_aerie("campaign " + campaign_ + " --out " + out.string() + " --backend slurm");
+  ASSERT_EQ(again.exit_code, 0) << again.err;
+  EXPECT_NE(again.err.find("cancelling the arrays of an earlier start"), std::string::npos)
+      << again.err;
+  ASSERT_EQ(run_aerie("campaign " + campaign_ + " --out " + local.string()).exit_code, 0);
+  EXPECT_EQ(slurp(out / "flights.csv"), slurp(local / "flights.csv"));
+  EXPECT_EQ(slurp(out / "campaign.json"), slurp(local / "campaign.json"));
+}
+
 TEST_F(CampaignSlurm, ARefusedSubmissionIsSlurmsOwnSentence) {
   const auto r = run_aerie("campaign " + campaign_ + " --out " + (dir_ / "x").string() +
                            " --backend slurm --partition no-such-partition");

@@ -63,6 +63,41 @@ Result<std::set<std::string>> still_queued(const std::vector<std::string>& jobs)
   return queued;
 }
 
+// Keeps the id of an array this campaign submitted (slurm/jobs.txt).
+void remember(const fs::path& slurm_dir, const std::string& id) {
+  std::ofstream(slurm_dir / "jobs.txt", std::ios::app) << id << "\n";
+}
+
+// The arrays an earlier start of this campaign submitted that are still
+// queued or running are cancelled, and waited for: a campaign killed before
+// it could cancel them leaves them flying, and no run may be flown by two
+// tasks at once.
+Status cancel_earlier(const fs::path& slurm_dir, double poll_s,
+                      const std::function<void(const std::string&)>& note,
+                      const std::function<bool()>& stop) {
+  std::vector<std::string> earlier;
+  std::ifstream in(slurm_dir / "jobs.txt");
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty()) earlier.push_back(line);
+  }
+  if (earlier.empty()) return {};
+  auto queued = still_queued(earlier);
+  if (!queued) return queued.error();
+  if (queued->empty()) return {};
+  const std::vector<std::string> ids(queued->begin(), queued->end());
+  std::string list;
+  for (const auto& id : ids) list += (list.empty() ? "" : ", ") + id;
+  note("slurm: cancelling the arrays of an earlier start, still queued: " + list);
+  cancel(ids);
+  while (!stop()) {
+    queued = still_queued(ids);
+    if (!queued) return queued.error();
+    if (queued->empty()) break;
+    std::this_thread::sleep_for(std::chrono::duration<double>(poll_s));
+  }
+  return {};
+}
+
 }  // namespace
 
 Result<std::string> run_tool(const std::vector<std::string>& argv) {
@@ -170,6 +205,7 @@ Status SlurmBackend::run(const CampaignDir& dir, const Plan& plan,
   std::error_code ec;
   fs::create_directories(dir.path() / "slurm", ec);
   if (ec) return Error{(dir.path() / "slurm").string() + ": cannot create it: " + ec.message()};
+  if (auto st = cancel_earlier(dir.path() / "slurm", o_.poll_s, note, stop); !st) return st;
   int batch = next_batch(dir.path() / "slurm");
   std::vector<size_t> todo = pending;
   for (int attempt = 0; attempt <= o_.resubmits && !todo.empty(); ++attempt) {
@@ -184,6 +220,7 @@ Status SlurmBackend::run(const CampaignDir& dir, const Plan& plan,
         return id.error();
       }
       jobs.push_back(*id);
+      remember(dir.path() / "slurm", *id);
       note("slurm: job array " + *id + " of " + std::to_string(part.size()) + " runs" +
            (attempt > 0 ? " (their tasks failed; submitted again)" : ""));
     }
