@@ -22,6 +22,8 @@ find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)
 # matching CPPHTTPLIB_*_SUPPORT definitions, which change its classes' layout.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib>=0.11)
+# MCAP recordings compress their chunks with Zstandard (libs/mcap).
+pkg_check_modules(ZSTD REQUIRED IMPORTED_TARGET libzstd>=1.4)
 if(AERIE_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)

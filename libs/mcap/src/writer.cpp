@@ -1,5 +1,7 @@
 #include "aerie/mcap/writer.hpp"
 
+#include <zstd.h>
+
 #include <algorithm>
 #include <array>
 
@@ -155,10 +157,23 @@ void Writer::flush_chunk() {
   c.u64(e.start_time);
   c.u64(e.end_time);
   c.u64(chunk_.size());  // uncompressed size
-  c.u32(crc32(chunk_));
-  c.str("");  // compression: none
-  c.u64(chunk_.size());
-  c.bytes(chunk_);
+  c.u32(crc32(chunk_));  // of the uncompressed records
+  if (o_.compression == Compression::kZstd) {
+    std::vector<uint8_t> packed(ZSTD_compressBound(chunk_.size()));
+    const size_t n =
+        ZSTD_compress(packed.data(), packed.size(), chunk_.data(), chunk_.size(), o_.zstd_level);
+    AERIE_CHECK(!ZSTD_isError(n), "mcap: zstd could not compress a chunk");
+    packed.resize(n);
+    c.str("zstd");
+    c.u64(packed.size());
+    c.bytes(packed);
+    e.compressed_size = packed.size();
+  } else {
+    c.str("");
+    c.u64(chunk_.size());
+    c.bytes(chunk_);
+    e.compressed_size = chunk_.size();
+  }
   emit_record(Opcode::kChunk, c.b);
   e.length = offset_ - e.offset;
   if (o_.message_indexes) {
@@ -250,8 +265,8 @@ void Writer::close() {
       ci.u64(e.length);
       ci.prefixed(offsets.b);
       ci.u64(e.index_length);
-      ci.str("");
-      ci.u64(e.records_size);  // compressed size
+      ci.str(o_.compression == Compression::kZstd ? "zstd" : "");
+      ci.u64(e.compressed_size);
       ci.u64(e.records_size);  // uncompressed size
       rs.push_back(record(Opcode::kChunkIndex, ci.b));
     }

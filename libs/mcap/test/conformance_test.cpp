@@ -46,6 +46,7 @@ std::vector<uint8_t> write_case(const json& c) {
   for (const auto& f : c.at("meta").at("variant").at("features"))
     features.insert(f.get<std::string>());
   WriterOptions o;
+  o.compression = Compression::kNone;  // the cases' chunks are uncompressed
   o.chunked = features.count("ch") != 0;
   o.message_indexes = features.count("mx") != 0;
   o.chunk_indexes = features.count("chx") != 0;

@@ -61,12 +61,17 @@ struct Message {
   std::span<const uint8_t> data;
 };
 
+/// How a chunk's records are stored (the Chunk record's `compression`).
+enum class Compression { kNone, kZstd };
+
 /// Which of the format's optional parts are written.
 struct WriterOptions {
   std::string profile;
   std::string library;
   bool chunked = true;          ///< messages (and their schemas, channels) in chunks
   size_t chunk_size = 1 << 20;  ///< a chunk is closed once its records reach this many bytes
+  Compression compression = Compression::kZstd;
+  int zstd_level = 3;           ///< Zstandard's own default
   bool message_indexes = true;  ///< a MessageIndex per channel after each chunk
   bool chunk_indexes = true;    ///< a ChunkIndex per chunk in the summary
   bool statistics = true;
@@ -100,6 +105,7 @@ class Writer {
     uint64_t start_time = 0, end_time = 0, offset = 0, length = 0;
     std::map<uint16_t, uint64_t> index_offsets;
     uint64_t index_length = 0;
+    uint64_t compressed_size = 0;
     uint64_t records_size = 0;
   };
   void emit(std::span<const uint8_t> bytes);
