@@ -114,6 +114,19 @@ if(AERIE_NODE)
     LABELS "campaign;sitl" SKIP_RETURN_CODE 77 TIMEOUT 600)
 endif()
 
+# Our MCAP writer read by the MCAP project's own TypeScript reader
+# (@mcap/core, with fzstd) from npm (tests/package.json). Skipped (exit 77)
+# without tests/node_modules.
+add_executable(mcap_sample mcap/mcap_sample.cpp)
+target_link_libraries(mcap_sample PRIVATE aerie::mcap)
+aerie_compile_options(mcap_sample)
+set_target_properties(mcap_sample PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)
+if(AERIE_NODE)
+  add_test(NAME mcap_reader_test
+    COMMAND ${AERIE_NODE} ${PROJECT_SOURCE_DIR}/tests/mcap/reader_test.mjs $<TARGET_FILE:mcap_sample>)
+  set_tests_properties(mcap_reader_test PROPERTIES LABELS "mcap" SKIP_RETURN_CODE 77 TIMEOUT 120)
+endif()
+
 # MAVLink on the wire against an independent implementation: node-mavlink
 # and mavlink-mappings from npm (tests/package.json), generated from the
 # official message definitions, read our frames and send us theirs through
