@@ -84,7 +84,7 @@
     legend.className = 'legend';
     sets.forEach((d) => {
       const item = document.createElement('span');
-      item.textContent = (d.type === 'line' ? '┄ ' : '● ') + d.label;
+      item.textContent = (d.type === 'line' ? (d.borderDash ? '┄ ' : '─ ') : '● ') + d.label;
       item.style.color = d.borderColor || d.backgroundColor;
       legend.appendChild(item);
     });
