@@ -38,7 +38,7 @@ endfunction()
 # others even on a tree with no timings yet (COST), so that no long test
 # starts last and runs alone on one core while the other idles.
 function(aerie_add_test name)
-  cmake_parse_arguments(ARG "" "FIRST" "SOURCES;DEPS;LABELS" ${ARGN})
+  cmake_parse_arguments(ARG "" "FIRST;LOCK" "SOURCES;DEPS;LABELS" ${ARGN})
   if(NOT ARG_LABELS)
     message(FATAL_ERROR "aerie_add_test(${name}): every test needs a library label")
   endif()
@@ -57,6 +57,11 @@ function(aerie_add_test name)
   set(timeout "")
   if("long" IN_LIST ARG_LABELS)
     set(timeout " TIMEOUT 14400")
+  endif()
+  # LOCK: tests that hold one resource of the machine (a daemon's port) run
+  # one at a time, also under ctest -j.
+  if(ARG_LOCK)
+    string(APPEND timeout " RESOURCE_LOCK ${ARG_LOCK}")
   endif()
   set(label_file "${CMAKE_CURRENT_BINARY_DIR}/${name}_labels.cmake")
   set(first "")

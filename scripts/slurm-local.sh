@@ -93,7 +93,9 @@ start() {
   fi
   stop
   mkdir -p "$dir/munge" "$dir/state" "$dir/spool"
-  chmod 700 "$dir/munge" "$dir/state" "$dir/spool"
+  # munged wants its socket's folder open to every user; the key stays its own (0400).
+  chmod 755 "$dir/munge"
+  chmod 700 "$dir/state" "$dir/spool"
   rm -f "$dir"/*.log
   if [[ ! -s "$dir/munge/munge.key" ]]; then
     head -c 1024 /dev/urandom >"$dir/munge/munge.key"

@@ -22,7 +22,9 @@ aerie_add_test(campaign_cli_test LABELS campaign cli sitl
   DEPS SQLite::SQLite3 nlohmann_json::nlohmann_json)
 add_dependencies(campaign_cli_test aerie)
 
-aerie_add_test(campaign_slurm_test LABELS campaign slurm cli sitl
+# Each test process starts its own single-node cluster on the same ports:
+# one at a time.
+aerie_add_test(campaign_slurm_test LABELS campaign slurm cli sitl LOCK slurm_cluster
   SOURCES cli/campaign_slurm_test.cpp)
 add_dependencies(campaign_slurm_test aerie)
 
