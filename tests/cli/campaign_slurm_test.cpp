@@ -22,7 +22,13 @@ namespace fs = std::filesystem;
 class CampaignSlurm : public SmallCampaignTest {
  protected:
   static void SetUpTestSuite() {
-    cluster_ = fs::temp_directory_path() / ("aerie_slurm_" + std::to_string(::getpid()));
+    // One place for every test process (they run one at a time: the LOCK in
+    // tests/CMakeLists.txt), so that daemons a crashed process left behind
+    // are stopped here before a cluster is started again on their ports.
+    cluster_ = fs::temp_directory_path() / "aerie_slurm_test_cluster";
+    const std::string stop =
+        "bash " + source_path("scripts/slurm-local.sh") + " stop " + cluster_.string();
+    (void)std::system(stop.c_str());
     fs::remove_all(cluster_);
     const fs::path log = cluster_.string() + ".start";
     const std::string cmd = "bash " + source_path("scripts/slurm-local.sh") + " start " +
@@ -63,16 +69,18 @@ TEST_F(CampaignSlurm, AJobArrayGivesTheLocalResultAndACancelledTaskIsSubmittedAg
   ASSERT_TRUE(p.started());
   // A task lost on the cluster (here: cancelled) leaves its run without a
   // record; the campaign submits it again.
-  std::smatch job;
+  std::string job;  // a copy: a match would point into the text read in the lambda
   ASSERT_TRUE(wait_for(
       [&] {
         const std::string err = p.err();
-        return std::regex_search(err, job, std::regex("job array ([0-9]+) of 4 runs")) || p.ended();
+        std::smatch m;
+        if (std::regex_search(err, m, std::regex("job array ([0-9]+) of 4 runs"))) job = m[1].str();
+        return !job.empty() || p.ended();
       },
       60.0))
       << p.err();
   ASSERT_FALSE(job.empty()) << p.err();
-  const std::string cancel = "scancel " + job[1].str() + "_3";
+  const std::string cancel = "scancel " + job + "_3";
   ASSERT_EQ(std::system(cancel.c_str()), 0);
   ASSERT_EQ(p.wait(), 0) << p.err();
   EXPECT_NE(p.err().find("of 1 runs (their tasks failed; submitted again)"), std::string::npos)
