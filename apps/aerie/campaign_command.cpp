@@ -367,13 +367,15 @@ void add_campaign_command(CLI::App& app) {
   s->add_option("--backend", o->backend,
                 "Where the runs go: local (this machine's processes) or slurm (job arrays "
                 "through sbatch; DIR on a file system the nodes share)")
-      ->check(CLI::IsMember({"local", "slurm"}));
+      ->check(CLI::IsMember({"local", "slurm"}))
+      ->capture_default_str();
   s->add_option("--partition", o->partition, "With --backend slurm: sbatch --partition");
   s->add_option("--time", o->time,
                 "With --backend slurm: sbatch --time for each run, e.g. 2:00:00");
   s->add_option("--resubmits", o->resubmits,
                 "With --backend slurm: how often the runs of failed tasks are submitted again")
-      ->check(CLI::Range(0, 100));
+      ->check(CLI::Range(0, 100))
+      ->capture_default_str();
   s->callback([o] { run_campaign(*o); });
 
   auto t = std::make_shared<TaskOptions>();
