@@ -3,6 +3,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "aerie/campaign/run_results.hpp"
 #include "aerie/core/durable_file.hpp"
 #include "aerie/core/text.hpp"
 
@@ -21,13 +22,11 @@ Status write_json(const fs::path& file, const nlohmann::json& j) {
   return write_durably(file, std::span(reinterpret_cast<const uint8_t*>(text.data()), text.size()));
 }
 
+// The JSON object in `file`, or none (missing, too large, not an object).
 std::optional<nlohmann::json> read_json(const fs::path& file, std::uintmax_t max_bytes) {
-  std::error_code ec;
-  const auto size = fs::file_size(file, ec);
-  if (ec || size > max_bytes) return std::nullopt;
-  std::ifstream in(file, std::ios::binary);
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  auto j = nlohmann::json::parse(text, nullptr, false);
+  const auto text = read_text_file(file, max_bytes);
+  if (!text) return std::nullopt;
+  auto j = nlohmann::json::parse(*text, nullptr, false);
   if (j.is_discarded() || !j.is_object()) return std::nullopt;
   return j;
 }
@@ -65,6 +64,8 @@ Status CampaignDir::write_plan(const Campaign& c, const Plan& plan) const {
     for (const auto& v : a.values) values.push_back(v.value);
     sweep.push_back({{"key", a.key}, {"values", values}});
   }
+  nlohmann::json cells = nlohmann::json::array();
+  for (const auto& cell : plan.cells) cells.push_back(settings_json(cell.values));
   nlohmann::json runs = nlohmann::json::array();
   for (const auto& r : plan.runs) {
     runs.push_back({{"id", r.id}, {"cell", r.cell}, {"seed", r.seed}, {"args", r.sim_args}});
@@ -76,6 +77,7 @@ Status CampaignDir::write_plan(const Campaign& c, const Plan& plan) const {
                             {"duration", c.duration ? nlohmann::json(*c.duration) : nullptr},
                             {"set", settings_json(c.set)},
                             {"sweep", sweep},
+                            {"cells", cells},
                             {"runs", runs}};
   return write_json(dir_ / "plan.json", j);
 }

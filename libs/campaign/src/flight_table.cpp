@@ -2,19 +2,12 @@
 
 #include <sqlite3.h>
 
-#include <charconv>
 #include <memory>
 
 namespace aerie::campaign {
 namespace {
 
 namespace fs = std::filesystem;
-
-bool is_number(const std::string& s) {
-  double v = 0.0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  return ec == std::errc() && end == s.data() + s.size();
-}
 
 // A column name as an SQL identifier: in double quotes, a quote doubled.
 std::string identifier(const std::string& name) {
@@ -47,7 +40,7 @@ Status write_flights_sqlite(const fs::path& file, const CsvTable& table) {
   std::vector<bool> numeric(table.header.size(), true);
   for (const auto& row : table.rows) {
     for (size_t c = 0; c < row.size(); ++c) {
-      if (!row[c].empty() && !is_number(row[c])) numeric[c] = false;
+      if (!row[c].empty() && !parse_number(row[c])) numeric[c] = false;
     }
   }
   std::string create = "CREATE TABLE flights (", insert = "INSERT INTO flights VALUES (";

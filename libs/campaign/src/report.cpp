@@ -2,9 +2,7 @@
 
 #include <algorithm>
 #include <array>
-#include <charconv>
 #include <cstdio>
-#include <fstream>
 
 #include "aerie/campaign/statistics.hpp"
 #include "aerie/core/params.hpp"
@@ -16,30 +14,12 @@ namespace {
 namespace fs = std::filesystem;
 using nlohmann::json;
 
-Result<std::string> read_text(const fs::path& file, std::uintmax_t max_bytes) {
-  std::error_code ec;
-  const auto size = fs::file_size(file, ec);
-  if (ec) return Error{file.string() + ": cannot read it: " + ec.message()};
-  if (size > max_bytes) return Error{file.string() + ": larger than expected"};
-  std::ifstream in(file, std::ios::binary);
-  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (!in.good() && !in.eof()) return Error{file.string() + ": cannot read it"};
-  return text;
-}
-
 Result<json> read_json_file(const fs::path& file) {
-  auto text = read_text(file, kMaxRunFileBytes);
+  auto text = read_text_file(file, kMaxRunFileBytes);
   if (!text) return text.error();
   json j = json::parse(*text, nullptr, false);
   if (j.is_discarded() || !j.is_object()) return Error{file.string() + ": not a JSON object"};
   return j;
-}
-
-std::optional<double> number_of(const std::string& s) {
-  double v = 0.0;
-  const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-  if (s.empty() || ec != std::errc() || end != s.data() + s.size()) return std::nullopt;
-  return v;
 }
 
 // The columns of `aerie bundle study`'s CSV files (runtime::study_csv).
@@ -66,7 +46,7 @@ Result<json> battery_series(const fs::path& run_dir, const std::string& label) {
   const fs::path file = run_dir / "battery.csv";
   std::error_code ec;
   if (!fs::exists(file, ec)) return json(nullptr);
-  auto text = read_text(file, kMaxRunFileBytes);
+  auto text = read_text_file(file, kMaxRunFileBytes);
   if (!text) return text.error();
   auto t = parse_csv(*text, file.string());
   if (!t) return t.error();
@@ -76,7 +56,7 @@ Result<json> battery_series(const fs::path& run_dir, const std::string& label) {
   json th = json::array(), soc = json::array();
   for (size_t i = 0; i < t->rows.size(); ++i) {
     if (i % step != 0 && i + 1 != t->rows.size()) continue;
-    const auto a = number_of(t->rows[i][ct]), b = number_of(t->rows[i][cs]);
+    const auto a = parse_number(t->rows[i][ct]), b = parse_number(t->rows[i][cs]);
     if (!a || !b)
       return Error{file.string() + ": row " + std::to_string(i + 2) + " is not numbers"};
     th.push_back(*a / 3600.0);
@@ -94,7 +74,7 @@ json touchdowns(const CsvTable& t, const std::function<int(const std::vector<std
             ce = t.column("error_m");
   for (const auto& row : t.rows) {
     if (row[o] != "pad" && row[o] != "off_pad") continue;
-    const auto px = number_of(row[cx]), py = number_of(row[cy]), pe = number_of(row[ce]);
+    const auto px = parse_number(row[cx]), py = parse_number(row[cy]), pe = parse_number(row[ce]);
     if (!px || !py || !pe) continue;
     c.push_back(cell(row));
     x.push_back(*px);
@@ -185,7 +165,7 @@ Result<json> campaign_report(const fs::path& dir) {
   if (!plan) return plan.error();
   auto summary = read_json_file(dir / "campaign.json");
   if (!summary) return Error{summary.error().message + " (run aerie campaign to its end first)"};
-  auto flights_text = read_text(dir / "flights.csv", std::uintmax_t{1} << 30);
+  auto flights_text = read_text_file(dir / "flights.csv", std::uintmax_t{1} << 30);
   if (!flights_text) return flights_text.error();
   auto flights = parse_csv(*flights_text, (dir / "flights.csv").string());
   if (!flights) return flights.error();
@@ -198,18 +178,15 @@ Result<json> campaign_report(const fs::path& dir) {
       if (sweep_columns.back() < 0)
         return Error{(dir / "flights.csv").string() + ": no column " + axis.at("key").dump()};
     }
-    // The cells' labels from the values as the campaign file wrote them,
-    // crossed in the plan's order (plan.cpp): the first key varies slowest.
-    std::vector<std::string> labels{""};
-    for (const auto& axis : plan->at("sweep")) {
-      std::vector<std::string> next;
-      for (const auto& l : labels) {
-        for (const auto& v : axis.at("values")) {
-          next.push_back((l.empty() ? "" : l + ", ") + axis.at("key").get<std::string>() + "=" +
-                         v.get<std::string>());
-        }
+    // The cells' labels: their values as the campaign file wrote them (plan.json).
+    std::vector<std::string> labels;
+    for (const auto& cell : plan->at("cells")) {
+      std::string label;
+      for (const auto& v : cell) {
+        label += (label.empty() ? "" : ", ") + v.at("key").get<std::string>() + "=" +
+                 v.at("value").get<std::string>();
       }
-      labels = std::move(next);
+      labels.push_back(label);
     }
     const json& stats = summary->at("cells");
     if (stats.size() != labels.size()) {
@@ -275,7 +252,7 @@ Result<json> bundle_study_report(const fs::path& dir) {
   std::sort(files.begin(), files.end());
   json study = json::array();
   for (const auto& file : files) {
-    auto text = read_text(file, kMaxRunFileBytes);
+    auto text = read_text_file(file, kMaxRunFileBytes);
     if (!text) return text.error();
     auto t = parse_csv(*text, file.string());
     if (!t) return t.error();
@@ -283,9 +260,9 @@ Result<json> bundle_study_report(const fs::path& dir) {
     json series = {{"name", file.stem().string()}};
     for (size_t k = 0; k < kStudyColumns.size(); ++k) series[kStudyColumns[k]] = json::array();
     for (size_t i = 0; i < t->rows.size(); ++i) {
-      const bool seen = number_of(t->rows[i][1]).value_or(0.0) > 0.0;
+      const bool seen = parse_number(t->rows[i][1]).value_or(0.0) > 0.0;
       for (size_t k = 0; k < kStudyColumns.size(); ++k) {
-        const auto v = number_of(t->rows[i][k]);
+        const auto v = parse_number(t->rows[i][k]);
         if (!v) return Error{file.string() + ": row " + std::to_string(i + 2) + " is not numbers"};
         // No spread where the bundle was never seen.
         series[kStudyColumns[k]].push_back(seen || k < 2 ? json(*v) : json(nullptr));
@@ -321,11 +298,11 @@ Result<json> report_data(const fs::path& dir) {
 }
 
 Result<std::string> report_html(const json& data, const ReportAssets& assets) {
-  auto chart = read_text(assets.chart_js, std::uintmax_t{16} << 20);
+  auto chart = read_text_file(assets.chart_js, std::uintmax_t{16} << 20);
   if (!chart) return Error{chart.error().message + " (Chart.js: Debian's libjs-chart.js)"};
-  auto script = read_text(assets.dir / "report.js", std::uintmax_t{1} << 20);
+  auto script = read_text_file(assets.dir / "report.js", std::uintmax_t{1} << 20);
   if (!script) return script.error();
-  auto style = read_text(assets.dir / "report.css", std::uintmax_t{1} << 20);
+  auto style = read_text_file(assets.dir / "report.css", std::uintmax_t{1} << 20);
   if (!style) return style.error();
   // "</" only occurs in JSON strings, where "<\/" means the same: the data
   // cannot end its script element.

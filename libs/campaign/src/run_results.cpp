@@ -1,20 +1,20 @@
 #include "aerie/campaign/run_results.hpp"
 
+#include <charconv>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
 namespace aerie::campaign {
-namespace {
 
 namespace fs = std::filesystem;
 
-Result<std::string> read_file(const fs::path& file) {
+Result<std::string> read_text_file(const fs::path& file, std::uintmax_t max_bytes) {
   std::error_code ec;
   const auto size = fs::file_size(file, ec);
   if (ec) return Error{file.string() + ": cannot read it: " + ec.message()};
-  if (size > kMaxRunFileBytes) {
-    return Error{file.string() + ": larger than " + std::to_string(kMaxRunFileBytes >> 20) +
-                 " MB; not a run's file"};
+  if (size > max_bytes) {
+    return Error{file.string() + ": larger than " + std::to_string(max_bytes) +
+                 " bytes; not the file expected"};
   }
   std::ifstream in(file, std::ios::binary);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -22,7 +22,12 @@ Result<std::string> read_file(const fs::path& file) {
   return text;
 }
 
-}  // namespace
+std::optional<double> parse_number(std::string_view field) {
+  double v = 0.0;
+  const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), v);
+  if (field.empty() || ec != std::errc() || end != field.data() + field.size()) return std::nullopt;
+  return v;
+}
 
 int CsvTable::column(std::string_view name) const {
   for (size_t i = 0; i < header.size(); ++i) {
@@ -92,7 +97,7 @@ Result<CsvTable> parse_csv(std::string_view text, const std::string& name) {
 Result<RunResult> read_run(const fs::path& run_dir) {
   RunResult r;
   const fs::path flights = run_dir / "flights.csv";
-  auto text = read_file(flights);
+  auto text = read_text_file(flights, kMaxRunFileBytes);
   if (!text) return text.error();
   auto table = parse_csv(*text, flights.string());
   if (!table) return table.error();
@@ -101,7 +106,7 @@ Result<RunResult> read_run(const fs::path& run_dir) {
     if (r.flights.column(col) < 0) return Error{flights.string() + ": no column '" + col + "'"};
   }
   const fs::path summary = run_dir / "summary.json";
-  auto json_text = read_file(summary);
+  auto json_text = read_text_file(summary, kMaxRunFileBytes);
   if (!json_text) return json_text.error();
   const auto j = nlohmann::json::parse(*json_text, nullptr, false);
   if (j.is_discarded() || !j.is_object()) return Error{summary.string() + ": not a JSON object"};

@@ -2,7 +2,6 @@
 
 #include <Eigen/Core>
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 
 #include "aerie/core/text.hpp"
@@ -15,18 +14,8 @@ namespace {
 nlohmann::json value_json(const std::string& text) {
   if (text == "true") return true;
   if (text == "false") return false;
-  double v = 0.0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (!text.empty() && ec == std::errc() && end == text.data() + text.size() && std::isfinite(v))
-    return v;
+  if (const auto v = parse_number(text); v && std::isfinite(*v)) return *v;
   return text;
-}
-
-std::optional<double> number_of(const std::string& field) {
-  double v = 0.0;
-  const auto [end, ec] = std::from_chars(field.data(), field.data() + field.size(), v);
-  if (field.empty() || ec != std::errc() || end != field.data() + field.size()) return std::nullopt;
-  return v;
 }
 
 nlohmann::json optional_json(const std::optional<double>& v) {
@@ -56,7 +45,7 @@ struct CellTally {
       const std::string& o = row[outcome];
       if (o == "pad" || o == "off_pad") {
         (o == "pad" ? pad : off_pad) += 1;
-        const auto px = number_of(row[x]), py = number_of(row[y]), err = number_of(row[e]);
+        const auto px = parse_number(row[x]), py = parse_number(row[y]), err = parse_number(row[e]);
         if (px && py) touchdowns_P.emplace_back(*px, *py);
         if (err) errors_m.push_back(*err);
       } else if (o == "emergency") {

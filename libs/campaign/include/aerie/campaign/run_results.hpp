@@ -4,6 +4,7 @@
 /// statistics need.
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -22,6 +23,13 @@ struct CsvTable {
 
 /// `name` names the text in messages.
 [[nodiscard]] Result<CsvTable> parse_csv(std::string_view text, const std::string& name);
+
+/// A CSV field that is a number, all of it; none for an empty field or text.
+[[nodiscard]] std::optional<double> parse_number(std::string_view field);
+
+/// A whole file of at most `max_bytes`; an error naming it otherwise.
+[[nodiscard]] Result<std::string> read_text_file(const std::filesystem::path& file,
+                                                 std::uintmax_t max_bytes);
 
 struct RunSummary {
   double sim_s = 0.0;
