@@ -15,6 +15,7 @@ find_package(SQLite3 REQUIRED)
 # Camera images are decoded with libpng and libjpeg directly (vision/src/image_codecs.cpp).
 find_package(PNG REQUIRED)
 find_package(JPEG REQUIRED)
+find_package(Threads REQUIRED)
 # SHA-256 of the payload's captures (libcrypto).
 find_package(OpenSSL 3 REQUIRED COMPONENTS Crypto)
 # The landing station's HTTP server and client. Debian builds cpp-httplib as

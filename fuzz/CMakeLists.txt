@@ -19,14 +19,14 @@ aerie_compile_options(aerie_fuzz_mavlink)
 add_library(aerie_fuzz_targets STATIC
   fuzz_targets.cpp config_targets.cpp data_targets.cpp)
 target_include_directories(aerie_fuzz_targets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(aerie_fuzz_targets PUBLIC aerie_fuzz_station aerie_fuzz_mavlink aerie::campaign aerie::runtime aerie::vision
+target_link_libraries(aerie_fuzz_targets PUBLIC aerie_fuzz_station aerie_fuzz_mavlink aerie::campaign aerie::recording aerie::runtime aerie::vision
                       aerie::estimation opencv_imgcodecs)
 target_compile_definitions(aerie_fuzz_targets PRIVATE AERIE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 aerie_compile_options(aerie_fuzz_targets)
 
 if(AERIE_FUZZ)
   foreach(target mission plan vehicle scenario camera bundle fault_matrix overrides inertialnav image
-                 station_request capture_png mavlink camera_channel autopilot_link campaign)
+                 station_request capture_png mavlink camera_channel autopilot_link campaign recording)
     add_executable(fuzz_${target} fuzz_main.cpp)
     target_compile_definitions(fuzz_${target} PRIVATE AERIE_FUZZ_TARGET=${target})
     if(target STREQUAL "station_request" OR target STREQUAL "capture_png")

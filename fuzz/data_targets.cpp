@@ -5,6 +5,7 @@
 #include <string>
 
 #include "aerie/estimation/inertialnav_log.hpp"
+#include "aerie/recording/csv_export.hpp"
 #include "aerie/vision/bundle_pose.hpp"
 #include "aerie/vision/camera_file.hpp"
 #include "aerie/vision/image_file.hpp"
@@ -71,6 +72,17 @@ void image(const uint8_t* data, size_t size) {
       h && int64_t{h->width} * h->height <= 1 << 20) {
     (void)vision::decode_gray_image(bytes, "fuzz", h->width, h->height);
   }
+}
+
+// A recording read back (`aerie log export`): the MCAP reader (records,
+// chunks, zstd, CRCs), then each message's JSON into CSV columns, images
+// decoded from base64 into files.
+void recording(const uint8_t* data, size_t size) {
+  const std::string file = write_input("recordings", "input.mcap", data, size);
+  const fs::path out = fs::path(scratch_dir()) / "recordings" / "csv";
+  (void)recording::export_csv(file, out.string());
+  std::error_code ec;
+  fs::remove_all(out, ec);
 }
 
 }  // namespace aerie::fuzz

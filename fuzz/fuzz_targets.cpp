@@ -20,6 +20,7 @@ const std::vector<NamedTarget>& targets() {
       {"camera_channel", camera_channel},
       {"autopilot_link", autopilot_link},
       {"campaign", campaign},
+      {"recording", recording},
   };
   return all;
 }

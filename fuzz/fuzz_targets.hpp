@@ -41,5 +41,6 @@ void mavlink(const uint8_t* data, size_t size);         ///< MAVLink bytes from 
 void camera_channel(const uint8_t* data, size_t size);  ///< the sitl:// camera stream, in pieces
 void autopilot_link(const uint8_t* data, size_t size);  ///< datagrams to the autopilot fixture
 void campaign(const uint8_t* data, size_t size);        ///< campaign YAML, and a run's CSV file
+void recording(const uint8_t* data, size_t size);       ///< an MCAP recording, exported to CSV
 
 }  // namespace aerie::fuzz

@@ -16,7 +16,7 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$root"
 all=(mission plan vehicle scenario camera bundle fault_matrix overrides inertialnav image station_request
-     capture_png mavlink camera_channel autopilot_link campaign)
+     capture_png mavlink camera_channel autopilot_link campaign recording)
 seconds="${1:-600}"
 [[ $# -gt 0 ]] && shift
 targets=("$@")
@@ -50,7 +50,7 @@ seeds_of() {
 }
 max_len_of() {
   case "$1" in
-    image | capture_png | plan) echo 262144 ;;
+    image | capture_png | plan | recording) echo 262144 ;;
     inertialnav) echo 65536 ;;
     mavlink | autopilot_link) echo 4096 ;;
     camera_channel) echo 65536 ;;

@@ -17,6 +17,10 @@ aerie_add_test(sim_outputs_test LABELS cli sitl
   DEPS aerie::autonomy nlohmann_json::nlohmann_json)
 add_dependencies(sim_outputs_test aerie)
 
+aerie_add_test(recording_cli_test LABELS recording cli sitl
+  SOURCES cli/recording_cli_test.cpp)
+add_dependencies(recording_cli_test aerie)
+
 aerie_add_test(campaign_cli_test LABELS campaign cli sitl
   SOURCES cli/campaign_cli_test.cpp
   DEPS SQLite::SQLite3 nlohmann_json::nlohmann_json)
@@ -127,6 +131,19 @@ if(AERIE_NODE)
   add_test(NAME mcap_reader_test
     COMMAND ${AERIE_NODE} ${PROJECT_SOURCE_DIR}/tests/mcap/reader_test.mjs $<TARGET_FILE:mcap_sample>)
   set_tests_properties(mcap_reader_test PROPERTIES LABELS "mcap" SKIP_RETURN_CODE 77 TIMEOUT 120)
+  # A recorded 10-minute run: every message valid against its schema and
+  # Foxglove's official one (@foxglove/schemas, Ajv), counts against the
+  # statistics, /tf against /truth/pose.
+  add_test(NAME recording_reader_test
+    COMMAND ${AERIE_NODE} ${PROJECT_SOURCE_DIR}/tests/mcap/recording_test.mjs $<TARGET_FILE:aerie>
+            ${PROJECT_SOURCE_DIR}/config/scenarios/outdoor-4h.yaml)
+  set_tests_properties(recording_reader_test PROPERTIES LABELS "recording;sitl" SKIP_RETURN_CODE 77 TIMEOUT 300)
+  # `aerie sim --live` with a WebSocket client (ws): subprotocols, channels,
+  # a subscription at the paced rate.
+  add_test(NAME live_view_test
+    COMMAND ${AERIE_NODE} ${PROJECT_SOURCE_DIR}/tests/mcap/live_test.mjs $<TARGET_FILE:aerie>
+            ${PROJECT_SOURCE_DIR}/config/scenarios/outdoor-4h.yaml)
+  set_tests_properties(live_view_test PROPERTIES LABELS "recording;sitl" SKIP_RETURN_CODE 77 TIMEOUT 120)
 endif()
 
 # MAVLink on the wire against an independent implementation: node-mavlink

@@ -12,8 +12,10 @@ add_executable(aerie
   run_directory.cpp
   run_checkpoint.cpp
   campaign_command.cpp
-  report_command.cpp)
-target_link_libraries(aerie PRIVATE aerie::campaign aerie::station aerie::runtime aerie::vision opencv_imgcodecs aerie::guidance aerie::core CLI11::CLI11
+  report_command.cpp
+  record_options.cpp
+  log_command.cpp)
+target_link_libraries(aerie PRIVATE aerie::campaign aerie::recording aerie::station aerie::runtime aerie::vision opencv_imgcodecs aerie::guidance aerie::core CLI11::CLI11
                       nlohmann_json::nlohmann_json)
 # Default configuration files are looked up in AERIE_CONFIG_DIR, else in the
 # source tree's config/ this binary was built from.

@@ -36,6 +36,7 @@ struct CampaignOptions {
   std::string backend = "local";
   std::string partition, time;
   int resubmits = 2;
+  std::string record;
 };
 
 // What the campaign has done so far, for its progress line.
@@ -88,6 +89,8 @@ std::vector<campaign::Job> jobs_of(const campaign::CampaignDir& dir, const Plan&
     campaign::Job j{r.sim_args, dir.stdout_path(r), dir.stderr_path(r)};
     // A run cut short left files; --force replaces them (docs/outputs.md).
     j.argv.insert(j.argv.end(), {"--out", dir.run_dir(r).string(), "--force"});
+    if (r.record != campaign::RecordRuns::kNone)
+      j.argv.insert(j.argv.end(), {"--record", dir.recording_path(r).string()});
     jobs.push_back(std::move(j));
   }
   return jobs;
@@ -145,6 +148,7 @@ void run_local(const campaign::CampaignDir& dir, const Plan& plan,
       [&](const campaign::JobEnd& e) {
         const size_t i = pending[e.index];
         if (!campaign::is_final_exit(e.exit_code)) return;  // stopped: run again next time
+        dir.settle_recording(plan.runs[i], e.exit_code);
         if (auto st = dir.record(plan.runs[i], {e.exit_code, e.wall_s}); !st) {
           tally.error = st.error().message;
           return;
@@ -227,6 +231,7 @@ campaign::Campaign load(CampaignOptions& o) {
   if (!o.seeds.empty()) o.overrides.seeds = o.seeds;
   if (!o.duration.empty()) o.overrides.duration = o.duration;
   if (o.flights != 0) o.overrides.flights = o.flights;
+  if (!o.record.empty()) o.overrides.record = o.record;
   if (o.jobs < 0) throw CommandError("--jobs: expected a number of processes >= 1");
   if (o.backend != "slurm" && (!o.partition.empty() || !o.time.empty()))
     throw CommandError("--partition and --time are for --backend slurm");
@@ -334,6 +339,7 @@ void run_task(const TaskOptions& o) {
       [&](const campaign::JobEnd& e) {
         exit_code = e.exit_code;
         if (!campaign::is_final_exit(e.exit_code)) return;
+        dir->settle_recording(*spec, e.exit_code);
         if (auto st = dir->record(*spec, {e.exit_code, e.wall_s}); !st)
           record_error = st.error().message;
       },
@@ -363,6 +369,9 @@ void add_campaign_command(CLI::App& app) {
                 "Override a scenario key in every run: KEY=VALUE (repeatable; fixes a swept key)")
       ->allow_extra_args(false)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  s->add_option("--record", o->record,
+                "Keep each run's recording as runs/<id>/run.mcap: none, all, or failed (only the "
+                "runs whose aerie sim did not exit 0), in place of the file's `record`");
   s->add_option("--jobs", o->jobs, "Runs at once (default: the number of cores)");
   s->add_option("--backend", o->backend,
                 "Where the runs go: local (this machine's processes) or slurm (job arrays "

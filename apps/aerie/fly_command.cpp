@@ -9,6 +9,7 @@
 #include "aerie/runtime/fly.hpp"
 #include "aerie/sim/scenario.hpp"
 #include "cli_support.hpp"
+#include "record_options.hpp"
 
 namespace aerie::cli {
 namespace {
@@ -19,6 +20,8 @@ struct FlyOptions {
   std::vector<std::string> overrides;
   bool json = false;
   std::string state = "ekf";
+  RecordFlags record;
+  bool force = false;
 };
 
 void print_flight(const guidance::MissionSpec& mission, const sim::Scenario& scenario,
@@ -73,8 +76,11 @@ void run_fly(const FlyOptions& o) {
   if (!mission) throw CommandError(mission.error().message);
   runtime::FlyOptions fo;
   fo.state = o.state == "truth" ? runtime::StateSourceKind::kTruth : runtime::StateSourceKind::kEkf;
+  const std::unique_ptr<recording::FlightRecorder> recorder = open_recorder(o.record, o.force);
+  fo.observer = recorder.get();
   auto report = runtime::fly(*vehicle, *scenario, *mission, fo);
   if (!report) throw CommandError(o.mission + ": " + report.error().message);
+  if (recorder) close_recorder(*recorder, o.json);
   const runtime::FlightReport& r = *report;
   if (o.json) {
     nlohmann::json j = {{"sim_s", r.sim_s},
@@ -120,6 +126,8 @@ void add_fly_command(CLI::App& app) {
   fly->add_option("--state", opts->state,
                   "State source of the controllers: truth or ekf (default: ekf)")
       ->check(CLI::IsMember({"truth", "ekf"}));
+  add_record_options(fly, opts->record);
+  fly->add_flag("--force", opts->force, "Replace the --record file if it exists");
   fly->add_flag("--json", opts->json, "Print one JSON object");
   fly->callback([opts] { run_fly(*opts); });
 }

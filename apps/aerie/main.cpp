@@ -8,6 +8,7 @@
 #include "cli_support.hpp"
 #include "estimate_command.hpp"
 #include "fly_command.hpp"
+#include "log_command.hpp"
 #include "mission_commands.hpp"
 #include "report_command.hpp"
 #include "sim_command.hpp"
@@ -27,6 +28,7 @@ int main(int argc, char** argv) {
   aerie::cli::add_vehicle_command(app);
   aerie::cli::add_campaign_command(app);
   aerie::cli::add_report_command(app);
+  aerie::cli::add_log_command(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -15,10 +15,12 @@
 
 #include "aerie/core/duration_text.hpp"
 #include "aerie/guidance/mission_file.hpp"
+#include "aerie/recording/live_view.hpp"
 #include "aerie/runtime/autonomy_run.hpp"
 #include "aerie/runtime/autopilot_sitl.hpp"
 #include "aerie/sim/scenario.hpp"
 #include "cli_support.hpp"
+#include "record_options.hpp"
 #include "run_checkpoint.hpp"
 #include "run_directory.hpp"
 #include "station_commands.hpp"
@@ -42,6 +44,10 @@ struct SimOptions {
   std::string station, station_token, station_operator_token;
   std::string autopilot;  // the MAVLink address of the simulated autopilot (none: full stack)
   double realtime = 1.0;
+  RecordFlags record;
+  bool live = false;
+  std::string live_host = "127.0.0.1";
+  uint16_t live_port = 8765;
 };
 
 // `start_s`: where this process's part of the run began (a resumed run's checkpoint).
@@ -154,6 +160,10 @@ void check_same_scenario(const std::string& out, const sim::Scenario& scenario) 
 // a companion computer on the far side (runtime/autopilot_sitl.hpp).
 void run_autopilot_sim(const SimOptions& o, const sim::Scenario& scenario,
                        const runtime::VehicleConfig& vehicle, double duration_s) {
+  if (!o.record.file.empty() || o.live)
+    throw CommandError(
+        "--autopilot: the run is recorded on the companion's side; give no --record or --live "
+        "with it");
   if (o.resume || !o.station.empty() || o.flights > 0)
     throw CommandError(
         "--autopilot: the companion computer flies the missions, talks to the station and "
@@ -228,6 +238,23 @@ void run_autopilot_sim(const SimOptions& o, const sim::Scenario& scenario,
   }
   if (r.crash_reason) throw RunFailed("crashed: " + *r.crash_reason);
   if (r.interrupted) throw ExitRequest(128 + stop_signal());
+}
+
+// `--live`: the run paced and served to Foxglove (null without --live).
+std::unique_ptr<recording::LiveView> start_live(const SimOptions& o) {
+  if (!o.live) return nullptr;
+  recording::LiveOptions lo;
+  lo.host = o.live_host;
+  lo.port = o.live_port;
+  lo.realtime = o.realtime;
+  lo.image_rate_hz = o.record.image_hz;
+  auto live = recording::LiveView::start(lo);
+  if (!live) throw CommandError(live.error().message);
+  std::fprintf(stderr,
+               "live: ws://%s:%u (Foxglove WebSocket, subprotocol foxglove.websocket.v1), %g x "
+               "real time\n",
+               o.live_host.c_str(), (*live)->port(), o.realtime);
+  return std::move(live).value();
 }
 
 void run_sim(const SimOptions& o) {
@@ -319,6 +346,12 @@ void run_sim(const SimOptions& o) {
     ro.station_operator_token = embedded->tokens().operator_token();
   }
   ro.keep_events = false;  // streamed to events.csv; the summary needs only counts
+  const std::unique_ptr<recording::FlightRecorder> recorder = open_recorder(o.record, o.force);
+  const std::unique_ptr<recording::LiveView> live = start_live(o);
+  runtime::RunObservers observers;
+  observers.add(recorder.get());
+  observers.add(live.get());
+  if (!observers.empty()) ro.observer = &observers;
   const StopSignals signals;
   ro.stop_requested = [] { return stop_signal() != 0; };
   const bool tty = isatty(STDERR_FILENO) != 0;
@@ -348,6 +381,9 @@ void run_sim(const SimOptions& o) {
   if (embedded && !out) fs::remove_all(station_dir);
   if (tty) std::fprintf(stderr, "\n");
   if (!report) throw CommandError(scenario_path + ": " + report.error().message);
+  // The recording is finished now; a failure to write it fails the command
+  // once the run's other files are written.
+  const Status recorded = recorder ? recorder->close() : Status{};
   const auto& r = *report;
   nlohmann::json summary = summary_json(r, start_s);
   if (r.interrupted) summary["interrupted"] = stop_signal_name();
@@ -392,6 +428,9 @@ void run_sim(const SimOptions& o) {
       std::printf("  resumed from its checkpoint at %s\n",
                   format_duration(Duration::seconds(start_s)).c_str());
     if (out) std::printf("  written to %s\n", o.out.c_str());
+    if (recorder)
+      std::printf("  recorded to %s (%.1f MB)\n", recorder->path().c_str(),
+                  static_cast<double>(recorder->bytes()) * 1e-6);
     if (embedded && out)
       std::printf("  its landing station's console: aerie station serve --data %s\n",
                   station_dir.c_str());
@@ -402,6 +441,7 @@ void run_sim(const SimOptions& o) {
   // The run's files are written; a storage failure still fails the command.
   if (r.storage_error) throw CommandError("storage: " + *r.storage_error);
   if (r.payload_error) throw CommandError("payload: " + *r.payload_error);
+  if (!recorded) throw CommandError("--record: " + recorded.error().message);
   if (const std::string why = failed_run(r, !scenario->faults.empty()); !why.empty()) {
     throw RunFailed(why);
   }
@@ -453,8 +493,19 @@ void add_sim_command(CLI::App& app) {
                 "autopilot listening on udp://HOST:PORT, its camera on sitl://HOST:PORT (TCP), "
                 "for a companion computer (aerie vehicle)");
   s->add_option("--realtime", o->realtime,
-                "With --autopilot: simulated seconds per wall second (0: as fast as it goes)")
+                "With --autopilot or --live: simulated seconds per wall second (0: as fast as "
+                "it goes)")
       ->default_val(1.0);
+  s->add_flag("--live", o->live,
+              "Serve the run over the Foxglove WebSocket protocol while it runs, paced by "
+              "--realtime (docs/recording.md)");
+  s->add_option("--live-host", o->live_host,
+                "With --live: the address to listen on (other than loopback exposes the run to "
+                "the network)")
+      ->default_val("127.0.0.1");
+  s->add_option("--live-port", o->live_port, "With --live: the TCP port (0: any free one)")
+      ->default_val(8765);
+  add_record_options(s, o->record);
   s->add_flag("--json", o->json, "Print the summary as one JSON object");
   s->callback([o] { run_sim(*o); });
 }

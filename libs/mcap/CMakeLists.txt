@@ -1,6 +1,6 @@
 # MCAP recordings (https://mcap.dev/spec): the writer, on core and libzstd.
 aerie_add_library(mcap
-  SOURCES src/writer.cpp
+  SOURCES src/writer.cpp src/reader.cpp
   DEPS aerie::core PkgConfig::ZSTD)
 
 if(AERIE_BUILD_TESTS)

@@ -18,6 +18,7 @@ aerie_add_library(runtime
     src/pad_relocalisation.cpp
     src/landing_frames.cpp
     src/payload_recorder.cpp
+    src/run_view.cpp
     src/station_link.cpp
     src/station_session.cpp
     src/mission_check.cpp

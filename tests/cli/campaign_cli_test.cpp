@@ -39,6 +39,32 @@ class CampaignCli : public SmallCampaignTest {
   }
 };
 
+TEST_F(CampaignCli, RecordedRunsKeepTheirRecordingAndTheSameResults) {
+  const fs::path plain = dir_ / "plain", all = dir_ / "all", failed = dir_ / "failed";
+  const auto p = run_aerie("campaign " + campaign_ + " --out " + plain.string() + " --jobs 2");
+  ASSERT_EQ(p.exit_code, 0) << p.err;
+  const auto a = run_aerie("campaign " + campaign_ + " --out " + all.string() + " --record all");
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  EXPECT_EQ(slurp(plain / "flights.csv"), slurp(all / "flights.csv"));
+  for (const char* id : {"c0-s1", "c1-s1", "c0-s2", "c1-s2"}) {
+    const std::string mcap = slurp(all / "runs" / id / "run.mcap");
+    ASSERT_GT(mcap.size(), 16u) << id;
+    EXPECT_EQ(mcap.substr(1, 4), "MCAP");
+    EXPECT_EQ(mcap.substr(mcap.size() - 7, 4), "MCAP");  // the closing magic: a finished file
+  }
+  // Only failed runs keep theirs: these all exited 0.
+  const auto f =
+      run_aerie("campaign " + campaign_ + " --out " + failed.string() + " --record failed");
+  ASSERT_EQ(f.exit_code, 0) << f.err;
+  for (const char* id : {"c0-s1", "c1-s1", "c0-s2", "c1-s2"})
+    EXPECT_FALSE(fs::exists(failed / "runs" / id / "run.mcap")) << id;
+  const auto bad =
+      run_aerie("campaign " + campaign_ + " --out " + (dir_ / "bad").string() + " --record some");
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find("--record: expected none, all or failed, got 'some'"), std::string::npos)
+      << bad.err;
+}
+
 TEST_F(CampaignCli, ResultsAreTheSameWithOneOrTwoProcesses) {
   const fs::path one = dir_ / "one", two = dir_ / "two";
   const auto r1 = run_aerie("campaign " + campaign_ + " --out " + one.string() + " --jobs 1");

@@ -77,6 +77,7 @@ Status CampaignDir::write_plan(const Campaign& c, const Plan& plan) const {
                             {"duration", c.duration ? nlohmann::json(*c.duration) : nullptr},
                             {"set", settings_json(c.set)},
                             {"sweep", sweep},
+                            {"record", to_string(c.record)},
                             {"cells", cells},
                             {"runs", runs}};
   return write_json(dir_ / "plan.json", j);
@@ -90,9 +91,11 @@ Result<RunSpec> CampaignDir::planned(const std::string& id) const {
   }
   for (const auto& r : (*j)["runs"]) {
     if (!r.is_object() || r.value("id", "") != id) continue;
+    const auto record = parse_record_runs(j->value("record", "none"));
+    if (!record) return Error{file.string() + ": \"record\" is none of none, all, failed"};
     try {
       return RunSpec{id, r.at("cell").get<size_t>(), r.at("seed").get<uint64_t>(),
-                     r.at("args").get<std::vector<std::string>>()};
+                     r.at("args").get<std::vector<std::string>>(), *record};
     } catch (const nlohmann::json::exception& e) {
       return Error{file.string() + ": run " + printable(id) + ": " + e.what()};
     }
@@ -103,6 +106,15 @@ Result<RunSpec> CampaignDir::planned(const std::string& id) const {
 fs::path CampaignDir::run_dir(const RunSpec& r) const {
   return dir_ / "runs" / r.id;
 }
+fs::path CampaignDir::recording_path(const RunSpec& r) const {
+  return run_dir(r) / "run.mcap";
+}
+
+void CampaignDir::settle_recording(const RunSpec& r, int exit_code) const {
+  std::error_code ec;
+  if (r.record == RecordRuns::kFailed && exit_code == 0) fs::remove(recording_path(r), ec);
+}
+
 fs::path CampaignDir::stdout_path(const RunSpec& r) const {
   return dir_ / "runs" / (r.id + ".out");
 }

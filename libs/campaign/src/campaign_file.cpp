@@ -51,6 +51,12 @@ Campaign read_campaign(const params::Reader& r, const std::string& path) {
     if (auto parsed = parse_duration(*d); !parsed) r.fail("duration", parsed.error().message);
     c.duration = *d;
   }
+  const std::string record = r.text_or("record", "none");
+  if (auto mode = parse_record_runs(record)) {
+    c.record = *mode;
+  } else {
+    r.fail("record", "expected none, all or failed, got '" + printable(record) + "'");
+  }
   if (auto set = r.optional_section("set")) {
     for (const auto& key : set->keys()) c.set.push_back(file_setting(key, set->text(key), base));
     set->finish();
@@ -137,8 +143,32 @@ Result<Campaign> apply_overrides(Campaign c, const CampaignOverrides& o) {
     std::erase_if(c.set, [&](const Setting& x) { return x.key == s.key; });
     c.set.push_back(s);
   }
+  if (o.record) {
+    const auto mode = parse_record_runs(*o.record);
+    if (!mode)
+      return Error{"--record: expected none, all or failed, got '" + printable(*o.record) + "'"};
+    c.record = *mode;
+  }
   if (const auto why = too_large(c); !why.empty()) return Error{"--seeds: " + why};
   return c;
+}
+
+const char* to_string(RecordRuns r) {
+  switch (r) {
+    case RecordRuns::kNone:
+      return "none";
+    case RecordRuns::kAll:
+      return "all";
+    case RecordRuns::kFailed:
+      return "failed";
+  }
+  return "none";
+}
+
+std::optional<RecordRuns> parse_record_runs(std::string_view text) {
+  for (const RecordRuns r : {RecordRuns::kNone, RecordRuns::kAll, RecordRuns::kFailed})
+    if (text == to_string(r)) return r;
+  return std::nullopt;
 }
 
 }  // namespace aerie::campaign

@@ -63,6 +63,7 @@ Plan make_plan(const Campaign& c) {
         r.sim_args.push_back(*c.duration);
       }
       r.sim_args.push_back("--json");
+      r.record = c.record;
       p.runs.push_back(std::move(r));
     }
     if (seed == c.seeds.last) break;  // also when last is the largest uint64

@@ -13,13 +13,21 @@ namespace {
 // The magic that opens and closes every file (spec, "Magic"): 0x89 "MCAP" "0" "\r\n".
 constexpr std::array<uint8_t, 8> kMagic = {0x89, 'M', 'C', 'A', 'P', '0', '\r', '\n'};
 
-std::array<uint32_t, 256> crc_table() {
-  std::array<uint32_t, 256> t{};
+// Eight tables for slicing-by-8 (Kounavis and Berry, "A Systematic Approach
+// to Building High Performance Software-Based CRC Generators", 2005): table
+// 0 is the byte-at-a-time table of the reflected polynomial, table k the
+// CRC of a byte followed by k zero bytes.
+using CrcTables = std::array<std::array<uint32_t, 256>, 8>;
+
+CrcTables crc_tables() {
+  CrcTables t{};
   for (uint32_t i = 0; i < 256; ++i) {
     uint32_t c = i;
     for (int k = 0; k < 8; ++k) c = (c & 1u) != 0 ? 0xEDB88320u ^ (c >> 1) : c >> 1;
-    t[i] = c;
+    t[0][i] = c;
   }
+  for (size_t k = 1; k < 8; ++k)
+    for (size_t i = 0; i < 256; ++i) t[k][i] = (t[k - 1][i] >> 8) ^ t[0][t[k - 1][i] & 0xFFu];
   return t;
 }
 
@@ -79,9 +87,19 @@ std::vector<uint8_t> channel_body(const Channel& c) {
 }  // namespace
 
 uint32_t crc32(std::span<const uint8_t> bytes, uint32_t crc) {
-  static const std::array<uint32_t, 256> table = crc_table();
+  static const CrcTables t = crc_tables();
+  const auto le32 = [](const uint8_t* p) {
+    return uint32_t{p[0]} | (uint32_t{p[1]} << 8) | (uint32_t{p[2]} << 16) | (uint32_t{p[3]} << 24);
+  };
   uint32_t c = ~crc;
-  for (const uint8_t byte : bytes) c = table[(c ^ byte) & 0xFFu] ^ (c >> 8);
+  const uint8_t* p = bytes.data();
+  size_t n = bytes.size();
+  for (; n >= 8; n -= 8, p += 8) {
+    const uint32_t lo = c ^ le32(p), hi = le32(p + 4);
+    c = t[7][lo & 0xFFu] ^ t[6][(lo >> 8) & 0xFFu] ^ t[5][(lo >> 16) & 0xFFu] ^ t[4][lo >> 24] ^
+        t[3][hi & 0xFFu] ^ t[2][(hi >> 8) & 0xFFu] ^ t[1][(hi >> 16) & 0xFFu] ^ t[0][hi >> 24];
+  }
+  for (; n > 0; --n, ++p) c = t[0][(c ^ *p) & 0xFFu] ^ (c >> 8);
   return ~c;
 }
 

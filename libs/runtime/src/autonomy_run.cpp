@@ -7,6 +7,7 @@
 #include "aerie/runtime/onboard.hpp"
 #include "aerie/runtime/run_stop.hpp"
 #include "aerie/runtime/sitl_site.hpp"
+#include "run_view.hpp"
 
 namespace aerie::runtime {
 
@@ -90,6 +91,7 @@ class SitlRun {
                                    guidance::Trajectory planned, const vision::TagBundle& bundle);
   [[nodiscard]] Status add_station();
   void add_world_tasks();
+  void add_observer(const vision::TagBundle& bundle);
   void tick(Timestamp t);
   void computer_faults(Timestamp t);
   void score(MasterState s);
@@ -131,6 +133,7 @@ class SitlRun {
   double last_progress_s_ = 0.0;
   double next_sample_s_ = 0.0;
   double last_sample_s_ = -1.0;
+  Timestamp last_gps_;  // the last fix the observer was shown
 };
 
 Status SitlRun::build(const guidance::MissionSpec& mission, guidance::Trajectory planned,
@@ -147,6 +150,7 @@ Status SitlRun::build(const guidance::MissionSpec& mission, guidance::Trajectory
   onboard_->start(scheduler_);
   if (Status st = add_station(); !st) return st;
   add_world_tasks();
+  add_observer(bundle);
 
   if (resume) {
     report_.flights_before = resume->last_flight;
@@ -219,6 +223,20 @@ Status SitlRun::add_station() {
   return {};
 }
 
+// The observer is shown the run's layout, and then every frame the vision
+// processes.
+void SitlRun::add_observer(const vision::TagBundle& bundle) {
+  RunObserver* observer = options_.observer;
+  if (!observer) return;
+  observer->setup(detail::setup_of(scenario_, vehicle_, bundle, *onboard_, site_));
+  onboard_->observe_frames(
+      [this, observer](const msgs::CameraFrame& f, const vision::FrameResult& r) {
+        const bool landing = onboard_->engine().state() == MasterState::kLanding;
+        observer->frame(
+            RunFrame{f.t, f.image, detail::tags_in_raw_image(onboard_->vision(), r), landing});
+      });
+}
+
 // The station: downlink and check-ins while on the pad (after the pilot).
 void SitlRun::add_world_tasks() {
   if (onboard_->station())
@@ -247,6 +265,7 @@ void SitlRun::note(const StationNote& n) {
   const std::string st(autonomy::to_string(onboard_->engine().state()));
   autonomy::EventRecord e{n.t_s, n.event, st, st, n.detail};
   if (options_.on_event) options_.on_event(e);
+  if (options_.observer) options_.observer->event(e);
   if (options_.keep_events) report_.events.push_back(std::move(e));
 }
 
@@ -259,6 +278,7 @@ void SitlRun::pass_events() {
       ++report_.charge_failures;
     if (e.event == "approach_aborted") ++report_.aborted_approaches;
     if (options_.on_event) options_.on_event(e);
+    if (options_.observer) options_.observer->event(e);
     if (options_.keep_events) report_.events.push_back(std::move(e));
   }
 }
@@ -275,6 +295,7 @@ void SitlRun::tick(Timestamp t) {
   const MasterState s = onboard_->engine().state();
   score(s);
   last_state_ = s;
+  if (options_.observer) options_.observer->tick(detail::tick_of(t, *sim_, *onboard_, last_gps_));
   if (checkpoint_due(s, t)) checkpoint(t);
   if (options_.stop_requested && options_.stop_requested()) {
     report_.interrupted = true;

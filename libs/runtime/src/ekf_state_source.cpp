@@ -19,7 +19,9 @@ void EkfStateSource::pump(Timestamp t) {
   }
   for (const auto& g : vehicle_.take_gps(t)) {
     estimator_.add_gps(g);
-    if (g.fix == msgs::GpsFixType::kFix3d) gps_.emplace(g.t, estimator_.to_local(g));
+    if (g.fix != msgs::GpsFixType::kFix3d) continue;
+    gps_.emplace(g.t, estimator_.to_local(g));
+    fix_ = g;
   }
   for (const auto& b : vehicle_.take_baro(t)) estimator_.add_baro(b);
   for (const auto& m : vehicle_.take_mag(t)) estimator_.add_mag(m);

@@ -8,6 +8,7 @@
 #include "aerie/runtime/ekf_state_source.hpp"
 #include "aerie/runtime/sitl_site.hpp"
 #include "aerie/runtime/truth_state_source.hpp"
+#include "run_view.hpp"
 
 namespace aerie::runtime {
 
@@ -33,7 +34,18 @@ Result<FlightReport> fly(const VehicleConfig& vehicle, const sim::Scenario& scen
   if (options.state_lost_at_s) lost_at = Timestamp::from_seconds(*options.state_lost_at_s);
   LossyStateSource lossy(source, lost_at);
   FlightStack stack(vehicle.control, sim, scheduler, lossy);
+  std::optional<guidance::Trajectory> track;
+  if (options.observer) track = *planned;
   ScriptedFlight pilot(stack, vehicle, std::move(planned).value(), options.script);
+  Timestamp last_gps;
+  if (options.observer) {
+    RunSetup setup;
+    detail::world_setup(setup, scenario, site_of(scenario, vehicle.sim.model));
+    setup.vehicle = vehicle.name;
+    setup.navigation = options.state == StateSourceKind::kEkf ? "ekf" : "truth";
+    setup.planned_W = detail::track_of(*track, pilot.home());
+    options.observer->setup(setup);
+  }
   stack.set_pilot([&](Timestamp t) { pilot.step(t); });
 
   FlightReport report;
@@ -75,6 +87,22 @@ Result<FlightReport> fly(const VehicleConfig& vehicle, const sim::Scenario& scen
         if (options.record_trace && airborne) {
           report.trace.push_back({t.seconds(), stack.reference().p_WB, s.p_WB, s.v_WB,
                                   stack.state().p_WB, tilt, pilot.phase()});
+        }
+        if (options.observer) {
+          RunTick k;
+          detail::world_tick(k, t, sim);
+          const msgs::StateEstimate est = stack.state();
+          k.T_WE = {est.p_WB, est.q_WB};
+          k.v_WE = est.v_WB;
+          k.estimate_valid = est.valid;
+          if (options.state == StateSourceKind::kEkf) {
+            k.variance = detail::ekf_variances(ekf);
+            k.gps = detail::new_fix(ekf, last_gps);
+          }
+          k.setpoint = stack.reference();
+          k.airborne = flying;
+          k.state = to_string(pilot.phase());
+          options.observer->tick(k);
         }
         if (options.observe) {
           options.observe(t, sim,

@@ -164,6 +164,7 @@ void Onboard::vision_tick(Timestamp t) {
       companion_.pad_seen(frame.t, vision_.filter().estimate().p_WP);
     frame_times_.push_back(frame.t);
     if (!r.detections.empty()) in_.last_tag_seen = frame.t;
+    if (frame_observer_) frame_observer_(frame, r);
   }
   while (!frame_times_.empty() && (t - frame_times_.front()).seconds() > kCameraRateWindow_s)
     frame_times_.pop_front();

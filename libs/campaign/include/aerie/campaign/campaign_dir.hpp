@@ -43,6 +43,11 @@ class CampaignDir {
   [[nodiscard]] Result<RunSpec> planned(const std::string& id) const;
 
   [[nodiscard]] std::filesystem::path run_dir(const RunSpec& r) const;
+  /// Where the run's recording goes when it is recorded.
+  [[nodiscard]] std::filesystem::path recording_path(const RunSpec& r) const;
+  /// A run that ended with `exit_code`: its recording is removed when only
+  /// failed runs keep theirs and it exited 0.
+  void settle_recording(const RunSpec& r, int exit_code) const;
   [[nodiscard]] std::filesystem::path stdout_path(const RunSpec& r) const;
   [[nodiscard]] std::filesystem::path stderr_path(const RunSpec& r) const;
   /// The run's record, when it has one with the plan's arguments.

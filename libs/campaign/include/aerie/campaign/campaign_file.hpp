@@ -57,6 +57,14 @@ struct SweepAxis {
   std::vector<Setting> values;  ///< each with `key`
 };
 
+/// Which runs keep a recording (`aerie sim --record`, docs/recording.md) in
+/// their directory as run.mcap: none, every run, or only those whose
+/// `aerie sim` did not exit 0.
+enum class RecordRuns { kNone, kAll, kFailed };
+[[nodiscard]] const char* to_string(RecordRuns r);
+/// "none", "all" or "failed"; nullopt for anything else.
+[[nodiscard]] std::optional<RecordRuns> parse_record_runs(std::string_view text);
+
 struct Campaign {
   std::string path;           ///< the campaign file, as given
   std::string name;           ///< `name`, else the file's stem
@@ -66,6 +74,7 @@ struct Campaign {
   std::optional<std::string> duration;  ///< per run, as `aerie sim --duration` takes it
   std::vector<Setting> set;             ///< fixed overrides of every run
   std::vector<SweepAxis> sweep;
+  RecordRuns record = RecordRuns::kNone;
   /// Cells in the sweep: the product of the axes' lengths (1 without a sweep).
   [[nodiscard]] size_t cell_count() const;
 };
@@ -78,7 +87,8 @@ struct CampaignOverrides {
   std::optional<std::string> seeds;  ///< "A:B"
   std::optional<int> flights;
   std::optional<std::string> duration;
-  std::vector<std::string> set;  ///< KEY=VALUE; a swept key is then fixed at VALUE
+  std::vector<std::string> set;       ///< KEY=VALUE; a swept key is then fixed at VALUE
+  std::optional<std::string> record;  ///< none, all or failed
 };
 
 [[nodiscard]] Result<Campaign> apply_overrides(Campaign c, const CampaignOverrides& o);

@@ -25,6 +25,10 @@ struct RunSpec {
   uint64_t seed = 0;
   /// The arguments of `aerie` that run it, without `--out`.
   std::vector<std::string> sim_args;
+  /// Whether it is recorded (its run.mcap; not among the arguments, which
+  /// decide whether a finished run is kept on a resume, and a recording
+  /// does not change a run's results).
+  RecordRuns record = RecordRuns::kNone;
 };
 
 struct Plan {

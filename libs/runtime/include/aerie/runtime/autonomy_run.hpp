@@ -16,6 +16,7 @@
 #include "aerie/core/result.hpp"
 #include "aerie/core/timestamp.hpp"
 #include "aerie/guidance/mission.hpp"
+#include "aerie/runtime/run_observer.hpp"
 #include "aerie/runtime/run_scoring.hpp"
 #include "aerie/runtime/vehicle_config.hpp"
 #include "aerie/sim/scenario.hpp"
@@ -75,6 +76,9 @@ struct AutonomyRunOptions {
   /// Called with each flight once it has ended (at its touchdown; a flight
   /// still in the air at the end of the run, at the end), in order.
   std::function<void(const ScoredFlight&)> on_flight;
+  /// Shown the run as it goes (a recording, a live view); none: nothing.
+  /// It must outlive the run.
+  RunObserver* observer = nullptr;
   /// Keep every event in the report (a long run that streams them out need not).
   bool keep_events = true;
   /// Polled at every engine tick: true ends the run there (a signal).

@@ -26,6 +26,8 @@ class EkfStateSource final : public StateSource {
   [[nodiscard]] const std::optional<std::pair<Timestamp, Eigen::Vector3d>>& last_gps() const {
     return gps_;
   }
+  /// The latest raw 3-D fix, as the receiver gave it (for recordings).
+  [[nodiscard]] const std::optional<msgs::GpsFix>& last_fix() const { return fix_; }
 
  private:
   void pump(Timestamp t);
@@ -35,6 +37,7 @@ class EkfStateSource final : public StateSource {
   msgs::ImuSample imu_;
   Timestamp pumped_;
   std::optional<std::pair<Timestamp, Eigen::Vector3d>> gps_;
+  std::optional<msgs::GpsFix> fix_;
 };
 
 }  // namespace aerie::runtime

@@ -9,6 +9,7 @@
 #include "aerie/core/result.hpp"
 #include "aerie/estimation/estimator.hpp"
 #include "aerie/guidance/mission.hpp"
+#include "aerie/runtime/run_observer.hpp"
 #include "aerie/runtime/scripted_flight.hpp"
 #include "aerie/runtime/vehicle_config.hpp"
 #include "aerie/sim/scenario.hpp"
@@ -34,6 +35,9 @@ struct FlyOptions {
   /// the EKF as the state source, the estimator (else nullptr): for tests and
   /// studies that look inside the flight.
   std::function<void(Timestamp, const sim::Simulator&, const estimation::Estimator*)> observe;
+  /// Shown the flight at every control tick (a recording); must outlive it.
+  /// `state` is the scripted pilot's phase.
+  RunObserver* observer = nullptr;
 };
 
 /// A state source that reports the estimate as lost from a given time on.

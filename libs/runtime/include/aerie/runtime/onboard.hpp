@@ -109,6 +109,12 @@ class Onboard {
   /// Adds the onboard tasks (poses, vision, payload) to the scheduler.
   void start(Scheduler& scheduler);
 
+  /// Called with every camera frame the landing vision has processed, and
+  /// what it found there (a recorder's view; nothing may be changed).
+  using FrameObserver = std::function<void(const msgs::CameraFrame&, const vision::FrameResult&)>;
+  void observe_frames(FrameObserver f) { frame_observer_ = std::move(f); }
+  [[nodiscard]] const vision::LandingVision& vision() const { return vision_; }
+
   /// The vehicle's side of the landing station's link.
   void attach_station(std::unique_ptr<StationSession> station) { station_ = std::move(station); }
 
@@ -185,6 +191,7 @@ class Onboard {
   std::unique_ptr<payload::CaptureStore> captures_;
   PayloadRecorder recorder_;
   std::unique_ptr<StationSession> station_;
+  FrameObserver frame_observer_;
 
   autonomy::VehicleInputs in_;
   std::deque<Timestamp> frame_times_;
