@@ -18,7 +18,8 @@ namespace fs = std::filesystem;
 
 // The 4 h outdoor run without and with `--record`, one after the other in
 // each iteration, so that the ratio is measured side by side on a machine
-// whose speed drifts. Argument: 1 with the camera images, 0 without.
+// whose speed drifts; which goes first alternates from one repetition to
+// the next. Argument: 1 with the camera images, 0 without.
 void BM_SimOutdoor4hRecordingCost(benchmark::State& state) {
   const auto scenario =
       aerie::sim::load_scenario(AERIE_SOURCE_DIR "/config/scenarios/outdoor-4h.yaml").value();
@@ -28,20 +29,31 @@ void BM_SimOutdoor4hRecordingCost(benchmark::State& state) {
       fs::temp_directory_path() / ("aerie_bench_" + std::to_string(::getpid()) + ".mcap");
   aerie::recording::RecordOptions ro;
   ro.images = state.range(0) != 0;
+  static int repetition = 0;
+  const bool recorded_first = repetition++ % 2 == 1;
   double plain_s = 0.0, recorded_s = 0.0, bytes = 0.0;
-  for (auto _ : state) {
+  const auto plain = [&] {
     aerie::runtime::AutonomyRunOptions options;
     options.duration_s = scenario.duration->seconds();
-    auto t0 = std::chrono::steady_clock::now();
+    const auto t0 = std::chrono::steady_clock::now();
     benchmark::DoNotOptimize(aerie::runtime::run_autonomy(vehicle, scenario, mission, options));
     plain_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    t0 = std::chrono::steady_clock::now();
+  };
+  const auto recorded = [&] {
+    aerie::runtime::AutonomyRunOptions options;
+    options.duration_s = scenario.duration->seconds();
+    const auto t0 = std::chrono::steady_clock::now();
     auto recorder = aerie::recording::FlightRecorder::open(file.string(), ro, true).value();
     options.observer = recorder.get();
     benchmark::DoNotOptimize(aerie::runtime::run_autonomy(vehicle, scenario, mission, options));
     if (!recorder->close().ok()) state.SkipWithError("the recording could not be written");
     recorded_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     bytes = static_cast<double>(recorder->bytes());
+  };
+  for (auto _ : state) {
+    if (recorded_first) recorded();
+    plain();
+    if (!recorded_first) recorded();
   }
   fs::remove(file);
   state.counters["plain_s"] = plain_s;

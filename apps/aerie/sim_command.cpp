@@ -386,6 +386,7 @@ void run_sim(const SimOptions& o) {
   const Status recorded = recorder ? recorder->close() : Status{};
   const auto& r = *report;
   nlohmann::json summary = summary_json(r, start_s);
+  summary["navigation"] = sim::to_string(scenario->navigation);
   if (r.interrupted) summary["interrupted"] = stop_signal_name();
   if (out) {
     const std::chrono::duration<double> wall = std::chrono::steady_clock::now() - wall_start;
@@ -398,6 +399,9 @@ void run_sim(const SimOptions& o) {
     std::printf("%s: %s simulated in %.1f s (%.0fx real time)\n", scenario->name.c_str(),
                 format_duration(Duration::seconds(r.sim_s)).c_str(), r.wall_s,
                 r.sim_s / std::max(r.wall_s, 1e-9));
+    std::printf("  navigation %s\n", scenario->navigation == sim::Navigation::kTruth
+                                         ? "truth (the simulator's true state and pad pose)"
+                                         : "ekf (the vehicle's EKF and the landing vision)");
     std::printf("  flights %d: %d on the pad, %d off it, %d emergency landings, %d crashes\n",
                 r.total_flights(), r.landed_on_pad, r.landed_off_pad, r.emergency_landings,
                 r.crashes);

@@ -116,6 +116,32 @@ TEST(SimCli, JsonSummaryAndSeedOverride) {
   EXPECT_EQ(nlohmann::json::parse(after.out)["emergency_landings"], 1);
 }
 
+// `navigation: truth` flies the same loop on the simulator's truth and the
+// true pad (paper §8.1), and says so; the default is the EKF.
+TEST(SimCli, NavigationOnTheTruthIsTheSameLoopAndIsReported) {
+  const std::string run =
+      "sim " + source_path("config/scenarios/landings-30kmh.yaml") + " --flights 3 --json";
+  const auto ekf = run_aerie(run);
+  ASSERT_EQ(ekf.exit_code, 0) << ekf.err;
+  const auto truth = run_aerie(run + " --set navigation=truth");
+  ASSERT_EQ(truth.exit_code, 0) << truth.err;
+  const auto je = nlohmann::json::parse(ekf.out), jt = nlohmann::json::parse(truth.out);
+  EXPECT_EQ(je["navigation"], "ekf");
+  EXPECT_EQ(jt["navigation"], "truth");
+  EXPECT_EQ(jt["flights"], 3);
+  EXPECT_EQ(jt["landed_on_pad"], 3);
+  EXPECT_EQ(jt["searches"], je["searches"]);  // the camera and the vision still find the pad
+  EXPECT_NE(jt["landing_error_2sigma_major_m"], je["landing_error_2sigma_major_m"]);
+  const auto text = run_aerie("sim " + source_path("config/scenarios/landings-30kmh.yaml") +
+                              " --flights 1 --set navigation=truth");
+  EXPECT_NE(text.out.find("navigation truth (the simulator's true state and pad pose)"),
+            std::string::npos)
+      << text.out;
+  const auto bad = run_aerie(run + " --set navigation=gps");
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find("navigation"), std::string::npos) << bad.err;
+}
+
 TEST(SimCli, BadInputFailsWithOneSentence) {
   const std::string s = source_path("config/scenarios/estimator-loss.yaml");
   auto r = run_aerie("sim " + s + " --duration 3 parsecs");

@@ -31,35 +31,42 @@ std::string number_text(double v) {
   return std::string(buf, r.ptr);
 }
 
-// Every leaf of `j` by its dotted path, as CSV text.
-void flatten(const json& j, const std::string& path,
-             std::vector<std::pair<std::string, std::string>>& out) {
+/// The deepest nesting a message may have (the recording's go 6 deep).
+constexpr int kMaxDepth = 32;
+
+// Every leaf of `j` by its dotted path, as CSV text; false when `j` nests
+// deeper than kMaxDepth.
+bool flatten(const json& j, const std::string& path,
+             std::vector<std::pair<std::string, std::string>>& out, int depth = 0) {
+  if (depth > kMaxDepth) return false;
   const auto child = [&](const std::string& k) { return path.empty() ? k : path + "." + k; };
   switch (j.type()) {
     case json::value_t::object:
-      for (const auto& [k, v] : j.items()) flatten(v, child(k), out);
-      break;
+      for (const auto& [k, v] : j.items())
+        if (!flatten(v, child(k), out, depth + 1)) return false;
+      return true;
     case json::value_t::array:
-      for (size_t i = 0; i < j.size(); ++i) flatten(j[i], child(std::to_string(i)), out);
-      break;
+      for (size_t i = 0; i < j.size(); ++i)
+        if (!flatten(j[i], child(std::to_string(i)), out, depth + 1)) return false;
+      return true;
     case json::value_t::string:
       out.emplace_back(path, j.get<std::string>());
-      break;
+      return true;
     case json::value_t::boolean:
       out.emplace_back(path, j.get<bool>() ? "true" : "false");
-      break;
+      return true;
     case json::value_t::number_integer:
       out.emplace_back(path, std::to_string(j.get<int64_t>()));
-      break;
+      return true;
     case json::value_t::number_unsigned:
       out.emplace_back(path, std::to_string(j.get<uint64_t>()));
-      break;
+      return true;
     case json::value_t::number_float:
       out.emplace_back(path, number_text(j.get<double>()));
-      break;
+      return true;
     default:
       out.emplace_back(path, "");
-      break;  // null
+      return true;  // null
   }
 }
 
@@ -144,7 +151,9 @@ Status Exporter::row(Topic& t, const mcap::Message& m, bool write) {
     return Error{path_ + ": channel " + t.name + ": the message at " + number_text(log_time_s) +
                  " s is not a JSON object"};
   std::vector<std::pair<std::string, std::string>> leaves;
-  flatten(j, "", leaves);
+  if (!flatten(j, "", leaves))
+    return Error{path_ + ": channel " + t.name + ": the message at " + number_text(log_time_s) +
+                 " s nests deeper than " + std::to_string(kMaxDepth) + " levels"};
   if (!write) {
     for (const auto& [k, v] : leaves) {
       if (t.index.emplace(k, t.columns.size()).second) t.columns.push_back(k);

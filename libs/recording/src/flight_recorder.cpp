@@ -23,8 +23,8 @@ Result<std::unique_ptr<FlightRecorder>> FlightRecorder::open(const std::string& 
     return std::isfinite(hz) && hz >= 0.0 && hz <= kMaxRecordRate_hz;
   };
   if (!rate_ok(o.ground_rate_hz) || !rate_ok(o.image_rate_hz))
-    return Error{"--record: the rates must be in [0, " + std::to_string(static_cast<int>(kMaxRecordRate_hz)) +
-                 "] Hz"};
+    return Error{"--record: the rates must be in [0, " +
+                 std::to_string(static_cast<int>(kMaxRecordRate_hz)) + "] Hz"};
   if (o.jpeg_quality < 1 || o.jpeg_quality > 100)
     return Error{"--record: the JPEG quality must be in [1, 100]"};
   std::error_code ec;
@@ -78,10 +78,13 @@ void FlightRecorder::setup(const runtime::RunSetup& s) {
 }
 
 void FlightRecorder::tick(const runtime::RunTick& t) {
-  if (!t.airborne) {
+  // On the ground at the ground rate, but a change of master state is kept
+  // at its tick (the state channel's times are then exact).
+  if (!t.airborne && t.state == last_state_) {
     if (o_.ground_rate_hz <= 0.0 || !due(last_ground_tick_, t.t, 1.0 / o_.ground_rate_hz)) return;
-    last_ground_tick_ = t.t;
   }
+  if (!t.airborne) last_ground_tick_ = t.t;
+  last_state_ = t.state;
   push(t, sizeof t);
 }
 
@@ -95,7 +98,8 @@ void FlightRecorder::frame(const runtime::RunFrame& f) {
     owned.image = f.image;
     last_image_ = f.t;
   }
-  push(std::move(owned), sizeof owned + owned.image.pixels.size());
+  const size_t bytes = sizeof owned + owned.image.pixels.size();  // before it is moved
+  push(std::move(owned), bytes);
 }
 
 void FlightRecorder::event(const autonomy::EventRecord& e) {

@@ -177,6 +177,28 @@ TEST(CsvExport, OneFilePerChannelWithTheImagesBeside) {
   EXPECT_NE(row.find("\"pad_found (a, \"\"quoted\"\" detail)\""), std::string::npos) << row;
 }
 
+TEST(CsvExport, MessagesThatAreNotObjectsOrNestTooDeepAreRefused) {
+  for (const std::string& body :
+       {std::string("[1, 2]"), "{\"a\":" + std::string(200, '[') + std::string(200, ']') + "}"}) {
+    const fs::path file = scratch("hostile.mcap");
+    std::vector<uint8_t> bytes;
+    mcap::Writer w(
+        [&](std::span<const uint8_t> b) { bytes.insert(bytes.end(), b.begin(), b.end()); },
+        mcap::WriterOptions{});
+    w.add_schema({1, "x", "jsonschema", {'{', '}'}});
+    w.add_channel({1, 1, "/x", "json", {}});
+    w.write({1, 0, 5, 5, std::span(reinterpret_cast<const uint8_t*>(body.data()), body.size())});
+    w.close();
+    std::ofstream(file, std::ios::binary)
+        .write(reinterpret_cast<const char*>(bytes.data()),
+               static_cast<std::streamsize>(bytes.size()));
+    auto r = export_csv(file.string(), scratch("hostile_csv").string());
+    ASSERT_FALSE(r.ok());
+    EXPECT_NE(r.error().message.find("channel /x: the message at"), std::string::npos)
+        << r.error().message;
+  }
+}
+
 TEST(McapReader, ACutOrCorruptedFileIsOneSentence) {
   const Recorded r = record_run("cut.mcap");
   std::ifstream in(r.file, std::ios::binary);

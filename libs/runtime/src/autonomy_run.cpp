@@ -7,6 +7,7 @@
 #include "aerie/runtime/onboard.hpp"
 #include "aerie/runtime/run_stop.hpp"
 #include "aerie/runtime/sitl_site.hpp"
+#include "aerie/runtime/truth_state_source.hpp"
 #include "run_view.hpp"
 
 namespace aerie::runtime {
@@ -188,11 +189,18 @@ Status SitlRun::add_onboard(const guidance::MissionSpec& mission, guidance::Traj
   if (vehicle_.payload)
     where.payload_quota_bytes =
         scenario_.payload_store_quota_bytes.value_or(vehicle_.payload->store_quota_bytes);
+  autonomy::EngineConfig engine = engine_config_for(
+      vehicle_, scenario_, mission, std::move(planned), site_, options_.max_flights);
+  // `navigation: truth`: the truth and the true (surveyed) pad are flown on.
+  GivenNavigation given;
+  if (scenario_.navigation == sim::Navigation::kTruth) {
+    given.state = [this](Timestamp t) { return true_state(*sim_, t); };
+    given.p_WP = engine.surveyed_pad.p_WP;
+    given.yaw_WP = engine.surveyed_pad.yaw;
+  }
   auto onboard = Onboard::create(vehicle_, *sim_, scheduler_,
                                  estimator_params_for(scenario_, vehicle_.estimator), site_, bundle,
-                                 engine_config_for(vehicle_, scenario_, mission, std::move(planned),
-                                                   site_, options_.max_flights),
-                                 where);
+                                 std::move(engine), where, {}, std::move(given));
   if (!onboard) return onboard.error();
   onboard_ = std::move(onboard).value();
   onboard_->stack().set_pilot([this](Timestamp t) { tick(t); });

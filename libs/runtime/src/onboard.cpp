@@ -88,15 +88,17 @@ msgs::EstimatorHealth autopilot_health(const msgs::StateEstimate& e) {
 Onboard::Onboard(const VehicleConfig& config, vehicle::Vehicle& vehicle, Scheduler& scheduler,
                  const estimation::EstimatorParams& estimator, const estimation::Site& site,
                  const vision::TagBundle& bundle, autonomy::EngineConfig engine,
-                 const OnboardStorage& storage, CompanionFlight companion)
+                 const OnboardStorage& storage, CompanionFlight companion, GivenNavigation given)
     : config_(config),
       vehicle_(vehicle),
       geodetic_(site.lat_deg, site.lon_deg, site.alt_m),
       ekf_(vehicle, estimator, site),
+      given_(std::move(given)),
+      given_source_(ekf_, given_.state),
       companion_(companion),
       stack_(companion.on()
                  ? std::make_unique<FlightStack>(*companion.control, scheduler, *companion.state)
-                 : std::make_unique<FlightStack>(config.control, vehicle, scheduler, ekf_)),
+                 : std::make_unique<FlightStack>(config.control, vehicle, scheduler, navigation())),
       vision_(config.camera, bundle, config.vision),
       io_(*stack_, vehicle, companion.on() ? nullptr : &ekf_, vision_, site.home_p_WB->z()),
       engine_config_(std::move(engine)),
@@ -107,11 +109,13 @@ Result<std::unique_ptr<Onboard>> Onboard::create(
     const VehicleConfig& config, vehicle::Vehicle& vehicle, Scheduler& scheduler,
     const estimation::EstimatorParams& estimator, const estimation::Site& site,
     const vision::TagBundle& bundle, autonomy::EngineConfig engine, const OnboardStorage& storage,
-    CompanionFlight companion) {
+    CompanionFlight companion, GivenNavigation given) {
   // Companion mode: the autopilot arms and has the motors (no motor check).
   if (companion.on()) engine.params.takeoff.autopilot_arms = true;
+  if (companion.on() && given.on())
+    return Error{"a companion flies on its autopilot's estimate: no navigation may be given"};
   std::unique_ptr<Onboard> o(new Onboard(config, vehicle, scheduler, estimator, site, bundle,
-                                         std::move(engine), storage, companion));
+                                         std::move(engine), storage, companion, std::move(given)));
   auto opened = autonomy::Storage::open(storage.storage_path, config.autonomy.storage_max_events);
   if (!opened) return opened.error();
   o->storage_ = std::move(opened).value();
@@ -125,7 +129,9 @@ Result<std::unique_ptr<Onboard>> Onboard::create(
 }
 
 StateSource& Onboard::navigation() {
-  return companion_.on() ? *companion_.state : static_cast<StateSource&>(ekf_);
+  if (companion_.on()) return *companion_.state;
+  if (given_.on()) return given_source_;
+  return ekf_;
 }
 
 Status Onboard::open_captures() {
@@ -200,6 +206,10 @@ void Onboard::read_inputs(Timestamp t) {
   in_.camera_on = io_.camera_on();
   in_.camera_rate_hz = static_cast<double>(frame_times_.size()) / kCameraRateWindow_s;
   in_.pad = vision_.filter().estimate();
+  if (given_.on()) {  // the true pad, once the filter has what it would land on
+    in_.pad->p_WP = given_.p_WP;
+    in_.pad->yaw = given_.yaw_WP;
+  }
   in_.battery = battery_;
   in_.charger = charger_;
   in_.rpm = rpm_;

@@ -69,7 +69,7 @@ RunSetup setup_of(const sim::Scenario& scenario, const VehicleConfig& vehicle,
   RunSetup s;
   world_setup(s, scenario, site);
   s.vehicle = vehicle.name;
-  s.navigation = "ekf";
+  s.navigation = sim::to_string(scenario.navigation);
   for (const vision::BundleTag& tag : bundle.tags)
     s.tags.push_back({tag.id, tag.size_m, pose_of(tag.T_PT)});
   s.T_BC = pose_of(vehicle.camera.T_BC);

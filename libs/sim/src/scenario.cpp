@@ -118,6 +118,8 @@ Scenario read_scenario(const params::Reader& r, const std::string& base_dir) {
     pad.finish();
   }
   sc.initial_soc = r.number_or("initial_soc", 1.0, Bounds::closed(0, 1));
+  sc.navigation = r.choice_or("navigation", "ekf", {"ekf", "truth"}) == "truth" ? Navigation::kTruth
+                                                                                : Navigation::kEkf;
   {
     const params::Reader w = r.section("wind");
     sc.wind.mean_speed_mps = w.number("mean_kmh", Bounds::closed(0, 150)) / 3.6;
@@ -177,6 +179,10 @@ Result<Scenario> load_scenario(const std::string& path, const std::vector<std::s
   return params::load<Scenario>(
       path, [&](params::Reader& r) { return read_scenario(r, base.empty() ? "." : base); },
       overrides);
+}
+
+const char* to_string(Navigation n) {
+  return n == Navigation::kTruth ? "truth" : "ekf";
 }
 
 }  // namespace aerie::sim

@@ -18,6 +18,7 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <thread>
 #include <variant>
 
@@ -94,6 +95,7 @@ class FlightRecorder final : public runtime::RunObserver {
 
   // The run's side: what is kept.
   std::optional<Timestamp> last_ground_tick_, last_image_;
+  std::string_view last_state_;
 
   // The queue between the two threads.
   std::mutex mutex_;

@@ -55,6 +55,36 @@ struct CompanionFlight {
   [[nodiscard]] bool on() const { return state != nullptr && control != nullptr; }
 };
 
+/// `navigation: truth` (a scenario key; paper §8.1's SITL study): the
+/// stack and the engine fly on a state given from outside -- the
+/// simulator's truth -- and the landing on a given pad pose in place of the
+/// pad filter's, from the filter's first measurement and converged when the
+/// filter is. The EKF, the camera and the vision run as ever; nothing else of
+/// the loop changes.
+struct GivenNavigation {
+  std::function<msgs::StateEstimate(Timestamp)> state;
+  Eigen::Vector3d p_WP = Eigen::Vector3d::Zero();  ///< the landing point
+  double yaw_WP = 0.0;
+  [[nodiscard]] bool on() const { return static_cast<bool>(state); }
+};
+
+/// The given state as a state source: the EKF is still fed (and its IMU
+/// sample is the one passed on), but the state returned is the given one.
+class GivenStateSource final : public StateSource {
+ public:
+  GivenStateSource(EkfStateSource& ekf, std::function<msgs::StateEstimate(Timestamp)> given)
+      : ekf_(ekf), given_(std::move(given)) {}
+  [[nodiscard]] msgs::StateEstimate estimate(Timestamp t) override {
+    (void)ekf_.estimate(t);
+    return given_(t);
+  }
+  [[nodiscard]] const msgs::ImuSample& latest_imu() const override { return ekf_.latest_imu(); }
+
+ private:
+  EkfStateSource& ekf_;
+  std::function<msgs::StateEstimate(Timestamp)> given_;
+};
+
 /// Where the onboard software keeps its data.
 struct OnboardStorage {
   std::string storage_path;  ///< the engine's SQLite file
@@ -104,7 +134,7 @@ class Onboard {
       const VehicleConfig& config, vehicle::Vehicle& vehicle, Scheduler& scheduler,
       const estimation::EstimatorParams& estimator, const estimation::Site& site,
       const vision::TagBundle& bundle, autonomy::EngineConfig engine, const OnboardStorage& storage,
-      CompanionFlight companion = {});
+      CompanionFlight companion = {}, GivenNavigation given = {});
 
   /// Adds the onboard tasks (poses, vision, payload) to the scheduler.
   void start(Scheduler& scheduler);
@@ -167,7 +197,7 @@ class Onboard {
   Onboard(const VehicleConfig& config, vehicle::Vehicle& vehicle, Scheduler& scheduler,
           const estimation::EstimatorParams& estimator, const estimation::Site& site,
           const vision::TagBundle& bundle, autonomy::EngineConfig engine,
-          const OnboardStorage& storage, CompanionFlight companion);
+          const OnboardStorage& storage, CompanionFlight companion, GivenNavigation given);
   [[nodiscard]] Status open_captures();
   /// The estimate the stack flies on: the EKF's, or the autopilot's.
   [[nodiscard]] StateSource& navigation();
@@ -179,6 +209,8 @@ class Onboard {
   vehicle::Vehicle& vehicle_;
   GeographicLib::LocalCartesian geodetic_;
   EkfStateSource ekf_;
+  GivenNavigation given_;
+  GivenStateSource given_source_;
   CompanionFlight companion_;
   std::unique_ptr<FlightStack> stack_;
   vision::LandingVision vision_;

@@ -8,6 +8,19 @@
 
 namespace aerie::runtime {
 
+/// The simulator's true state at `t`, as an estimate that is always valid.
+[[nodiscard]] inline msgs::StateEstimate true_state(const sim::Simulator& sim, Timestamp t) {
+  const sim::BodyState& s = sim.state();
+  msgs::StateEstimate e;
+  e.t = t;
+  e.p_WB = s.p_WB;
+  e.v_WB = s.v_WB;
+  e.q_WB = s.q_WB;
+  e.w_WB_B = s.w_WB_B;
+  e.valid = true;
+  return e;
+}
+
 class TruthStateSource final : public StateSource {
  public:
   explicit TruthStateSource(sim::Simulator& sim) : sim_(sim) {
@@ -15,15 +28,7 @@ class TruthStateSource final : public StateSource {
   }
   [[nodiscard]] msgs::StateEstimate estimate(Timestamp t) override {
     for (const auto& imu : sim_.take_imu(t)) imu_ = imu;
-    const sim::BodyState& s = sim_.state();
-    msgs::StateEstimate e;
-    e.t = t;
-    e.p_WB = s.p_WB;
-    e.v_WB = s.v_WB;
-    e.q_WB = s.q_WB;
-    e.w_WB_B = s.w_WB_B;
-    e.valid = true;
-    return e;
+    return true_state(sim_, t);
   }
   [[nodiscard]] const msgs::ImuSample& latest_imu() const override { return imu_; }
 

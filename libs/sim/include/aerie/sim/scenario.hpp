@@ -57,6 +57,12 @@ struct OperatorAction {
   std::string mission_text;  ///< its text, read when the scenario is loaded
 };
 
+/// What the vehicle's controllers and its landing fly on (`navigation`):
+/// its own EKF and the landing vision's pad estimate, or the simulator's true
+/// state and the true pad pose, as the paper's SITL study did (§8.1).
+enum class Navigation { kEkf, kTruth };
+[[nodiscard]] const char* to_string(Navigation n);
+
 struct Scenario {
   std::string name;
   uint64_t seed = 1;
@@ -67,6 +73,7 @@ struct Scenario {
   MagneticField magnetic_field;
   PadParams pad;
   double initial_soc = 1.0;
+  Navigation navigation = Navigation::kEkf;
   WindParams wind;
   double imu_noise_scale = 1.0;
   double gps_noise_scale = 1.0;
