@@ -17,10 +17,14 @@ void run_export(const ExportOptions& o) {
   auto tally = recording::export_csv(o.file, o.csv_dir);
   if (!tally) throw CommandError(tally.error().message);
   uint64_t rows = 0;
+  if (!tally->finished)
+    std::printf("  the file has no footer (a recording cut short): its records up to the cut\n");
   for (const auto& [topic, n] : tally->rows) rows += n;
   std::printf("%s: %zu channels, %llu rows, %llu images written to %s\n", o.file.c_str(),
               tally->rows.size(), static_cast<unsigned long long>(rows),
               static_cast<unsigned long long>(tally->images), o.csv_dir.c_str());
+  if (!tally->finished)
+    std::printf("  the file has no footer (a recording cut short): its records up to the cut\n");
   for (const auto& [topic, n] : tally->rows)
     std::printf("  %-22s %8llu rows  %s.csv\n", topic.c_str(), static_cast<unsigned long long>(n),
                 recording::csv_name(topic).c_str());

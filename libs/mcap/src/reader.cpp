@@ -96,14 +96,16 @@ Result<ReadTally> FileReader::run() {
   uint32_t data_crc = crc32(magic);
   bool in_data = true;
   std::vector<uint8_t> body;
-  while (at + kRecordHeader <= size - kMagic.size()) {
+  // Records run to the Footer, after which the closing magic stands; a file
+  // cut short (no Footer) has records to its last byte.
+  while (at + kRecordHeader <= size) {
     std::array<uint8_t, kRecordHeader> head{};
     if (std::fread(head.data(), 1, head.size(), f_) != head.size())
       return fail(at, "cannot read it");
     uint64_t length = 0;
     for (int i = 0; i < 8; ++i) length |= uint64_t{head[1 + static_cast<size_t>(i)]} << (8 * i);
     const uint8_t op = head[0];
-    if (length > size - kMagic.size() - at - kRecordHeader)
+    if (length > size - at - kRecordHeader)
       return fail(at,
                   "a record of " + std::to_string(length) + " bytes runs past the end of the file");
     if (op == static_cast<uint8_t>(Opcode::kChunk) && length > kMaxChunkBytes + 1024)
@@ -126,6 +128,7 @@ Result<ReadTally> FileReader::run() {
       Fields fl(body);
       uint64_t summary_start = 0;
       tally_.has_summary = fl.u64(summary_start) && summary_start != 0;
+      tally_.finished = true;
       break;
     }
     // The summary repeats the schemas and channels: read them once.

@@ -138,6 +138,7 @@ Status Exporter::pass(bool write) {
   auto r = mcap::read_file(path_, h);
   if (!r) return r.error();
   if (error_) return *error_;
+  tally_.finished = r->finished;
   return {};
 }
 

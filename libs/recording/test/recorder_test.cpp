@@ -101,6 +101,7 @@ TEST(FlightRecorder, AnIndependentPassOverTheFileFindsWhatTheRecorderCounted) {
   auto tally = mcap::read_file(r.file.string(), h);
   ASSERT_TRUE(tally.ok()) << tally.error().message;
   EXPECT_TRUE(tally->has_summary);
+  EXPECT_TRUE(tally->finished);
   EXPECT_EQ(schemas.size(), static_cast<size_t>(kMessageTypes));
   for (const ChannelInfo& c : channels())
     EXPECT_EQ(seen[std::string(c.topic)], r.counts[static_cast<size_t>(c.channel)]) << c.topic;
@@ -197,6 +198,33 @@ TEST(CsvExport, MessagesThatAreNotObjectsOrNestTooDeepAreRefused) {
     EXPECT_NE(r.error().message.find("channel /x: the message at"), std::string::npos)
         << r.error().message;
   }
+}
+
+TEST(McapReader, AFileCutAtARecordIsReadUpToTheCutAndSaidToBeUnfinished) {
+  const Recorded r = record_run("unfinished.mcap");
+  std::ifstream in(r.file, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  // Walk the records from after the magic to the DataEnd (opcode 0x0F): the
+  // file as a killed run would have left it, every chunk whole.
+  size_t at = 8;
+  while (at + 9 <= bytes.size() && static_cast<uint8_t>(bytes[at]) != 0x0F) {
+    uint64_t length = 0;
+    for (int i = 0; i < 8; ++i)
+      length |= uint64_t{static_cast<uint8_t>(bytes[at + 1 + static_cast<size_t>(i)])} << (8 * i);
+    at += 9 + length;
+  }
+  ASSERT_LT(at, bytes.size());
+  const fs::path cut = scratch("unfinished_cut.mcap");
+  std::ofstream(cut, std::ios::binary) << bytes.substr(0, at);
+  uint64_t messages = 0;
+  mcap::ReadHandlers h;
+  h.message = [&](const mcap::Message&) { ++messages; };
+  auto t = mcap::read_file(cut.string(), h);
+  ASSERT_TRUE(t.ok()) << t.error().message;
+  EXPECT_FALSE(t->finished);
+  uint64_t recorded = 0;
+  for (uint64_t n : r.counts) recorded += n;
+  EXPECT_EQ(messages, recorded);
 }
 
 TEST(McapReader, ACutOrCorruptedFileIsOneSentence) {

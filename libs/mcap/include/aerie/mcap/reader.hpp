@@ -31,6 +31,9 @@ struct ReadHandlers {
 struct ReadTally {
   uint64_t messages = 0, chunks = 0;
   bool has_summary = false;  ///< a Footer pointing at a summary section
+  /// The file ends with its Footer: false for a recording cut short (a run
+  /// killed), whose records up to the cut are read all the same.
+  bool finished = false;
 };
 
 [[nodiscard]] Result<ReadTally> read_file(const std::string& path, const ReadHandlers& handlers);

@@ -20,6 +20,7 @@ namespace aerie::recording {
 struct ExportTally {
   std::map<std::string, uint64_t> rows;  ///< per topic
   uint64_t images = 0;
+  bool finished = true;  ///< false: the file has no footer (cut short); what it holds was exported
 };
 
 /// DIR is created when missing; files of the same name in it are replaced.
