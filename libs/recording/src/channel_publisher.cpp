@@ -28,10 +28,6 @@ LogLevel level_of(MasterState s) {
   }
 }
 
-bool due(const std::optional<Timestamp>& last, Timestamp t, double period_s) {
-  return !last || (t - *last).seconds() >= period_s;
-}
-
 }  // namespace
 
 ChannelPublisher::ChannelPublisher(Emit emit, int jpeg_quality, std::function<bool(Channel)> wanted)

@@ -9,13 +9,7 @@
 
 namespace aerie::recording {
 
-namespace {
-
-bool due(const std::optional<Timestamp>& last, Timestamp t, double period_s) {
-  return !last || (t - *last).seconds() >= period_s;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 Result<std::unique_ptr<FlightRecorder>> FlightRecorder::open(const std::string& path,
                                                              const RecordOptions& o, bool replace) {
@@ -89,15 +83,10 @@ void FlightRecorder::tick(const runtime::RunTick& t) {
 }
 
 void FlightRecorder::frame(const runtime::RunFrame& f) {
-  const bool image =
-      o_.images &&
-      (f.landing || (o_.image_rate_hz > 0.0 && due(last_image_, f.t, 1.0 / o_.image_rate_hz)));
+  const bool image = o_.images && keep_image(f.landing, f.t, o_.image_rate_hz, last_image_);
   if (!image && f.tags.empty()) return;
   OwnedFrame owned{f.t, {}, f.tags};
-  if (image) {
-    owned.image = f.image;
-    last_image_ = f.t;
-  }
+  if (image) owned.image = f.image;
   const size_t bytes = sizeof owned + owned.image.pixels.size();  // before it is moved
   push(std::move(owned), bytes);
 }

@@ -268,10 +268,7 @@ void LiveView::tick(const runtime::RunTick& t) {
 }
 
 void LiveView::frame(const runtime::RunFrame& f) {
-  const bool image =
-      f.landing || (o_.image_rate_hz > 0.0 &&
-                    (!last_image_ || (f.t - *last_image_).seconds() >= 1.0 / o_.image_rate_hz));
-  if (image) last_image_ = f.t;
+  const bool image = keep_image(f.landing, f.t, o_.image_rate_hz, last_image_);
   publisher_.frame(f.t, image ? &f.image : nullptr, f.tags);
 }
 

@@ -16,6 +16,21 @@
 
 namespace aerie::recording {
 
+/// True when `period_s` has passed since `last` (or nothing was kept yet):
+/// the rate limit of the ground ticks, the static frames and the images.
+[[nodiscard]] inline bool due(const std::optional<Timestamp>& last, Timestamp t, double period_s) {
+  return !last || (t - *last).seconds() >= period_s;
+}
+
+/// Whether a camera frame's image is kept: every frame while landing, else
+/// at most `rate_hz` (0: none); `last` is moved on when it is.
+[[nodiscard]] inline bool keep_image(bool landing, Timestamp t, double rate_hz,
+                                     std::optional<Timestamp>& last) {
+  const bool keep = landing || (rate_hz > 0.0 && due(last, t, 1.0 / rate_hz));
+  if (keep) last = t;
+  return keep;
+}
+
 class ChannelPublisher {
  public:
   using Emit = std::function<void(Channel, Timestamp, const std::string& json)>;
