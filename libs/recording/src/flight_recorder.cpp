@@ -9,8 +9,6 @@
 
 namespace aerie::recording {
 
-namespace {}  // namespace
-
 Result<std::unique_ptr<FlightRecorder>> FlightRecorder::open(const std::string& path,
                                                              const RecordOptions& o, bool replace) {
   const auto rate_ok = [](double hz) {
